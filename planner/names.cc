@@ -1,0 +1,32 @@
+#include "planner/plan.h"
+#include "planner/planning_problem.h"
+
+namespace ddp::planner {
+
+const char* ToString(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::kMulti:
+      return "multi";
+    case PlannerKind::kMostLikely:
+      return "most_likely";
+    case PlannerKind::kConservative:
+      return "conservative";
+  }
+  return "unknown";
+}
+
+const char* ToString(Side side) { return side == Side::kBefore ? "before" : "after"; }
+
+const char* ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kFallback:
+      return "fallback";
+    case PlanStatus::kEmergency:
+      return "emergency";
+  }
+  return "unknown";
+}
+
+}  // namespace ddp::planner

@@ -1,0 +1,62 @@
+#pragma once
+
+/// @file
+/// The planner's answer (interfaces.md §2): a trunk shared up to decision_step, then one
+/// branch per future, each with the side it takes of every obstacle of its future.
+
+#include <string>
+#include <vector>
+
+#include "planner/multi_future_qp.h"
+#include "planner/planning_problem.h"
+
+namespace ddp::planner {
+
+/// The side of an obstacle a branch takes.
+enum class Side {
+  kBefore,  ///< the ego passes first: s_k ≥ s_hi at every constrained step
+  kAfter,   ///< the ego yields: s_k ≤ s_lo at every constrained step
+};
+
+/// "before", "after".
+const char* ToString(Side side);
+
+enum class PlanStatus {
+  kOk,         ///< a solved plan
+  kFallback,   ///< the previous plan's most probable branch, shifted one step
+  kEmergency,  ///< a jerk-limited stop at a_min: nothing feasible was found
+};
+
+/// "ok", "fallback", "emergency".
+const char* ToString(PlanStatus status);
+
+struct PlanBranch {
+  std::string future;
+  double probability = 1.0;
+  std::vector<Side> decisions;  ///< one per obstacle of that future, in input order
+  BranchTrajectory trajectory;
+};
+
+/// How the plan was found; written under "stats" in the plan JSON.
+struct PlanStats {
+  std::vector<int> basins;            ///< basins found per (kept) future
+  std::vector<int> basins_cut;        ///< partial assignments the enumeration cap left out
+  int problems = 0;                   ///< multi-future problems (basin pairings) formed
+  int qp_solves = 0;                  ///< QPs solved, decision-time search included
+  double solve_ms = 0.0;              ///< wall time of the whole planning call
+  std::vector<std::string> dropped_futures;  ///< below the probability floor
+  std::string solver;                 ///< QP backend used
+  int reveal_step = 0;                ///< the step nearest the reveal time (search mode)
+};
+
+struct Plan {
+  PlanStatus status = PlanStatus::kEmergency;
+  PlannerKind planner = PlannerKind::kMulti;
+  Horizon horizon;
+  int decision_step = 0;
+  double cost = 0.0;
+  PlanStats stats;
+  std::vector<PlanBranch> branches;
+};
+
+}  // namespace ddp::planner

@@ -1,0 +1,33 @@
+#pragma once
+
+/// @file
+/// The solver seam for the multi-future QP: Ipopt is the reference backend, a structured
+/// interior-point method the fast one. Everything above this interface is backend-agnostic.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/multi_future_qp.h"
+
+namespace ddp::planner {
+
+/// Solves MultiFutureQp instances. Implementations are not thread-safe (they may keep
+/// workspaces and warm starts between calls); use one per thread.
+class QpSolver {
+ public:
+  virtual ~QpSolver() = default;
+  /// Backend name as used on command lines and in benchmark names ("ipopt", ...).
+  virtual std::string name() const = 0;
+  /// Solves the QP. Never reports kOptimal for a trajectory that breaks a bound or the
+  /// dynamics by more than 1e-6 (checked against the problem, not the solver's view).
+  virtual QpSolution Solve(const MultiFutureQp& problem) = 0;
+};
+
+/// Names accepted by MakeQpSolver, default first.
+std::vector<std::string> QpSolverNames();
+
+/// Creates a backend by name; throws std::invalid_argument naming the valid choices.
+std::unique_ptr<QpSolver> MakeQpSolver(const std::string& name);
+
+}  // namespace ddp::planner

@@ -1,0 +1,30 @@
+# One GoogleTest binary per layer; each concept's test file is named after it.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(ddplan_layer_tests name)
+  cmake_parse_arguments(ARG "" "DIR" "LIBS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DIR}/*.cc)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
+                        ddplan_warnings)
+  target_compile_definitions(${name} PRIVATE
+    DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DDPLAN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+ddplan_layer_tests(planner_tests DIR planner LIBS ddplan_planner)
+if(TARGET ddplan_bridge)
+  ddplan_layer_tests(bridge_tests DIR bridge LIBS ddplan_bridge)
+endif()
+if(TARGET ddplan_twin)
+  ddplan_layer_tests(twin_tests DIR twin LIBS ddplan_twin)
+endif()
+
+if(DDPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

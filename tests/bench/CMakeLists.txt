@@ -1,0 +1,11 @@
+# Google Benchmark executables: built by CI, timed only on request (README, "Numbers").
+find_package(benchmark REQUIRED)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/planner_approx_profile_bench.cc)
+  file(GLOB planner_bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner_*_bench.cc)
+  add_executable(planner_bench ${planner_bench_srcs})
+  target_link_libraries(planner_bench PRIVATE ddplan_planner benchmark::benchmark_main ddplan_warnings)
+endif()
+if(TARGET ddplan_twin AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/twin_loop_bench.cc)
+  add_executable(twin_bench twin_loop_bench.cc)
+  target_link_libraries(twin_bench PRIVATE ddplan_twin benchmark::benchmark_main ddplan_warnings)
+endif()
