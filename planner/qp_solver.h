@@ -24,6 +24,12 @@ class QpSolver {
   virtual QpSolution Solve(const MultiFutureQp& problem) = 0;
 };
 
+/// Throws std::invalid_argument naming the field when `problem` breaks MultiFutureQp's
+/// invariants (steps ≥ 1, dt > 0, 0 ≤ decision_step ≤ steps, branches non-empty,
+/// probabilities > 0 summing to 1 within 1e-6, lb/ub of size steps+1, no NaN, finite
+/// initial state, limits and weights). Inverted bounds are not malformed: they are infeasible.
+void ValidateQp(const MultiFutureQp& problem);
+
 /// Names accepted by MakeQpSolver, default first.
 std::vector<std::string> QpSolverNames();
 
