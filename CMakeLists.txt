@@ -25,6 +25,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_library(ddplan_warnings INTERFACE)
 target_compile_options(ddplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
                        -Wno-error=deprecated-declarations)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports -Wrestrict falsely inside std::string's operator+ (GCC bug 105329)
+  target_compile_options(ddplan_warnings INTERFACE -Wno-restrict)
+endif()
 
 if(DDPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

@@ -7,3 +7,6 @@ target_include_directories(ddplan_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ddplan_planner
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::IPOPT ddplan_warnings)
+
+add_executable(plan plan_main.cc)
+target_link_libraries(plan PRIVATE ddplan_planner CLI11::CLI11 ddplan_warnings)

@@ -15,7 +15,17 @@ const char* ToString(PlannerKind kind) {
   return "unknown";
 }
 
-const char* ToString(Side side) { return side == Side::kBefore ? "before" : "after"; }
+const char* ToString(Side side) {
+  switch (side) {
+    case Side::kBefore:
+      return "before";
+    case Side::kAfter:
+      return "after";
+    case Side::kNone:
+      return "none";
+  }
+  return "unknown";
+}
 
 const char* ToString(PlanStatus status) {
   switch (status) {

@@ -16,9 +16,11 @@ namespace ddp::planner {
 enum class Side {
   kBefore,  ///< the ego passes first: s_k ≥ s_hi at every constrained step
   kAfter,   ///< the ego yields: s_k ≤ s_lo at every constrained step
+  kNone,    ///< neither holds: only in fallback, emergency and dropped branches, which are
+            ///< classified after the fact rather than planned to a side
 };
 
-/// "before", "after".
+/// "before", "after", "none".
 const char* ToString(Side side);
 
 enum class PlanStatus {
@@ -32,8 +34,10 @@ const char* ToString(PlanStatus status);
 
 struct PlanBranch {
   std::string future;
-  double probability = 1.0;
-  std::vector<Side> decisions;  ///< one per obstacle of that future, in input order
+  double probability = 1.0;        ///< as weighted in the cost (renormalised after the floor)
+  double input_probability = 1.0;  ///< as given in the problem
+  bool dropped = false;            ///< below the probability floor: not planned for
+  std::vector<Side> decisions;     ///< one per obstacle of that future, in input order
   BranchTrajectory trajectory;
 };
 
@@ -42,6 +46,7 @@ struct PlanStats {
   std::vector<int> basins;            ///< basins found per (kept) future
   std::vector<int> basins_cut;        ///< partial assignments the enumeration cap left out
   int problems = 0;                   ///< multi-future problems (basin pairings) formed
+  int problems_solved = 0;            ///< of those, how many reached the QP solver
   int qp_solves = 0;                  ///< QPs solved, decision-time search included
   double solve_ms = 0.0;              ///< wall time of the whole planning call
   std::vector<std::string> dropped_futures;  ///< below the probability floor

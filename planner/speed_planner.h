@@ -1,0 +1,69 @@
+#pragma once
+
+/// @file
+/// The delayed-decision speed planner end to end (paper §IV): per future the basins of the ST
+/// cell planner, their approximate profiles (Algorithms 1–3) to filter and pair them across
+/// futures, one multi-future QP per pairing with the decision step found by search, the best
+/// plan, and the fallbacks when nothing is feasible. The baselines run through the same code.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "planner/basins.h"
+#include "planner/plan.h"
+#include "planner/planning_problem.h"
+#include "planner/qp_solver.h"
+
+namespace ddp::planner {
+
+struct PlannerOptions {
+  /// QP backend by name (see QpSolverNames()); empty: the default backend.
+  std::string solver;
+  /// Futures less probable than this are dropped and the rest renormalised (stats say so).
+  double probability_floor = 1e-3;
+  BasinOptions basins;
+  enum class Pairing {
+    kClosest,     ///< pair each basin with the closest basin of every other future (c̄ problems)
+    kExhaustive,  ///< every combination of basins (c̄^m problems), up to exhaustive_cap
+  };
+  Pairing pairing = Pairing::kClosest;
+  size_t exhaustive_cap = 4096;
+  /// Problems handed to the QP, best approximate cost first; the rest are filtered out.
+  int max_problems = 16;
+  /// After this many fallbacks in a row the planner brakes (the shifted plan runs out).
+  int max_consecutive_fallbacks = 10;
+};
+
+/// Stateful only in what the world makes stateful: the previous plan (for the fallback) and
+/// the solver's warm start. One instance per planning loop.
+class SpeedPlanner final {
+ public:
+  explicit SpeedPlanner(PlannerOptions options = {});
+  SpeedPlanner(const SpeedPlanner&) = delete;
+  SpeedPlanner& operator=(const SpeedPlanner&) = delete;
+  SpeedPlanner(SpeedPlanner&&) = default;
+  SpeedPlanner& operator=(SpeedPlanner&&) = default;
+
+  /// Plans one cycle. Never throws for a valid problem: infeasibility gives a fallback or an
+  /// emergency plan.
+  planner::Plan MakePlan(const PlanningProblem& problem);
+
+  /// Forgets the previous plan (a new episode).
+  void Reset();
+
+  const PlannerOptions& options() const { return options_; }
+
+ private:
+  PlannerOptions options_;
+  std::unique_ptr<QpSolver> solver_;
+  std::optional<planner::Plan> previous_;
+  int consecutive_fallbacks_ = 0;
+};
+
+/// After-the-fact side of every obstacle of `future` for a trajectory (kNone where it meets
+/// the obstacle): used for branches that were not planned to a side.
+std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
+                                const Horizon& horizon);
+
+}  // namespace ddp::planner

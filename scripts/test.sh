@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Builds and runs every test: the Release build (tests, benchmarks built but not timed) and an
+# ASan+UBSan build of the same tests. Usage: scripts/test.sh [--no-sanitize]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=${DDPLAN_JOBS:-$(nproc)}
+sanitize=1
+[ "${1:-}" = "--no-sanitize" ] && sanitize=0
+
+echo "== Release build"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$jobs"
+echo "== Release tests"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+if [ "$sanitize" = 1 ]; then
+  echo "== ASan + UBSan build"
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDDPLAN_SANITIZE=ON \
+    -DDDPLAN_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build build-asan -j"$jobs"
+  echo "== ASan + UBSan tests"
+  # the property sweeps are exercised in full by the Release run; keep the slow
+  # instrumented run to a representative sample
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    DDPLAN_PROPERTY_CASES=${DDPLAN_ASAN_PROPERTY_CASES:-60} \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+fi

@@ -1,0 +1,185 @@
+#include "plan_checker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+namespace ddp::planner::testing {
+
+namespace {
+
+using nlohmann::json;
+
+struct W {
+  double v_ref = 3.0, w_v = 1.0, w_a = 1.0, w_j = 0.1, w_s = 0.1;
+};
+
+W Weights(const json& problem) {
+  W w;
+  if (!problem.contains("weights")) return w;
+  const json& j = problem["weights"];
+  w.v_ref = j.value("v_ref", w.v_ref);
+  w.w_v = j.value("w_v", w.w_v);
+  w.w_a = j.value("w_a", w.w_a);
+  w.w_j = j.value("w_j", w.w_j);
+  w.w_s = j.value("w_s", w.w_s);
+  return w;
+}
+
+// Blocked interval of an obstacle at time t, straight from the JSON definition.
+std::optional<std::pair<double, double>> Blocked(const json& o, double t) {
+  constexpr double eps = 1e-9;
+  if (o.contains("samples")) {
+    const json& s = o["samples"];
+    const double tf = s.front()[0].get<double>(), tl = s.back()[0].get<double>();
+    if (t < tf - eps || t > tl + eps) return std::nullopt;
+    if (s.size() == 1 || t <= tf) return std::make_pair(s.front()[1].get<double>(), s.front()[2].get<double>());
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+      const double ta = s[i][0], tb = s[i + 1][0];
+      if (t >= ta && t <= tb) {
+        const double u = (t - ta) / (tb - ta);
+        const double lo = s[i][1].get<double>() + u * (s[i + 1][1].get<double>() - s[i][1].get<double>());
+        const double hi = s[i][2].get<double>() + u * (s[i + 1][2].get<double>() - s[i][2].get<double>());
+        return std::make_pair(lo, hi);
+      }
+    }
+    return std::make_pair(s.back()[1].get<double>(), s.back()[2].get<double>());
+  }
+  const double t0 = o["t0"], t1 = o["t1"];
+  if (t < t0 - eps || t > t1 + eps) return std::nullopt;
+  return std::make_pair(o["s_lo"].get<double>(), o["s_hi"].get<double>());
+}
+
+double BranchCost(const json& b, const W& w) {
+  const size_t n = b["j"].size();
+  double c = 0.0;
+  for (size_t k = 1; k <= n; ++k) {
+    const double v = b["v"][k], a = b["a"][k];
+    c += w.w_v * (v - w.v_ref) * (v - w.v_ref) + w.w_a * a * a;
+  }
+  for (size_t k = 0; k < n; ++k) {
+    const double j = b["j"][k];
+    c += w.w_j * j * j;
+  }
+  return c - w.w_s * b["s"][n].get<double>();
+}
+
+}  // namespace
+
+double RecomputeCost(const json& problem, const json& plan) {
+  const W w = Weights(problem);
+  double c = 0.0;
+  for (const json& b : plan["branches"]) c += b["probability"].get<double>() * BranchCost(b, w);
+  return c;
+}
+
+std::vector<std::string> CheckPlan(const json& problem, const json& plan,
+                                   const CheckOptions& opt) {
+  std::vector<std::string> errors;
+  auto fail = [&errors](const std::string& what) { errors.push_back(what); };
+  const int n = problem["steps"];
+  const double dt = problem["dt"];
+  const json& lim = problem["limits"];
+  const double tol = opt.tol;
+  if (plan["steps"] != n) fail("steps differ");
+  const int d = plan["decision_step"];
+  if (d < 0 || d > n) fail("decision_step out of range");
+  const json& branches = plan["branches"];
+  const std::string kind = plan["planner"];
+  const size_t m = problem["futures"].size();
+  if (kind == "most_likely" ? branches.size() != 1 : branches.size() != m) {
+    fail("wrong number of branches");
+    return errors;
+  }
+  if (kind != "multi" && d != n) fail("baselines must report d = N");
+  for (size_t bi = 0; bi < branches.size(); ++bi) {
+    const json& b = branches[bi];
+    std::ostringstream id;
+    id << "branch " << bi << " (" << b["future"].get<std::string>() << ")";
+    if (b["s"].size() != size_t(n + 1) || b["v"].size() != size_t(n + 1) ||
+        b["a"].size() != size_t(n + 1) || b["j"].size() != size_t(n)) {
+      fail(id.str() + ": wrong vector sizes");
+      continue;
+    }
+    auto S = [&](int k) { return b["s"][k].get<double>(); };
+    auto V = [&](int k) { return b["v"][k].get<double>(); };
+    auto A = [&](int k) { return b["a"][k].get<double>(); };
+    auto J = [&](int k) { return b["j"][k].get<double>(); };
+    const json& ego = problem["ego"];
+    if (std::abs(S(0) - ego["s"].get<double>()) > tol || std::abs(V(0) - ego["v"].get<double>()) > tol ||
+        std::abs(A(0) - ego["a"].get<double>()) > tol) {
+      fail(id.str() + ": does not start at the ego state");
+    }
+    for (int k = 0; k < n && opt.check_dynamics; ++k) {
+      const double s1 = S(k) + V(k) * dt + A(k) * dt * dt / 2 + J(k) * dt * dt * dt / 6;
+      const double v1 = V(k) + A(k) * dt + J(k) * dt * dt / 2;
+      const double a1 = A(k) + J(k) * dt;
+      if (std::abs(S(k + 1) - s1) > tol || std::abs(V(k + 1) - v1) > tol ||
+          std::abs(A(k + 1) - a1) > tol) {
+        fail(id.str() + ": dynamics broken at step " + std::to_string(k));
+        break;
+      }
+    }
+    for (int k = 1; k <= n && opt.check_limits; ++k) {
+      if (V(k) < -tol || V(k) > lim["v_max"].get<double>() + tol) fail(id.str() + ": v limit at " + std::to_string(k));
+      if (A(k) < lim["a_min"].get<double>() - tol || A(k) > lim["a_max"].get<double>() + tol) {
+        fail(id.str() + ": a limit at " + std::to_string(k));
+      }
+      if (J(k - 1) < lim["j_min"].get<double>() - tol || J(k - 1) > lim["j_max"].get<double>() + tol) {
+        fail(id.str() + ": j limit at " + std::to_string(k - 1));
+      }
+    }
+    // the declared side of every obstacle of the branch's future
+    size_t fi = bi;
+    if (kind == "most_likely") {
+      for (size_t i = 0; i < m; ++i) {
+        if (problem["futures"][i]["name"] == b["future"]) fi = i;
+      }
+    }
+    const json& fut = problem["futures"][fi];
+    const json obstacles = fut.value("obstacles", json::array());
+    if (b["decisions"].size() != obstacles.size()) {
+      fail(id.str() + ": one decision per obstacle expected");
+      continue;
+    }
+    if (b.value("dropped", false)) continue;  // not planned for; sides are after the fact
+    for (size_t oi = 0; oi < obstacles.size(); ++oi) {
+      const std::string side = b["decisions"][oi];
+      for (int k = 0; k <= n; ++k) {
+        const auto iv = Blocked(obstacles[oi], k * dt);
+        if (!iv) continue;
+        const bool ok = side == "before" ? S(k) >= iv->second - tol
+                        : side == "after" ? S(k) <= iv->first + tol
+                                          : false;
+        if (!ok) {
+          fail(id.str() + ": obstacle " + std::to_string(oi) + " (" + side + ") violated at step " +
+               std::to_string(k));
+          break;
+        }
+      }
+    }
+    // the trunk: identical s, v, a over 0..d and j over 0..d-1
+    const json& r = branches[0];
+    for (int k = 0; k <= d; ++k) {
+      if (std::abs(S(k) - r["s"][k].get<double>()) > tol || std::abs(V(k) - r["v"][k].get<double>()) > tol ||
+          std::abs(A(k) - r["a"][k].get<double>()) > tol ||
+          (k < d && std::abs(J(k) - r["j"][k].get<double>()) > tol)) {
+        fail(id.str() + ": trunk differs at step " + std::to_string(k));
+        break;
+      }
+    }
+  }
+  const double cost = RecomputeCost(problem, plan);
+  const double reported = plan["cost"];
+  if (std::abs(cost - reported) > 1e-6 * std::max(1.0, std::abs(cost))) {
+    fail("cost " + std::to_string(reported) + " differs from recomputed " + std::to_string(cost));
+  }
+  double psum = 0.0;
+  for (const json& b : branches) psum += b["probability"].get<double>();
+  if (std::abs(psum - 1.0) > 1e-9) fail("branch probabilities do not sum to 1");
+  return errors;
+}
+
+}  // namespace ddp::planner::testing
