@@ -10,15 +10,15 @@ namespace ddp::bridge {
 
 /// Per-car calibration (the car's YAML). Defaults are the typical F1TENTH values.
 struct AckermannCalibration {
-  double speed_to_erpm_gain = 4614.0;   ///< ERPM per m/s (negative for a reversed motor)
-  double speed_to_erpm_offset = 0.0;    ///< ERPM at zero speed
-  double steering_angle_to_servo_gain = -1.2135;  ///< servo position per rad
-  double steering_angle_to_servo_offset = 0.5304; ///< servo position for straight ahead
-  double servo_min = 0.15;              ///< lowest servo position sent, in [0, 1]
-  double servo_max = 0.85;              ///< highest servo position sent, in [0, 1]
-  double erpm_min = -23250.0;           ///< lowest ERPM sent (≈ −5 m/s)
-  double erpm_max = 23250.0;            ///< highest ERPM sent (≈ 5 m/s)
-  double wheelbase = 0.3302;            ///< m, front to rear axle (F1TENTH)
+  double speed_to_erpm_gain = 4614.0;              ///< ERPM per m/s (negative for a reversed motor)
+  double speed_to_erpm_offset = 0.0;               ///< ERPM at zero speed
+  double steering_angle_to_servo_gain = -1.2135;   ///< servo position per rad
+  double steering_angle_to_servo_offset = 0.5304;  ///< servo position for straight ahead
+  double servo_min = 0.15;                         ///< lowest servo position sent, in [0, 1]
+  double servo_max = 0.85;                         ///< highest servo position sent, in [0, 1]
+  double erpm_min = -23250.0;                      ///< lowest ERPM sent (≈ −5 m/s)
+  double erpm_max = 23250.0;                       ///< highest ERPM sent (≈ 5 m/s)
+  double wheelbase = 0.3302;                       ///< m, front to rear axle (F1TENTH)
 };
 
 /// What the motor controller is asked to do: electrical RPM and servo position in [0, 1].

@@ -6,8 +6,8 @@
 
 #include <optional>
 
-#include "bridge/actuator_link.h"
 #include "bridge/ackermann_calibration.h"
+#include "bridge/actuator_link.h"
 #include "bridge/drive_command.h"
 
 namespace ddp::bridge {

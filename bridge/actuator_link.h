@@ -14,12 +14,12 @@ namespace ddp::bridge {
 
 /// What a VESC GET_VALUES reply carries that odometry needs (vesc-protocol.md).
 struct MotorTelemetry {
-  double stamp = 0.0;          ///< s; when the sample was taken (the link's clock)
-  double erpm = 0.0;           ///< electrical RPM (GET_VALUES offset 23)
-  double servo = 0.5;          ///< servo position in [0, 1]; a VESC does not measure it, so
-                               ///< its link echoes the last SET_SERVO_POS it sent
-  std::int32_t tachometer = 0; ///< motor tachometer counts (GET_VALUES offset 45)
-  double input_voltage = 0.0;  ///< V (GET_VALUES offset 27)
+  double stamp = 0.0;           ///< s; when the sample was taken (the link's clock)
+  double erpm = 0.0;            ///< electrical RPM (GET_VALUES offset 23)
+  double servo = 0.5;           ///< servo position in [0, 1]; a VESC does not measure it, so
+                                ///< its link echoes the last SET_SERVO_POS it sent
+  std::int32_t tachometer = 0;  ///< motor tachometer counts (GET_VALUES offset 45)
+  double input_voltage = 0.0;   ///< V (GET_VALUES offset 27)
 };
 
 /// A connection to a motor controller that takes actuator targets and yields telemetry.

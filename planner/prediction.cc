@@ -149,16 +149,14 @@ std::vector<TimedPose> AgentBelief::Predict(int hypothesis, double now,
                                             const Horizon& horizon) const {
   if (!last_) throw std::runtime_error("agent " + agent_ + " has not been observed yet");
   if (hypothesis < 0 || hypothesis >= static_cast<int>(hypotheses_.size())) {
-    throw std::out_of_range("agent " + agent_ + " has no hypothesis " +
-                            std::to_string(hypothesis));
+    throw std::out_of_range("agent " + agent_ + " has no hypothesis " + std::to_string(hypothesis));
   }
   return PredictAlongRoute(hypotheses_[hypothesis].motion, *last_, now, horizon);
 }
 
 bool AgentBelief::Uncertain() const {
-  return std::count_if(probabilities_.begin(), probabilities_.end(), [&](double p) {
-           return p >= params_.min_probability;
-         }) >= 2;
+  return std::count_if(probabilities_.begin(), probabilities_.end(),
+                       [&](double p) { return p >= params_.min_probability; }) >= 2;
 }
 
 int AgentBelief::MostProbable() const {

@@ -76,8 +76,7 @@ class AgentBelief final {
   /// Throws std::invalid_argument if there is no hypothesis, two share a name, a prior is
   /// negative or not finite, the priors do not sum to 1 within 1e-6, or `params` is invalid.
   /// Priors are normalised and floored like posteriors.
-  AgentBelief(std::string agent, std::vector<Hypothesis> hypotheses,
-              PredictionParams params = {});
+  AgentBelief(std::string agent, std::vector<Hypothesis> hypotheses, PredictionParams params = {});
 
   /// Bayes update p_i ∝ p_i · N(observed position; hypothesis i's position at t, σ²I),
   /// evaluated in log space, then floored at probability_floor and renormalised. While the
@@ -122,8 +121,8 @@ class AgentBelief final {
 
 /// One joint future of all agents: which hypothesis each follows and its probability.
 struct JointFuture {
-  std::string name;          ///< "agent=hypothesis" per agent, comma-separated, agent order
-  double probability = 1.0;  ///< product of the agents' posteriors
+  std::string name;             ///< "agent=hypothesis" per agent, comma-separated, agent order
+  double probability = 1.0;     ///< product of the agents' posteriors
   std::vector<int> hypotheses;  ///< per agent (in input order), the hypothesis index
 };
 
@@ -135,7 +134,6 @@ std::vector<JointFuture> JointFutures(const std::vector<AgentBelief>& beliefs);
 /// Reveal time of the joint futures: the earliest RevealTime among the agents that are
 /// still Uncertain(), since the first agent to reveal already splits the futures and the
 /// trunk can be locked no further than that (ARCHITECTURE.md). 0 if no agent is uncertain.
-double JointRevealTime(const std::vector<AgentBelief>& beliefs, double now,
-                       const Horizon& horizon);
+double JointRevealTime(const std::vector<AgentBelief>& beliefs, double now, const Horizon& horizon);
 
 }  // namespace ddp::planner

@@ -18,11 +18,11 @@ struct TrackingParams {
   double max_steering = 0.4189;  ///< rad, |δ| is clamped to it
   /// Lookahead distance ld = max(lookahead_min, lookahead_gain · v): a floor keeps low-speed
   /// steering calm, the speed term keeps the closed loop's damping independent of v.
-  double lookahead_min = 0.6;    ///< m
-  double lookahead_gain = 0.5;   ///< s
+  double lookahead_min = 0.6;   ///< m
+  double lookahead_gain = 0.5;  ///< s
   /// The speed command is the plan's speed this long after now, to make up for the lag of
   /// the motor's speed loop.
-  double actuator_lead = 0.05;   ///< s
+  double actuator_lead = 0.05;  ///< s
 };
 
 /// Throws std::invalid_argument naming the field: non-finite values, wheelbase ≤ 0,

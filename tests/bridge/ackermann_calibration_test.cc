@@ -1,13 +1,13 @@
 #include "bridge/ackermann_calibration.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace ddp::bridge {
 namespace {
@@ -26,9 +26,9 @@ TEST(AckermannCalibrationTest, MapsF1tenthNumbers) {
 
 TEST(AckermannCalibrationTest, ClampsServoAndErpmToTheirLimits) {
   const AckermannCalibration c;
-  EXPECT_DOUBLE_EQ(ToActuators({0.0, 0.4}, c).servo, 0.15);   // 0.5304 − 0.4854 < servo_min
-  EXPECT_DOUBLE_EQ(ToActuators({0.0, -0.4}, c).servo, 0.85);  // 1.0158 > servo_max
-  EXPECT_DOUBLE_EQ(ToActuators({6.0, 0.0}, c).erpm, 23250.0);   // 27684 > erpm_max
+  EXPECT_DOUBLE_EQ(ToActuators({0.0, 0.4}, c).servo, 0.15);    // 0.5304 − 0.4854 < servo_min
+  EXPECT_DOUBLE_EQ(ToActuators({0.0, -0.4}, c).servo, 0.85);   // 1.0158 > servo_max
+  EXPECT_DOUBLE_EQ(ToActuators({6.0, 0.0}, c).erpm, 23250.0);  // 27684 > erpm_max
   EXPECT_DOUBLE_EQ(ToActuators({-6.0, 0.0}, c).erpm, -23250.0);
   EXPECT_DOUBLE_EQ(ToActuators({5.0, 0.0}, c).erpm, 23070.0);  // just inside
 }

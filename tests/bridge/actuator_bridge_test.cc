@@ -1,9 +1,9 @@
 #include "bridge/actuator_bridge.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 #include "bridge/in_process_link.h"
 
@@ -48,7 +48,7 @@ TEST(ActuatorBridgeTest, CommandRoundTripsToOdometry) {
   EXPECT_NEAR(odom->speed, 1.2, 1e-12);
   EXPECT_NEAR(odom->steering, 0.1, 1e-12);
   EXPECT_NEAR(odom->yaw_rate, 1.2 * std::tan(0.1) / 0.3302, 1e-12);
-  EXPECT_EQ(odom->x, 0.0);  // the first sample only anchors time
+  EXPECT_EQ(odom->x, 0.0);                          // the first sample only anchors time
   EXPECT_FALSE(bridge.ReadOdometry().has_value());  // nothing new pending
   EXPECT_TRUE(bridge.last_odometry().has_value());
 }

@@ -1,8 +1,8 @@
 #include "bridge/in_process_link.h"
 
-#include <stdexcept>
-
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 namespace ddp::bridge {
 namespace {

@@ -1,13 +1,13 @@
 #include "planner/prediction.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace ddp::planner {
 namespace {
@@ -23,8 +23,7 @@ AgentMotion Crosses() {
                      SpeedProfile::Constant(0.7));
 }
 AgentBelief Pedestrian(PredictionParams params) {
-  return AgentBelief("ped", {{"walks_on", 0.8, WalksOn()}, {"crosses", 0.2, Crosses()}},
-                     params);
+  return AgentBelief("ped", {{"walks_on", 0.8, WalksOn()}, {"crosses", 0.2, Crosses()}}, params);
 }
 // the paths share the kerb up to arc 4.5, i.e. until t = 4.5 / 0.7
 constexpr double kDivergence = 4.5 / 0.7;
@@ -139,10 +138,9 @@ TEST(PredictionTest, SpeedProfileIsEvaluatedInRunTime) {
   const AgentMotion m(Path({{0, 0}, {10, 0}}), SpeedProfile::Piecewise({{0, 1.0}, {2, 0.0}}));
   const std::vector<TimedPose> p = PredictAlongRoute(m, {1.0, 0.2, 0.0, 0.5}, 1.5, {0.5, 4});
   EXPECT_NEAR(p[0].pose.x, 0.2 + 0.1875, 1e-12);  // ∫ (1 − t/2) from t = 1 to now = 1.5
-  EXPECT_NEAR(p[1].pose.x, 0.2 + 0.25, 1e-12);   // the stop comes at t = 2 all the same
+  EXPECT_NEAR(p[1].pose.x, 0.2 + 0.25, 1e-12);    // the stop comes at t = 2 all the same
   EXPECT_NEAR(p[4].pose.x, 0.2 + 0.25, 1e-12);
-  EXPECT_THROW(PredictAlongRoute(m, {1.0, 0.2, 0.0, 0.5}, 0.5, {0.5, 4}),
-               std::invalid_argument);
+  EXPECT_THROW(PredictAlongRoute(m, {1.0, 0.2, 0.0, 0.5}, 0.5, {0.5, 4}), std::invalid_argument);
 }
 
 // Both walk (4.5 + u, 1.2) vs (4.5 + u/√2, 1.2 − u/√2): the gap is u·sqrt(2 − √2).

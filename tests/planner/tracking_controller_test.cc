@@ -1,12 +1,12 @@
 #include "planner/tracking_controller.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace ddp::planner {
 namespace {
@@ -91,7 +91,7 @@ TEST(TrackingControllerTest, CorrectsALateralOffset) {
 
 TEST(TrackingControllerTest, ClampsSteeringToTheCarsLimit) {
   const TrackingController tracker(Path({{0, 0}, {10, 0}}));
-  EXPECT_DOUBLE_EQ(tracker.Steering({5.0, 0.5, 0.0}, 1.0), -0.4189);  // atan(−0.54) uncut
+  EXPECT_DOUBLE_EQ(tracker.Steering({5.0, 0.5, 0.0}, 1.0), -0.4189);       // atan(−0.54) uncut
   EXPECT_DOUBLE_EQ(tracker.Steering({5.0, 0.0, -M_PI / 2}, 1.0), 0.4189);  // path on its left
 }
 
