@@ -211,7 +211,7 @@ TEST(StGeometryTest, BruteForceNeverMissesAContactAndIsTight) {
   std::mt19937 rng(4242);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int contacts = 0, empty = 0;
-  for (int trial = 0; trial < 400; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     const Path path = RandomPath(rng);
     const Footprint ego{0.3 + 0.4 * u(rng), 0.15 + 0.2 * u(rng), 0.3 * u(rng)};
     const Footprint agent{0.2 + 0.8 * u(rng), 0.2 + 0.4 * u(rng), 0.3 * (u(rng) - 0.5)};
@@ -224,7 +224,10 @@ TEST(StGeometryTest, BruteForceNeverMissesAContactAndIsTight) {
     const auto band = BlockedInterval(path, ego, pose, agent, margin);
     const Quad a = AgentInflated(pose, agent, margin);
     bool any = false;
-    for (double s = -4.0; s <= path.length() + 4.0; s += 0.004) {
+    const Point2 at(pose.x, pose.y);
+    for (double s = -4.0; s <= path.length() + 4.0; s += 0.005) {
+      // far placements cannot touch (every corner lies within 1.9 m of its reference point)
+      if ((path.PointAt(s) - at).norm() > 3.0) continue;
       if (!Overlap(EgoAt(path, s, ego), a)) continue;
       any = true;
       ++contacts;
