@@ -23,6 +23,7 @@
 #include "planner/agent_motion.h"
 #include "planner/path.h"
 #include "planner/st_obstacle.h"
+#include "planner/timed_pose.h"
 
 namespace ddp::planner {
 
@@ -34,12 +35,6 @@ struct Footprint {
   /// positive for the ego, whose reference point is its rear axle; 0 for an agent whose pose
   /// is its centre.
   double center_offset = 0.0;
-};
-
-/// An agent's pose at time t (s, on the planning clock: step k is t = k·dt).
-struct TimedPose {
-  double t = 0.0;
-  Pose2 pose;
 };
 
 /// The arc lengths s at which the ego footprint on ego_path at s (reference point at
