@@ -1,0 +1,84 @@
+#pragma once
+
+/// @file
+/// Reading YAML input (scenarios, car calibration) once at the edge, with errors that name the
+/// file and the field: "pedestrian_may_cross.yaml: agents[0].futures[1].path: needs at least
+/// two points". Unknown keys are ignored unless they look like misspellings of known ones.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace ddp::twin {
+
+/// Invalid input: the message starts with the file and the field path.
+class InputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Optimal-string-alignment edit distance (insertions, deletions, substitutions and adjacent
+/// transpositions each cost 1).
+int EditDistance(std::string_view a, std::string_view b);
+
+/// A YAML node together with the path of keys and indices that reached it.
+class Field final {
+ public:
+  /// Parses a whole document; a syntax error becomes InputError with the line and column.
+  static Field Parse(const std::string& text, const std::string& file);
+  /// Reads and parses a file; an unreadable file becomes InputError.
+  static Field Load(const std::filesystem::path& file);
+
+  /// Throws InputError "file: path: problem" (or "file: problem" at the root).
+  [[noreturn]] void Fail(const std::string& problem) const;
+
+  /// The value under key of this map; missing (or null) → InputError "path.key: missing".
+  Field Get(const std::string& key) const;
+  /// The value under key, or nullopt when absent or null.
+  std::optional<Field> Find(const std::string& key) const;
+  /// Element i of this sequence.
+  Field At(size_t i) const;
+  /// Number of elements of this sequence (InputError unless it is one).
+  size_t Size() const;
+
+  bool IsMap() const { return node_.IsMap(); }
+  bool IsSequence() const { return node_.IsSequence(); }
+  bool IsScalar() const { return node_.IsScalar(); }
+
+  /// A finite number; anything else → InputError "expected a number".
+  double Number() const;
+  /// A whole number.
+  std::int64_t Integer() const;
+  /// true / false.
+  bool Bool() const;
+  /// A scalar as text.
+  std::string String() const;
+  /// This must be a map; each key not in known is an error if it is within edit distance 2 of
+  /// a known key ("did you mean"), and ignored otherwise.
+  void CheckKeys(std::initializer_list<std::string_view> known) const;
+
+  /// Dotted path of this field ("" at the root).
+  const std::string& path() const { return path_; }
+  /// The file label used in messages.
+  const std::string& file() const { return *file_; }
+  /// The underlying node.
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  Field(YAML::Node node, std::string path, std::shared_ptr<const std::string> file)
+      : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {}
+  void RequireMap() const;
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const std::string> file_;
+};
+
+}  // namespace ddp::twin
