@@ -16,3 +16,6 @@ if(TARGET ddplan_bridge)
 endif()
 # fallback for finding models/ when the binary does not sit in <repo>/build/bin
 target_compile_definitions(ddplan_twin PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(twin twin_main.cc)
+target_link_libraries(twin PRIVATE ddplan_twin CLI11::CLI11 ddplan_warnings)

@@ -1,0 +1,42 @@
+#pragma once
+
+/// @file
+/// One closed-loop episode (ARCHITECTURE.md, "One tick of the loop"): MuJoCo physics at the
+/// model's timestep; at 10 Hz observation → prediction → ST obstacles → plan; at 50 Hz
+/// pure-pursuit and speed tracking → DriveCommand → bridge → VESC emulation → actuators.
+/// All in simulated time, lock-step and deterministic; the planner sees only observations.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "planner/planning_problem.h"
+#include "twin/run_metrics.h"
+#include "twin/scenario.h"
+
+namespace ddp::twin {
+
+struct EpisodeOptions {
+  planner::PlannerKind planner = planner::PlannerKind::kMulti;
+  std::string solver;                 ///< QP backend; empty: the default
+  std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (observation noise)
+  bool realtime = false;              ///< pace simulated time by the wall clock
+  double plan_rate_hz = 10.0;
+  double track_rate_hz = 50.0;
+  double horizon_s = 5.0;             ///< planning horizon (50 steps of 0.1 s)
+  double planning_margin_m = 0.1;     ///< safety margin around agent footprints (ST obstacles)
+  /// Called after every planning cycle with the plan JSON (interfaces.md §2) and sim time.
+  std::function<void(const nlohmann::json& plan, double t)> on_plan;
+};
+
+/// Runs the scenario with its agents following their truth. Throws InputError for bad
+/// options, ModelLoadError / PhysicsWarning from the world (a run that goes unstable ends
+/// with a clear message instead of producing nonsense).
+RunMetrics RunEpisode(const Scenario& scenario, const std::filesystem::path& models_dir,
+                      const EpisodeOptions& options);
+
+}  // namespace ddp::twin

@@ -1,0 +1,53 @@
+#pragma once
+
+/// @file
+/// What one episode produced (interfaces.md §4): safety, progress, comfort and timing.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ddp::twin {
+
+struct TimingSummary {
+  double median = 0.0;
+  double p95 = 0.0;
+  double max = 0.0;
+};
+
+struct RunMetrics {
+  std::string scenario;
+  std::string planner;
+  std::map<std::string, std::string> truth;
+  bool collided = false;
+  std::optional<double> first_collision_s;
+  double min_clearance_m = 0.0;  ///< smallest ego–agent footprint distance (0 when touching)
+  bool reached_goal = false;
+  std::optional<double> time_to_goal_s;
+  double progress_m = 0.0;       ///< arc length covered along the ego path
+  double min_speed_mps = 0.0;    ///< lowest speed before the goal
+  double max_decel_mps2 = 0.0;   ///< largest deceleration (10 Hz speed differences)
+  double rms_jerk_mps3 = 0.0;    ///< RMS of the second difference of speed at 10 Hz
+  TimingSummary plan_ms;         ///< wall time per planning cycle
+  int cycles = 0;
+  int fallbacks = 0;
+  int emergencies = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  // additive fields
+  std::string solver;
+  std::optional<std::uint64_t> seed;
+  double min_decision_time_s = 0.0;  ///< smallest t_d the planner locked while uncertain
+};
+
+/// The JSON object of interfaces.md §4 (null for absent optionals), plus additive fields.
+nlohmann::json ToJson(const RunMetrics& m);
+
+/// Median, 95th percentile and maximum of samples (zeros when empty).
+TimingSummary Summarize(std::vector<double> samples);
+
+}  // namespace ddp::twin

@@ -1,0 +1,34 @@
+#pragma once
+
+/// @file
+/// The headless regression: every scenario × every truth (each combination of the agents'
+/// futures) × every planner, each run checked against the scenario's expectations.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "planner/planning_problem.h"
+#include "twin/episode.h"
+#include "twin/run_metrics.h"
+#include "twin/scenario.h"
+
+namespace ddp::twin {
+
+/// One run of a sweep: a scenario with its truth set, and the planner.
+struct SweepCase {
+  Scenario scenario;
+  planner::PlannerKind planner = planner::PlannerKind::kMulti;
+};
+
+/// Scenarios × truths (agents' futures, last agent fastest) × {multi, most_likely,
+/// conservative}, in that order: a stable order, so shards are reproducible.
+std::vector<SweepCase> EnumerateSweep(const std::vector<Scenario>& scenarios);
+
+/// Cases i with i mod n = shard (0 ≤ shard < n): the split a batch system runs in parallel.
+std::vector<SweepCase> Shard(std::vector<SweepCase> cases, int shard, int n);
+
+/// The expectations of the scenario that apply to this run and do not hold, as messages.
+std::vector<std::string> FailedExpectations(const Scenario& scenario, const RunMetrics& metrics);
+
+}  // namespace ddp::twin

@@ -1,0 +1,237 @@
+// twin — runs scenarios of the MuJoCo twin with the planner in the loop.
+//   twin run SCENARIO.yaml [--planner P] [--truth AGENT=FUTURE]... [--seed N] [--json FILE]
+//            [--log FILE] [--solver NAME] [--realtime]
+//   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME]
+// Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or the
+// physics went wrong; 2 bad input or usage (one line naming the file and field).
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "planner/qp_solver.h"
+#include "twin/episode.h"
+#include "twin/model_paths.h"
+#include "twin/mujoco_errors.h"
+#include "twin/scenario.h"
+#include "twin/sweep.h"
+#include "twin/yaml_fields.h"
+
+namespace {
+
+using namespace ddp;
+constexpr int kBadInput = 2;
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+planner::PlannerKind ParsePlanner(const std::string& s) {
+  if (s == "multi") return planner::PlannerKind::kMulti;
+  if (s == "most_likely") return planner::PlannerKind::kMostLikely;
+  if (s == "conservative") return planner::PlannerKind::kConservative;
+  throw BadInput("--planner: must be multi, most_likely or conservative");
+}
+
+// Writes the whole text to path.tmp and renames it over path: never a half-written file.
+void WriteAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out) throw BadInput(path + ": cannot write");
+    out << text;
+    out.flush();
+    if (!out) throw BadInput(path + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string Fixed(double v, int digits = 2) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string TruthText(const std::map<std::string, std::string>& truth) {
+  std::string s;
+  for (const auto& [a, f] : truth) s += (s.empty() ? "" : ",") + a + "=" + f;
+  return s.empty() ? "-" : s;
+}
+
+void PrintSummary(const twin::RunMetrics& m) {
+  std::cout << "scenario      " << m.scenario << "\n"
+            << "planner       " << m.planner << " (QP backend " << m.solver << ")\n"
+            << "truth         " << TruthText(m.truth) << "\n"
+            << "collided      " << (m.collided ? "YES at " + Fixed(*m.first_collision_s) + " s" : "no")
+            << "\n"
+            << "min clearance " << Fixed(m.min_clearance_m) << " m\n"
+            << "goal          "
+            << (m.reached_goal ? "reached at " + Fixed(*m.time_to_goal_s) + " s" : "not reached")
+            << " (progress " << Fixed(m.progress_m) << " m)\n"
+            << "speed         min " << Fixed(m.min_speed_mps) << " m/s, max decel "
+            << Fixed(m.max_decel_mps2) << " m/s², rms jerk " << Fixed(m.rms_jerk_mps3) << " m/s³\n"
+            << "planning      " << m.cycles << " cycles, median " << Fixed(m.plan_ms.median, 3)
+            << " ms, p95 " << Fixed(m.plan_ms.p95, 3) << " ms, max " << Fixed(m.plan_ms.max, 3)
+            << " ms; " << m.fallbacks << " fallbacks, " << m.emergencies << " emergencies\n"
+            << "time          " << Fixed(m.sim_time_s) << " s simulated in " << Fixed(m.wall_time_s)
+            << " s (" << Fixed(m.sim_time_s / std::max(m.wall_time_s, 1e-9), 1)
+            << "x real time)\n";
+}
+
+twin::Scenario Load(const std::string& file, const std::filesystem::path& models) {
+  return twin::LoadScenario(file, models);
+}
+
+int Run(const std::string& file, const std::string& planner_name,
+        const std::vector<std::string>& truths, std::optional<std::uint64_t> seed,
+        const std::string& json_out, const std::string& log_out, const std::string& solver,
+        bool realtime) {
+  const std::filesystem::path models = twin::ModelsDir();
+  twin::Scenario sc = Load(file, models);
+  for (const std::string& t : truths) {
+    const size_t eq = t.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {
+      throw BadInput("--truth " + t + ": expected AGENT=FUTURE");
+    }
+    try {
+      twin::OverrideTruth(sc, t.substr(0, eq), t.substr(eq + 1));
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(file + ": --truth " + t + ": " + e.what());
+    }
+  }
+  twin::EpisodeOptions opt;
+  opt.planner = ParsePlanner(planner_name);
+  opt.solver = solver;
+  opt.seed = seed;
+  opt.realtime = realtime;
+  std::string log;
+  if (!log_out.empty()) {
+    opt.on_plan = [&log](const nlohmann::json& plan, double t) {
+      nlohmann::json line = plan;
+      line["t"] = t;
+      log += line.dump() + "\n";
+    };
+  }
+  const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
+  PrintSummary(m);
+  if (!json_out.empty()) WriteAtomically(json_out, twin::ToJson(m).dump(2) + "\n");
+  if (!log_out.empty()) WriteAtomically(log_out, log);
+  return 0;
+}
+
+int Sweep(const std::vector<std::string>& files, const std::string& json_out,
+          const std::string& shard_spec, const std::string& solver) {
+  int shard = 0, n = 1;
+  if (!shard_spec.empty()) {
+    char slash = 0;
+    std::istringstream in(shard_spec);
+    if (!(in >> shard >> slash >> n) || slash != '/' || !in.eof() || n < 1 || shard < 0 ||
+        shard >= n) {
+      throw BadInput("--shard " + shard_spec + ": expected I/N with 0 <= I < N");
+    }
+  }
+  const std::filesystem::path models = twin::ModelsDir();
+  std::vector<twin::Scenario> scenarios;
+  for (const std::string& f : files) scenarios.push_back(Load(f, models));
+  const std::vector<twin::SweepCase> cases =
+      twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
+  nlohmann::json all = nlohmann::json::array();
+  int failed = 0;
+  std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
+            << std::setw(34) << "truth" << std::setw(9) << "collided" << std::setw(8) << "goal"
+            << std::setw(10) << "clear_m" << std::setw(9) << "t_goal" << "result\n";
+  for (const twin::SweepCase& c : cases) {
+    twin::EpisodeOptions opt;
+    opt.planner = c.planner;
+    opt.solver = solver;
+    const twin::RunMetrics m = twin::RunEpisode(c.scenario, models, opt);
+    const std::vector<std::string> why = twin::FailedExpectations(c.scenario, m);
+    failed += !why.empty();
+    nlohmann::json j = twin::ToJson(m);
+    j["expectations_failed"] = why;
+    all.push_back(j);
+    std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
+              << std::setw(34) << TruthText(m.truth) << std::setw(9) << (m.collided ? "YES" : "no")
+              << std::setw(8) << (m.reached_goal ? "yes" : "no") << std::setw(10)
+              << Fixed(m.min_clearance_m) << std::setw(9)
+              << (m.time_to_goal_s ? Fixed(*m.time_to_goal_s) : std::string("-"))
+              << (why.empty() ? "ok" : "FAIL: " + why.front()) << "\n";
+    for (size_t i = 1; i < why.size(); ++i) std::cout << std::setw(120) << "" << why[i] << "\n";
+  }
+  std::cout << cases.size() - failed << " passed, " << failed << " failed\n";
+  if (!json_out.empty()) WriteAtomically(json_out, all.dump(2) + "\n");
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
+  app.require_subcommand(1);
+  std::string solver;
+  app.add_option("--solver", solver, "QP backend (default: the first of the built-in list)");
+
+  CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
+  std::string file, planner_name = "multi", json_out, log_out;
+  std::vector<std::string> truths;
+  std::uint64_t seed_value = 0;
+  bool realtime = false;
+  run->add_option("SCENARIO", file, "scenario YAML (interfaces.md §3)")->required();
+  run->add_option("--planner", planner_name, "multi|most_likely|conservative");
+  run->add_option("--truth", truths, "AGENT=FUTURE: which future the agent really follows");
+  CLI::Option* seed_opt = run->add_option("--seed", seed_value, "seed of the observation noise");
+  run->add_option("--json", json_out, "write the run metrics (interfaces.md §4) to FILE");
+  run->add_option("--log", log_out, "write every cycle's plan as JSON lines to FILE");
+  run->add_option("--solver", solver, "QP backend");
+  run->add_flag("--realtime", realtime, "pace simulated time by the wall clock");
+
+  CLI::App* sweep = app.add_subcommand("sweep", "run every scenario x truth x planner, check expectations");
+  std::vector<std::string> files;
+  std::string sweep_json, shard;
+  sweep->add_option("SCENARIOS", files, "scenario YAML files")->required();
+  sweep->add_option("--json", sweep_json, "write the list of run metrics to FILE");
+  sweep->add_option("--shard", shard, "I/N: run only cases i with i mod N = I (0-based)");
+  sweep->add_option("--solver", solver, "QP backend");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  try {
+    if (!solver.empty()) planner::MakeQpSolver(solver);  // fail early on an unknown backend
+    if (*run) {
+      std::optional<std::uint64_t> seed;
+      if (*seed_opt) seed = seed_value;
+      return Run(file, planner_name, truths, seed, json_out, log_out, solver, realtime);
+    }
+    return Sweep(files, sweep_json, shard, solver);
+  } catch (const twin::InputError& e) {
+    std::cerr << "twin: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const BadInput& e) {
+    std::cerr << "twin: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "twin: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const twin::PhysicsWarning& e) {
+    std::cerr << "twin: physics: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "twin: " << e.what() << "\n";
+    return 1;
+  }
+}
