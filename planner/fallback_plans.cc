@@ -12,17 +12,22 @@ void Step(double dt, double j, double* s, double* v, double* a) {
   *a += j * dt;
 }
 
+BranchTrajectory Allocate(int n) {
+  BranchTrajectory out;
+  out.s.resize(n + 1);
+  out.v.resize(n + 1);
+  out.a.resize(n + 1);
+  out.j.resize(n);
+  return out;
+}
+
 }  // namespace
 
 BranchTrajectory ShiftOneStep(const BranchTrajectory& branch, const Horizon& horizon,
                               const Limits& limits) {
   const int n = horizon.steps;
   const double dt = horizon.dt;
-  BranchTrajectory out;
-  out.s.resize(n + 1);
-  out.v.resize(n + 1);
-  out.a.resize(n + 1);
-  out.j.resize(n);
+  BranchTrajectory out = Allocate(n);
   out.s.head(n) = branch.s.tail(n);
   out.v.head(n) = branch.v.tail(n);
   out.a.head(n) = branch.a.tail(n);
@@ -42,11 +47,7 @@ BranchTrajectory ShiftOneStep(const BranchTrajectory& branch, const Horizon& hor
 BranchTrajectory EmergencyStop(const EgoState& x0, const Horizon& horizon, const Limits& limits) {
   const int n = horizon.steps;
   const double dt = horizon.dt;
-  BranchTrajectory out;
-  out.s.resize(n + 1);
-  out.v.resize(n + 1);
-  out.a.resize(n + 1);
-  out.j.resize(n);
+  BranchTrajectory out = Allocate(n);
   double s = x0.s, v = std::max(x0.v, 0.0), a = x0.a;
   out.s[0] = s;
   out.v[0] = x0.v;

@@ -28,3 +28,14 @@ endif()
 if(DDPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The headless physics regression: every shipped scenario x truth x planner, expectations
+# checked (twin sweep exits 1 if one does not hold).
+if(TARGET twin)
+  file(GLOB DDPLAN_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/scenarios/*.yaml)
+  if(DDPLAN_SCENARIOS)
+    add_test(NAME twin_sweep COMMAND twin sweep ${DDPLAN_SCENARIOS}
+             --json ${CMAKE_BINARY_DIR}/twin_sweep.json)
+    set_tests_properties(twin_sweep PROPERTIES TIMEOUT 1800)
+  endif()
+endif()
