@@ -23,10 +23,10 @@ double BodyHeight(AgentKind kind);
 
 /// An agent's body: its footprint (the box's plan) and kind.
 struct AgentBody {
-  std::string name;    ///< the scenario's agent name (messages, reports)
+  std::string name;  ///< the scenario's agent name (messages, reports)
   AgentKind kind = AgentKind::kPedestrian;
-  double length = 0.3; ///< along its heading (m)
-  double width = 0.3;  ///< across it (m)
+  double length = 0.3;  ///< along its heading (m)
+  double width = 0.3;   ///< across it (m)
 };
 
 }  // namespace ddp::twin

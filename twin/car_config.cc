@@ -48,8 +48,8 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
 
   const Field hw = root.Get("hardware");
   hw.CheckKeys({"motor_pole_pairs", "gear_ratio", "wheel_radius", "erpm_limit", "motor_kv",
-                "motor_current_max", "servo_center", "servo_rad_per_unit",
-                "max_steering_angle", "steering_rate"});
+                "motor_current_max", "servo_center", "servo_rad_per_unit", "max_steering_angle",
+                "steering_rate"});
   CarHardware& h = c.hardware;
   const Field pole_pairs = hw.Get("motor_pole_pairs");
   const std::int64_t pp = pole_pairs.Integer();

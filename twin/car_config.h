@@ -11,29 +11,29 @@ namespace ddp::twin {
 
 /// vesc_ackermann calibration: erpm = gain · v + offset; servo = gain · δ + offset, clamped.
 struct CarCalibration {
-  double speed_to_erpm_gain = 0.0;             ///< ERPM per m/s (≠ 0)
-  double speed_to_erpm_offset = 0.0;           ///< ERPM
-  double steering_angle_to_servo_gain = 0.0;   ///< servo units per rad (≠ 0)
-  double steering_angle_to_servo_offset = 0.0; ///< servo units
-  double servo_min = 0.0;                      ///< 0 ≤ servo_min < servo_max ≤ 1
+  double speed_to_erpm_gain = 0.0;              ///< ERPM per m/s (≠ 0)
+  double speed_to_erpm_offset = 0.0;            ///< ERPM
+  double steering_angle_to_servo_gain = 0.0;    ///< servo units per rad (≠ 0)
+  double steering_angle_to_servo_offset = 0.0;  ///< servo units
+  double servo_min = 0.0;                       ///< 0 ≤ servo_min < servo_max ≤ 1
   double servo_max = 1.0;
-  double erpm_limit = 0.0;                     ///< > 0
-  double wheelbase = 0.0;                      ///< m, > 0
-  double max_steering_angle = 0.0;             ///< rad, > 0
+  double erpm_limit = 0.0;          ///< > 0
+  double wheelbase = 0.0;           ///< m, > 0
+  double max_steering_angle = 0.0;  ///< rad, > 0
 };
 
 /// What the car does with a command: the motor, drive train and steering linkage.
 struct CarHardware {
-  int motor_pole_pairs = 0;           ///< ERPM = mechanical rpm · pole pairs
-  double gear_ratio = 0.0;            ///< motor turns per wheel turn
-  double wheel_radius = 0.0;          ///< m
-  double erpm_limit = 0.0;            ///< firmware limit on |ERPM|
-  double motor_kv = 0.0;              ///< rpm per volt
-  double motor_current_max = 0.0;     ///< A
-  double servo_center = 0.0;          ///< servo position of straight wheels
-  double servo_rad_per_unit = 0.0;    ///< steering angle per servo unit (rad, ≠ 0)
-  double max_steering_angle = 0.0;    ///< rad, where the linkage stops
-  double steering_rate = 0.0;         ///< rad/s, servo no-load slew rate
+  int motor_pole_pairs = 0;         ///< ERPM = mechanical rpm · pole pairs
+  double gear_ratio = 0.0;          ///< motor turns per wheel turn
+  double wheel_radius = 0.0;        ///< m
+  double erpm_limit = 0.0;          ///< firmware limit on |ERPM|
+  double motor_kv = 0.0;            ///< rpm per volt
+  double motor_current_max = 0.0;   ///< A
+  double servo_center = 0.0;        ///< servo position of straight wheels
+  double servo_rad_per_unit = 0.0;  ///< steering angle per servo unit (rad, ≠ 0)
+  double max_steering_angle = 0.0;  ///< rad, where the linkage stops
+  double steering_rate = 0.0;       ///< rad/s, servo no-load slew rate
 };
 
 /// The body as the planner sees it.

@@ -4,9 +4,8 @@
 /// Planar footprints (oriented rectangles) and the distance between them: the clearance that
 /// run metrics report (interfaces.md §4, min_clearance_m: 0 when the footprints touch).
 
-#include <array>
-
 #include <Eigen/Dense>
+#include <array>
 
 namespace ddp::twin {
 

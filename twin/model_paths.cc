@@ -18,18 +18,17 @@ std::filesystem::path ModelsDir() {
   }
   const fs::path source = fs::path(DDPLAN_SOURCE_DIR) / "models";
   if (fs::exists(source / "car.xml", ec)) return source;
-  throw std::runtime_error("cannot find the models directory (car.xml) at " +
-                           (beside_binary.empty() ? std::string("<no /proc/self/exe>")
-                                                  : beside_binary.string()) +
-                           " or " + source.string());
+  throw std::runtime_error(
+      "cannot find the models directory (car.xml) at " +
+      (beside_binary.empty() ? std::string("<no /proc/self/exe>") : beside_binary.string()) +
+      " or " + source.string());
 }
 
-std::filesystem::path ScenePath(const std::filesystem::path& models_dir,
-                                const std::string& scene) {
+std::filesystem::path ScenePath(const std::filesystem::path& models_dir, const std::string& scene) {
   namespace fs = std::filesystem;
   const bool plain = !scene.empty() && std::all_of(scene.begin(), scene.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
   });
   if (!plain) throw std::invalid_argument("scene '" + scene + "' is not a plain name");
   const fs::path file = models_dir / "scenes" / (scene + ".xml");

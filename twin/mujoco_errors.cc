@@ -24,8 +24,7 @@ void OnMujocoWarning(const char* message) {
 
 }  // namespace
 
-ModelLoadError::ModelLoadError(const std::filesystem::path& file,
-                               const std::string& mujoco_message)
+ModelLoadError::ModelLoadError(const std::filesystem::path& file, const std::string& mujoco_message)
     : std::runtime_error(file.string() + ": cannot load the MuJoCo model: " + mujoco_message),
       file_(file) {}
 
@@ -53,15 +52,24 @@ std::string LastMujocoWarning() {
 
 std::string WarningName(mjtWarning kind) {
   switch (kind) {
-    case mjWARN_INERTIA: return "(near) singular inertia matrix";
-    case mjWARN_CONTACTFULL: return "contact buffer full";
-    case mjWARN_CNSTRFULL: return "constraint buffer full";
-    case mjWARN_VGEOMFULL: return "visual geom buffer full";
-    case mjWARN_BADQPOS: return "bad number in qpos (unstable simulation)";
-    case mjWARN_BADQVEL: return "bad number in qvel (unstable simulation)";
-    case mjWARN_BADQACC: return "bad number in qacc (unstable simulation)";
-    case mjWARN_BADCTRL: return "bad number in ctrl";
-    case mjNWARNING: break;
+    case mjWARN_INERTIA:
+      return "(near) singular inertia matrix";
+    case mjWARN_CONTACTFULL:
+      return "contact buffer full";
+    case mjWARN_CNSTRFULL:
+      return "constraint buffer full";
+    case mjWARN_VGEOMFULL:
+      return "visual geom buffer full";
+    case mjWARN_BADQPOS:
+      return "bad number in qpos (unstable simulation)";
+    case mjWARN_BADQVEL:
+      return "bad number in qvel (unstable simulation)";
+    case mjWARN_BADQACC:
+      return "bad number in qacc (unstable simulation)";
+    case mjWARN_BADCTRL:
+      return "bad number in ctrl";
+    case mjNWARNING:
+      break;
   }
   return "unknown warning " + std::to_string(static_cast<int>(kind));
 }
@@ -72,8 +80,8 @@ void ThrowOnPhysicsWarning(const mjData& d) {
       // the visual-geom buffer belongs to rendering, not to the physics of the run
       if (i == mjWARN_VGEOMFULL) continue;
       throw PhysicsWarning(static_cast<mjtWarning>(i), d.time,
-                           "MuJoCo info " + std::to_string(d.warning[i].lastinfo) +
-                               ", count " + std::to_string(d.warning[i].number));
+                           "MuJoCo info " + std::to_string(d.warning[i].lastinfo) + ", count " +
+                               std::to_string(d.warning[i].number));
     }
   }
 }

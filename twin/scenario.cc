@@ -110,9 +110,8 @@ planner::Weights ParseWeights(const std::optional<Field>& f) {
 
 EgoTask ParseEgo(const Field& f) {
   f.CheckKeys({"path", "speed", "goal", "limits", "weights"});
-  return EgoTask{ParsePath(f.Get("path")), AtLeast(f.Get("speed"), 0.0),
-                 Positive(f.Get("goal")), ParseLimits(f.Find("limits")),
-                 ParseWeights(f.Find("weights"))};
+  return EgoTask{ParsePath(f.Get("path")), AtLeast(f.Get("speed"), 0.0), Positive(f.Get("goal")),
+                 ParseLimits(f.Find("limits")), ParseWeights(f.Find("weights"))};
 }
 
 AgentFuture ParseFuture(const Field& f, bool only_future) {
@@ -153,9 +152,9 @@ ScenarioAgent ParseAgent(const Field& f) {
     const planner::Point2 start = future.path.points().front();
     if (j > 0 && (start - a.futures.front().path.points().front()).norm() > kSameStart) {
       const planner::Point2 s0 = a.futures.front().path.points().front();
-      futures.At(j).Get("path").At(0).Fail(
-          "does not start where " + futures.At(0).path() + ".path starts (" + Fmt(s0.x()) +
-          ", " + Fmt(s0.y()) + "): an agent's paths share their start");
+      futures.At(j).Get("path").At(0).Fail("does not start where " + futures.At(0).path() +
+                                           ".path starts (" + Fmt(s0.x()) + ", " + Fmt(s0.y()) +
+                                           "): an agent's paths share their start");
     }
     sum += future.probability;
     a.futures.push_back(std::move(future));
@@ -186,8 +185,8 @@ ObservationNoise ParseNoise(const std::optional<Field>& f) {
 }
 
 Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& agents) {
-  f.CheckKeys({"planner", "truth", "collided", "reached_goal", "min_clearance_m",
-               "max_time_to_goal_s"});
+  f.CheckKeys(
+      {"planner", "truth", "collided", "reached_goal", "min_clearance_m", "max_time_to_goal_s"});
   Expectation e;
   if (auto p = f.Find("planner")) {
     const std::string name = p->String();
@@ -287,8 +286,8 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
     for (size_t i = 0; i < list->Size(); ++i) {
       ScenarioAgent a = ParseAgent(list->At(i));
       for (const auto& other : agents) {
-        if (other.name == a.name) list->At(i).Get("name").Fail("agent '" + a.name +
-                                                               "' is named twice");
+        if (other.name == a.name)
+          list->At(i).Get("name").Fail("agent '" + a.name + "' is named twice");
       }
       agents.push_back(std::move(a));
     }
@@ -307,11 +306,16 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
     if (v < 0) s->Fail("must be >= 0");
     seed = static_cast<std::uint64_t>(v);
   }
-  return Scenario{std::move(name),          std::move(description),
-                  scene.String(),           std::move(scene_file),
-                  duration,                 std::move(ego),
-                  std::move(agents),        ParseNoise(root.Find("observation_noise")),
-                  seed,                     std::move(expectations),
+  return Scenario{std::move(name),
+                  std::move(description),
+                  scene.String(),
+                  std::move(scene_file),
+                  duration,
+                  std::move(ego),
+                  std::move(agents),
+                  ParseNoise(root.Find("observation_noise")),
+                  seed,
+                  std::move(expectations),
                   std::filesystem::path()};
 }
 

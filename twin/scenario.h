@@ -24,8 +24,8 @@ namespace ddp::twin {
 /// One possible behaviour of an agent: a route from the agent's start at a speed profile.
 struct AgentFuture {
   std::string name;
-  double probability = 1.0;   ///< in [0, 1]; an agent's futures sum to 1
-  planner::Path path;         ///< at least two points, starting at the agent's start
+  double probability = 1.0;  ///< in [0, 1]; an agent's futures sum to 1
+  planner::Path path;        ///< at least two points, starting at the agent's start
   planner::SpeedProfile speed;
   /// The motion this future describes (the twin's script when it is the truth).
   planner::AgentMotion Motion() const { return planner::AgentMotion(path, speed); }
@@ -33,7 +33,7 @@ struct AgentFuture {
 
 /// A traffic agent.
 struct ScenarioAgent {
-  std::string name;                  ///< unique within the scenario
+  std::string name;  ///< unique within the scenario
   AgentKind kind = AgentKind::kPedestrian;
   double length = 0.0;               ///< m, > 0
   double width = 0.0;                ///< m, > 0
@@ -68,10 +68,10 @@ struct Expectation {
   std::optional<std::string> planner;
   /// The truth it applies to (agent → future; agents not named match anything); nullopt: any.
   std::optional<std::map<std::string, std::string>> truth;
-  std::optional<bool> collided;             ///< the run's `collided` must equal this
-  std::optional<bool> reached_goal;         ///< the run's `reached_goal` must equal this
-  std::optional<double> min_clearance_m;    ///< the run's min_clearance_m must be ≥ this
-  std::optional<double> max_time_to_goal_s; ///< the run must reach the goal within this
+  std::optional<bool> collided;              ///< the run's `collided` must equal this
+  std::optional<bool> reached_goal;          ///< the run's `reached_goal` must equal this
+  std::optional<double> min_clearance_m;     ///< the run's min_clearance_m must be ≥ this
+  std::optional<double> max_time_to_goal_s;  ///< the run must reach the goal within this
   /// Whether it applies to a run with this planner and truth (agent → future).
   bool AppliesTo(const std::string& run_planner,
                  const std::map<std::string, std::string>& run_truth) const;
@@ -81,15 +81,15 @@ struct Expectation {
 struct Scenario {
   std::string name;
   std::string description;
-  std::string scene;                   ///< scene name
-  std::filesystem::path scene_file;    ///< models/scenes/<scene>.xml (exists)
-  double duration = 0.0;               ///< s of simulated time, > 0
+  std::string scene;                 ///< scene name
+  std::filesystem::path scene_file;  ///< models/scenes/<scene>.xml (exists)
+  double duration = 0.0;             ///< s of simulated time, > 0
   EgoTask ego;
   std::vector<ScenarioAgent> agents;
   ObservationNoise observation_noise;
-  std::optional<std::uint64_t> seed;   ///< for observation noise
+  std::optional<std::uint64_t> seed;  ///< for observation noise
   std::vector<Expectation> expectations;
-  std::filesystem::path source;        ///< the file it came from ("" if parsed from text)
+  std::filesystem::path source;  ///< the file it came from ("" if parsed from text)
 
   /// The truth as agent → future name.
   std::map<std::string, std::string> TruthMap() const;

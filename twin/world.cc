@@ -319,9 +319,7 @@ Footprint World::AgentFootprint(int agent) const {
   return {{p.x, p.y}, p.heading, agents_[agent].length, agents_[agent].width};
 }
 
-double World::Clearance(int agent) const {
-  return Distance(EgoFootprint(), AgentFootprint(agent));
-}
+double World::Clearance(int agent) const { return Distance(EgoFootprint(), AgentFootprint(agent)); }
 
 std::vector<int> World::AgentsInContact() const {
   const mjData* d = data_.get();

@@ -37,13 +37,12 @@ TEST_F(CarConfigTest, CalibrationInvertsTheHardware) {
   for (double v = 0.0; v <= 5.0; v += 0.25) {
     const double erpm = k.speed_to_erpm_gain * v + k.speed_to_erpm_offset;
     EXPECT_NEAR(SurfaceSpeedForErpm(c.hardware, erpm), v, 1e-4 * std::max(v, 1.0)) << v;
-    EXPECT_NEAR(ErpmForSurfaceSpeed(c.hardware, SurfaceSpeedForErpm(c.hardware, erpm)), erpm,
-                1e-6);
+    EXPECT_NEAR(ErpmForSurfaceSpeed(c.hardware, SurfaceSpeedForErpm(c.hardware, erpm)), erpm, 1e-6);
   }
   for (double d = -k.max_steering_angle; d <= k.max_steering_angle; d += 0.05) {
-    const double servo = std::clamp(k.steering_angle_to_servo_gain * d +
-                                        k.steering_angle_to_servo_offset,
-                                    k.servo_min, k.servo_max);
+    const double servo =
+        std::clamp(k.steering_angle_to_servo_gain * d + k.steering_angle_to_servo_offset,
+                   k.servo_min, k.servo_max);
     EXPECT_NEAR(SteeringForServo(c.hardware, servo), d, 1e-4) << d;
   }
   // the servo range reaches full lock both ways

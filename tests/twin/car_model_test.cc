@@ -66,8 +66,7 @@ TEST_F(CarModelTest, TopSpeedIsTheErpmLimitLessTheRollingRadiusLoss) {
   const EgoState e = w.Ego();
   // the loop holds ω·r at the limit; the car moves at ω·r_eff (tyre compression)
   const double expected = kTopSurfaceSpeed * w.rolling_radius() / kRadius;
-  std::printf("top speed: %.4f m/s (model %.4f, surface %.4f)\n", e.speed, expected,
-              e.wheel_speed);
+  std::printf("top speed: %.4f m/s (model %.4f, surface %.4f)\n", e.speed, expected, e.wheel_speed);
   EXPECT_NEAR(e.wheel_speed, kTopSurfaceSpeed, 0.002 * kTopSurfaceSpeed);
   EXPECT_NEAR(e.speed, expected, 0.002 * expected);
   EXPECT_NEAR(e.speed, kTopSurfaceSpeed, 0.01 * kTopSurfaceSpeed);
@@ -81,6 +80,7 @@ TEST_F(CarModelTest, AccelerationIsForceLimited) {
   w.Step(Steps(w, 0.2));  // saturated all along: 0.2 s · 6.07 m/s² ≈ 1.2 m/s < 3 − F/kv
   const double m_eff = kMass + 4.0 * kWheelInertia / (kRadius * kRadius);
   const double expected = kForceLimit / m_eff * 0.2;
+  std::printf("speed after 0.2 s at full drive: %.4f m/s (model %.4f)\n", w.Ego().speed, expected);
   EXPECT_NEAR(w.Ego().speed, expected, 0.03 * expected);
 }
 
@@ -116,8 +116,7 @@ TEST_F(CarModelTest, TurningRadiusAtFullLockIsKinematic) {
   const EgoState e = w.Ego();
   const double radius = e.speed / e.yaw_rate;
   const double expected = kWheelbase / std::tan(kMaxSteer);
-  std::printf("turning radius at full lock, 1 m/s: %.4f m (kinematic %.4f)\n", radius,
-              expected);
+  std::printf("turning radius at full lock, 1 m/s: %.4f m (kinematic %.4f)\n", radius, expected);
   EXPECT_NEAR(e.steering, kMaxSteer, 1e-3);
   EXPECT_NEAR(radius, expected, 0.02 * expected);
   EXPECT_LT(std::abs(e.lateral_speed / e.speed), 0.03);  // rear tyres barely slip

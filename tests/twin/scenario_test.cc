@@ -170,8 +170,7 @@ TEST(ScenarioTest, MisspeltKeysAreErrorsOtherUnknownKeysAreIgnored) {
   EXPECT_THAT(ErrorOf(With("  goal: 18.0", "  goal: 18.0\n  gaol: 1")),
               HasSubstr("ego.gaol: unknown key 'gaol' (did you mean 'goal'?)"));
   EXPECT_THAT(ErrorOf(With("v_max: 2.5", "v_max: 2.5, vmax: 3")), HasSubstr("'v_max'"));
-  EXPECT_EQ(ErrorOf(With("duration: 10.0", "duration: 10.0\nauthor: someone\ncolour: red")),
-            "");
+  EXPECT_EQ(ErrorOf(With("duration: 10.0", "duration: 10.0\nauthor: someone\ncolour: red")), "");
 }
 
 TEST(ScenarioTest, SpeedKnotsMustBeOrderedAndNonNegative) {
@@ -193,9 +192,10 @@ TEST(ScenarioTest, DuplicateNamesAreRejected) {
 }
 
 TEST(ScenarioTest, LoneFutureNeedsNeitherProbabilityNorTruth) {
-  const std::string text = With(
-      "agents:", "agents:\n  - name: parked\n    type: car\n    size: [0.58, 0.31]\n"
-                 "    futures:\n      - {name: stays, path: [[9, 0.3], [8, 0.3]], speed: 0}");
+  const std::string text =
+      With("agents:",
+           "agents:\n  - name: parked\n    type: car\n    size: [0.58, 0.31]\n"
+           "    futures:\n      - {name: stays, path: [[9, 0.3], [8, 0.3]], speed: 0}");
   const Scenario s = Parse(text);
   ASSERT_EQ(s.agents.size(), 2u);
   EXPECT_DOUBLE_EQ(s.agents[0].futures[0].probability, 1.0);

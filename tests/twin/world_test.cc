@@ -35,8 +35,7 @@ class WorldTest : public testing::MujocoTest {
 
 TEST_F(WorldTest, LoadsBothScenesWithAgents) {
   for (const char* scene : {"street", "intersection"}) {
-    World w(Models(), Scene(scene),
-            {Pedestrian(), {"car", AgentKind::kCar, 0.58, 0.31}});
+    World w(Models(), Scene(scene), {Pedestrian(), {"car", AgentKind::kCar, 0.58, 0.31}});
     EXPECT_EQ(w.agent_count(), 2);
     EXPECT_EQ(w.AgentIndex("car"), 1);
     EXPECT_DOUBLE_EQ(w.timestep(), 0.001);
@@ -203,8 +202,9 @@ TEST_F(WorldTest, MissingSceneIsALoadErrorNamingIt) {
 TEST_F(WorldTest, BrokenCarModelIsALoadErrorWithMujocosMessage) {
   const fs::path dir = fs::path(::testing::TempDir()) / "ddplan_broken_models";
   fs::create_directories(dir);
-  std::ofstream(dir / "car.xml") << "<mujoco><worldbody><geom type=\"sphere\" size=\"0.1\"/></worldbody>"
-                                    "<actuator><motor joint=\"missing\"/></actuator></mujoco>";
+  std::ofstream(dir / "car.xml")
+      << "<mujoco><worldbody><geom type=\"sphere\" size=\"0.1\"/></worldbody>"
+         "<actuator><motor joint=\"missing\"/></actuator></mujoco>";
   try {
     World w(dir, Scene("street"), {});
     FAIL() << "no exception";

@@ -60,7 +60,9 @@ TEST(YamlFieldsTest, ScalarsAreStrict) {
 
 TEST(YamlFieldsTest, UnknownKeysCloseToKnownOnesAreErrors) {
   const Field r = Field::Parse("speed: 1\nsped: 2\nnotes: hi\n", "f.yaml");
-  EXPECT_EQ(ErrorOf([&] { r.CheckKeys({"speed", "goal"}); }),
+  EXPECT_EQ(ErrorOf([&] {
+              r.CheckKeys({"speed", "goal"});
+            }),
             "f.yaml: sped: unknown key 'sped' (did you mean 'speed'?)");
   const Field ok = Field::Parse("speed: 1\nnotes: hi\n", "f.yaml");
   EXPECT_EQ(ErrorOf([&] { ok.CheckKeys({"speed", "goal"}); }), "");
