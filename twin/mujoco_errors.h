@@ -60,6 +60,7 @@ std::string WarningName(mjtWarning kind);
 
 /// Throws PhysicsWarning for the first warning counter of d that is non-zero (MuJoCo reports
 /// each kind to the handler only once per mjData, so the counters are the reliable signal).
+/// mjWARN_VGEOMFULL is skipped: a full render scene says nothing about the physics.
 void ThrowOnPhysicsWarning(const mjData& d);
 
 }  // namespace ddp::twin
