@@ -61,9 +61,8 @@ agents:
         path: [[12.0, 1.5], [-8.0, 1.5]]
         speed: 0.9
 expectations:
+  # many agents, every planner safe: the scene exercises basins, futures and pairing
   - planner: any
-    truth: any
     collided: false
   - planner: multi
-    truth: any
     reached_goal: true

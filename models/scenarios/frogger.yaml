@@ -62,9 +62,8 @@ agents:
         path: [[18.0, -1.8], [18.0, 1.8]]
         speed: [[11.0, 0.0], [11.5, 1.0]]
 expectations:
+  # many agents, every planner safe: the scene exercises basins, futures and pairing
   - planner: any
-    truth: any
     collided: false
   - planner: multi
-    truth: any
     reached_goal: true
