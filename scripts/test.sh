@@ -21,7 +21,7 @@ if [ "$sanitize" = 1 ]; then
   echo "== ASan + UBSan tests"
   # the property sweeps are exercised in full by the Release run; keep the slow
   # instrumented run to a representative sample
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     DDPLAN_PROPERTY_CASES=${DDPLAN_ASAN_PROPERTY_CASES:-60} \
     ctest --test-dir build-asan --output-on-failure -j"$jobs"
 fi
