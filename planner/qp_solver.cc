@@ -5,6 +5,7 @@
 #include <string>
 
 #include "planner/ipopt_qp_solver.h"
+#include "planner/tree_ipm_qp_solver.h"
 
 namespace ddp::planner {
 
@@ -62,9 +63,10 @@ void ValidateQp(const MultiFutureQp& problem) {
   }
 }
 
-std::vector<std::string> QpSolverNames() { return {"ipopt"}; }
+std::vector<std::string> QpSolverNames() { return {"tree_ipm", "ipopt"}; }
 
 std::unique_ptr<QpSolver> MakeQpSolver(const std::string& name) {
+  if (name == "tree_ipm") return std::make_unique<TreeIpmQpSolver>();
   if (name == "ipopt") return std::make_unique<IpoptQpSolver>();
   std::string valid;
   for (const std::string& n : QpSolverNames()) valid += (valid.empty() ? "" : ", ") + n;
