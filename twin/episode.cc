@@ -232,6 +232,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
     }
     vesc.Publish(world.time());
     m.min_speed_mps = std::min(m.min_speed_mps, world.Ego().speed);
+    if (opt.on_tick) opt.on_tick(world, world.time());
     if (opt.realtime) {
       std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
                                                      std::chrono::duration<double>(world.time())));

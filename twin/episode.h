@@ -17,20 +17,27 @@
 #include "planner/planning_problem.h"
 #include "twin/run_metrics.h"
 #include "twin/scenario.h"
+#include "twin/world.h"
 
 namespace ddp::twin {
 
+/// How an episode runs: the planner and its backend, the loop's rates, and hooks to observe it.
 struct EpisodeOptions {
   planner::PlannerKind planner = planner::PlannerKind::kMulti;
   std::string solver;                 ///< QP backend; empty: the default
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (observation noise)
   bool realtime = false;              ///< pace simulated time by the wall clock
-  double plan_rate_hz = 10.0;
-  double track_rate_hz = 50.0;
+  double plan_rate_hz = 10.0;         ///< planning cycles per simulated second
+  double track_rate_hz = 50.0;        ///< tracking ticks per simulated second
   double horizon_s = 5.0;             ///< planning horizon (50 steps of 0.1 s)
   double planning_margin_m = 0.1;     ///< safety margin around agent footprints (ST obstacles)
   /// Called after every planning cycle with the plan JSON (interfaces.md §2) and sim time.
   std::function<void(const nlohmann::json& plan, double t)> on_plan;
+  /// Called after every tracking tick (50 Hz), once that tick's physics steps are done, with
+  /// the world and its sim time: the seam for an off-screen renderer or recorder. A run makes
+  /// sim_time_s · track_rate_hz calls, the last at sim_time_s; none for the state at t = 0.
+  /// It runs inside the loop (before realtime pacing); the reference is valid during the call.
+  std::function<void(const World& world, double t)> on_tick;
 };
 
 /// Runs the scenario with its agents following their truth. Throws InputError for bad
