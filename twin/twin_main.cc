@@ -39,7 +39,7 @@ planner::PlannerKind ParsePlanner(const std::string& s) {
   if (s == "multi") return planner::PlannerKind::kMulti;
   if (s == "most_likely") return planner::PlannerKind::kMostLikely;
   if (s == "conservative") return planner::PlannerKind::kConservative;
-  throw BadInput("--planner: must be multi, most_likely or conservative");
+  throw BadInput("--planner " + s + ": must be multi, most_likely or conservative");
 }
 
 // Writes the whole text to path.tmp and renames it over path: never a half-written file.
@@ -95,6 +95,7 @@ int Run(const std::string& file, const std::string& planner_name,
         const std::vector<std::string>& truths, std::optional<std::uint64_t> seed,
         const std::string& json_out, const std::string& log_out, const std::string& solver,
         bool realtime) {
+  const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
   const std::filesystem::path models = twin::ModelsDir();
   twin::Scenario sc = Load(file, models);
   for (const std::string& t : truths) {
@@ -109,7 +110,7 @@ int Run(const std::string& file, const std::string& planner_name,
     }
   }
   twin::EpisodeOptions opt;
-  opt.planner = ParsePlanner(planner_name);
+  opt.planner = planner_kind;
   opt.solver = solver;
   opt.seed = seed;
   opt.realtime = realtime;
@@ -211,7 +212,13 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   try {
-    if (!solver.empty()) planner::MakeQpSolver(solver);  // fail early on an unknown backend
+    if (!solver.empty()) {
+      try {
+        planner::MakeQpSolver(solver);  // fail early on an unknown backend
+      } catch (const std::invalid_argument& e) {
+        throw BadInput(std::string("--solver: ") + e.what());
+      }
+    }
     if (*run) {
       std::optional<std::uint64_t> seed;
       if (*seed_opt) seed = seed_value;
