@@ -1,0 +1,300 @@
+// The `twin` command line (twin/twin_main.cc): bad input of every class ends with exit status
+// 2, one line on stderr naming the file and the field, and no output file; a good run prints
+// the one-screen summary and writes the metrics (interfaces.md §4) and the per-cycle plans
+// (interfaces.md §2).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ddp::twin {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A pedestrian that walks along the kerb and may turn onto the crosswalk (interfaces.md §3
+// geometry: lane centre y = -0.3, crosswalk x ∈ [4.5, 5.5]); 2 s keep the good run short.
+constexpr const char* kScenario = R"(name: cli_crossing
+description: a pedestrian may cross in front of the car
+scene: street
+duration: 2.0
+ego:
+  path: [[0.9, -0.3], [14.0, -0.3]]
+  speed: 1.5
+  goal: 7.1
+  limits: {v_max: 1.6, a_min: -3.0, a_max: 1.5, j_min: -10.0, j_max: 10.0}
+  weights: {v_ref: 1.5}
+agents:
+  - name: ped
+    type: pedestrian
+    size: [0.3, 0.3]
+    futures:
+      - name: walks_on
+        probability: 0.8
+        path: [[3.0, 0.75], [12.0, 0.75]]
+        speed: 1.0
+      - name: crosses
+        probability: 0.2
+        path: [[3.0, 0.75], [5.0, 0.75], [5.0, -2.0]]
+        speed: 1.0
+    truth: walks_on
+)";
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+class TwinCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    dir_ = fs::path(::testing::TempDir()) / ("twin_cli_" + name);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Writes a scenario file: kScenario with `from` replaced by `to` (which must occur).
+  fs::path Scenario(const std::string& file, const std::string& from = "",
+                    const std::string& to = "") {
+    std::string text = kScenario;
+    if (!from.empty()) {
+      const size_t at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << "the edit '" << from << "' does not apply";
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
+    const fs::path p = dir_ / file;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  // Runs build/bin/twin with args, capturing stdout and stderr.
+  CliRun Twin(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = Quote(fs::path(DDPLAN_BIN_DIR) / "twin") + " " + args + " >" +
+                            Quote(out) + " 2>" + Quote(err);
+    const int raw = std::system(cmd.c_str());
+    CliRun r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = ReadAll(out);
+    r.err = ReadAll(err);
+    return r;
+  }
+
+  fs::path dir_;
+};
+
+// One class of bad input: the scenario edit, the command line, what the message must name.
+struct BadInputCase {
+  std::string name;
+  std::string from, to;               ///< edit of kScenario ("" for none)
+  std::string args;                   ///< after `twin`; {S} is the scenario, {J} the json
+  std::vector<std::string> mentions;  ///< substrings of the one stderr line; {S} as above
+};
+
+class TwinCliBadInputTest : public TwinCliTest,
+                            public ::testing::WithParamInterface<BadInputCase> {};
+
+std::string Expand(std::string s, const fs::path& scenario, const fs::path& json_file) {
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{S}", scenario.string()},
+                                   {"{J}", json_file.string()}}) {
+    for (size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
+  }
+  return s;
+}
+
+TEST_P(TwinCliBadInputTest, ExitsWithStatus2AndOneLineAndWritesNothing) {
+  const BadInputCase& c = GetParam();
+  const fs::path scenario = Scenario("bad.yaml", c.from, c.to);
+  const fs::path json_file = dir_ / "metrics.json";
+  const CliRun r = Twin(Expand(c.args, Quote(scenario), Quote(json_file)));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty() || r.out.find("scenario ") == std::string::npos)
+      << "no summary for bad input: " << r.out;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.back(), '\n');
+  for (const std::string& m : c.mentions) {
+    EXPECT_NE(r.err.find(Expand(m, scenario, json_file)), std::string::npos)
+        << "stderr should name '" << Expand(m, scenario, json_file) << "': " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(json_file)) << "a bad run wrote " << json_file;
+  EXPECT_FALSE(fs::exists(json_file.string() + ".tmp"));
+}
+
+constexpr char kRun[] = "run {S} --json {J}";
+
+INSTANTIATE_TEST_SUITE_P(
+    Classes, TwinCliBadInputTest,
+    ::testing::Values(
+        BadInputCase{"YamlDoesNotParse", "name: cli_crossing", "name: [cli_crossing", kRun,
+                     {"{S}: ", "line ", "does not parse"}},
+        BadInputCase{"MissingGoal", "  goal: 7.1\n", "", kRun, {"{S}: ", "ego.goal", "missing"}},
+        BadInputCase{"MistypedDuration", "duration: 2.0", "duration: long", kRun,
+                     {"{S}: ", "duration", "number"}},
+        BadInputCase{"MistypedEgoSpeed", "  speed: 1.5", "  speed: fast", kRun,
+                     {"{S}: ", "ego.speed"}},
+        BadInputCase{"EgoPathOfOnePoint", "[[0.9, -0.3], [14.0, -0.3]]", "[[0.9, -0.3]]", kRun,
+                     {"{S}: ", "ego.path", "two points"}},
+        BadInputCase{"FuturePathOfOnePoint", "[[3.0, 0.75], [5.0, 0.75], [5.0, -2.0]]",
+                     "[[3.0, 0.75]]", kRun,
+                     {"{S}: ", "agents[0].futures[1].path", "two points"}},
+        BadInputCase{"ProbabilitiesDoNotSumTo1", "probability: 0.2", "probability: 0.3", kRun,
+                     {"{S}: ", "agents[0].futures", "sum"}},
+        BadInputCase{"TruthNamesNoFutureInTheFile", "truth: walks_on", "truth: flies", kRun,
+                     {"{S}: ", "agents[0].truth", "flies"}},
+        BadInputCase{"TruthNamesNoFutureOnTheCommandLine", "", "", std::string(kRun) + " --truth ped=flies",
+                     {"{S}: ", "--truth ped=flies", "flies"}},
+        BadInputCase{"TruthNamesNoAgent", "", "", std::string(kRun) + " --truth nobody=x",
+                     {"{S}: ", "--truth nobody=x", "nobody"}},
+        BadInputCase{"TruthWithoutFuture", "", "", std::string(kRun) + " --truth ped", {"--truth ped"}},
+        BadInputCase{"SceneDoesNotExist", "scene: street", "scene: moon", kRun,
+                     {"{S}: ", "scene", "moon"}},
+        BadInputCase{"MisspeltKey", "duration: 2.0", "durration: 2.0", kRun,
+                     {"{S}: ", "durration", "did you mean 'duration'"}},
+        BadInputCase{"ShardOutOfRange", "", "", "sweep {S} --json {J} --shard 3/2",
+                     {"--shard 3/2"}},
+        BadInputCase{"UnknownPlanner", "", "", std::string(kRun) + " --planner bold", {"--planner", "bold"}},
+        BadInputCase{"UnknownSolver", "", "", std::string(kRun) + " --solver nosuch", {"--solver", "nosuch"}},
+        BadInputCase{"MissingScenarioFile", "", "", "run {S}.missing --json {J}",
+                     {"{S}.missing: ", "cannot read"}}),
+    [](const ::testing::TestParamInfo<BadInputCase>& info) { return info.param.name; });
+
+bool IsNumberArray(const json& a, size_t n) {
+  return a.is_array() && a.size() == n &&
+         std::all_of(a.begin(), a.end(), [](const json& x) { return x.is_number(); });
+}
+
+TEST_F(TwinCliTest, GoodRunPrintsTheSummaryAndWritesMetricsAndLog) {
+  const fs::path scenario = Scenario("good.yaml");
+  const fs::path json_file = dir_ / "metrics.json", log_file = dir_ / "plans.jsonl";
+  const CliRun r = Twin("run " + Quote(scenario) + " --planner multi --seed 3 --json " +
+                        Quote(json_file) + " --log " + Quote(log_file));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+
+  // the one-screen summary
+  const long lines = std::count(r.out.begin(), r.out.end(), '\n');
+  EXPECT_GE(lines, 5);
+  EXPECT_LE(lines, 24) << r.out;
+  for (const char* label : {"scenario      cli_crossing", "planner       multi",
+                            "truth         ped=walks_on", "collided      no", "min clearance",
+                            "goal          ", "planning      ", "time          "}) {
+    EXPECT_NE(r.out.find(label), std::string::npos) << "summary lacks '" << label << "':\n"
+                                                    << r.out;
+  }
+
+  // --json: every field of interfaces.md §4 with its type
+  const json m = json::parse(ReadAll(json_file));
+  ASSERT_TRUE(m.is_object());
+  EXPECT_EQ(m.at("scenario"), "cli_crossing");
+  EXPECT_EQ(m.at("planner"), "multi");
+  EXPECT_EQ(m.at("truth"), json({{"ped", "walks_on"}}));
+  EXPECT_TRUE(m.at("collided").is_boolean());
+  EXPECT_TRUE(m.at("first_collision_s").is_null() || m.at("first_collision_s").is_number());
+  EXPECT_EQ(m.at("first_collision_s").is_null(), !m.at("collided").get<bool>());
+  for (const char* f : {"min_clearance_m", "progress_m", "min_speed_mps", "max_decel_mps2",
+                        "rms_jerk_mps3", "sim_time_s", "wall_time_s"}) {
+    EXPECT_TRUE(m.at(f).is_number()) << f << " = " << m.at(f);
+  }
+  EXPECT_TRUE(m.at("reached_goal").is_boolean());
+  EXPECT_TRUE(m.at("time_to_goal_s").is_null() || m.at("time_to_goal_s").is_number());
+  EXPECT_EQ(m.at("time_to_goal_s").is_null(), !m.at("reached_goal").get<bool>());
+  const json& plan_ms = m.at("plan_ms");
+  ASSERT_TRUE(plan_ms.is_object());
+  for (const char* f : {"median", "p95", "max"}) EXPECT_TRUE(plan_ms.at(f).is_number()) << f;
+  EXPECT_LE(plan_ms.at("median").get<double>(), plan_ms.at("p95").get<double>());
+  EXPECT_LE(plan_ms.at("p95").get<double>(), plan_ms.at("max").get<double>());
+  for (const char* f : {"cycles", "fallbacks", "emergencies"}) {
+    EXPECT_TRUE(m.at(f).is_number_integer()) << f << " = " << m.at(f);
+  }
+  EXPECT_NEAR(m.at("sim_time_s").get<double>(), 2.0, 1e-9);
+  EXPECT_EQ(m.at("cycles"), 20);  // 2 s at 10 Hz
+  EXPECT_EQ(m.at("seed"), 3);
+  EXPECT_FALSE(fs::exists(json_file.string() + ".tmp"));
+
+  // --log: one JSON line per planning cycle, each a plan of interfaces.md §2
+  std::ifstream log(log_file);
+  std::string line;
+  int n = 0;
+  double last_t = -1.0;
+  while (std::getline(log, line)) {
+    SCOPED_TRACE("log line " + std::to_string(n + 1));
+    const json p = json::parse(line);
+    ++n;
+    ASSERT_TRUE(p.is_object());
+    const std::string status = p.at("status");
+    EXPECT_TRUE(status == "ok" || status == "fallback" || status == "emergency") << status;
+    EXPECT_EQ(p.at("planner"), "multi");
+    EXPECT_DOUBLE_EQ(p.at("dt").get<double>(), 0.1);
+    ASSERT_TRUE(p.at("steps").is_number_integer());
+    const int steps = p.at("steps");
+    EXPECT_EQ(steps, 50);
+    ASSERT_TRUE(p.at("decision_step").is_number_integer());
+    EXPECT_GE(p.at("decision_step").get<int>(), 0);
+    EXPECT_LE(p.at("decision_step").get<int>(), steps);
+    EXPECT_TRUE(p.at("cost").is_number());
+    const json& stats = p.at("stats");
+    EXPECT_TRUE(stats.at("basins").is_array());
+    EXPECT_TRUE(stats.at("problems").is_number_integer());
+    EXPECT_TRUE(stats.at("qp_solves").is_number_integer());
+    EXPECT_TRUE(stats.at("solve_ms").is_number());
+    const json& branches = p.at("branches");
+    ASSERT_TRUE(branches.is_array());
+    if (status == "ok") {
+      EXPECT_EQ(branches.size(), 2u) << "multi: one branch per future";
+    }
+    ASSERT_FALSE(branches.empty());
+    for (const json& b : branches) {
+      EXPECT_TRUE(b.at("future").is_string());
+      EXPECT_TRUE(b.at("probability").is_number());
+      ASSERT_TRUE(b.at("decisions").is_array());
+      const bool dropped = b.contains("dropped") && b.at("dropped") == true;
+      for (const json& d : b.at("decisions")) {
+        // plan.h: "none" only in fallback, emergency and dropped branches
+        const std::set<std::string> sides =
+            status == "ok" && !dropped ? std::set<std::string>{"before", "after"}
+                                       : std::set<std::string>{"before", "after", "none"};
+        EXPECT_TRUE(d.is_string() && sides.count(d.get<std::string>())) << d;
+      }
+      const size_t n1 = static_cast<size_t>(steps) + 1;
+      EXPECT_TRUE(IsNumberArray(b.at("s"), n1));
+      EXPECT_TRUE(IsNumberArray(b.at("v"), n1));
+      EXPECT_TRUE(IsNumberArray(b.at("a"), n1));
+      EXPECT_TRUE(IsNumberArray(b.at("j"), n1 - 1));
+    }
+    // the twin's own field: the cycle's sim time
+    ASSERT_TRUE(p.at("t").is_number());
+    EXPECT_GT(p.at("t").get<double>(), last_t);
+    last_t = p.at("t");
+  }
+  EXPECT_EQ(n, m.at("cycles").get<int>());
+  EXPECT_FALSE(fs::exists(log_file.string() + ".tmp"));
+}
+
+}  // namespace
+}  // namespace ddp::twin
