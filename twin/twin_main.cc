@@ -5,6 +5,7 @@
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or the
 // physics went wrong; 2 bad input or usage (one line naming the file and field).
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -147,8 +148,14 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
       twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
   nlohmann::json all = nlohmann::json::array();
   int failed = 0;
+  // the truth column is as wide as the widest truth of this sweep
+  size_t truth_w = 6;
+  for (const twin::SweepCase& c : cases) {
+    truth_w = std::max(truth_w, TruthText(c.scenario.TruthMap()).size() + 2);
+  }
+  const int tw = static_cast<int>(truth_w);
   std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
-            << std::setw(34) << "truth" << std::setw(9) << "collided" << std::setw(8) << "goal"
+            << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(8) << "goal"
             << std::setw(10) << "clear_m" << std::setw(9) << "t_goal" << "result\n";
   for (const twin::SweepCase& c : cases) {
     twin::EpisodeOptions opt;
@@ -161,12 +168,12 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
     j["expectations_failed"] = why;
     all.push_back(j);
     std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
-              << std::setw(34) << TruthText(m.truth) << std::setw(9) << (m.collided ? "YES" : "no")
+              << std::setw(tw) << TruthText(m.truth) << std::setw(9) << (m.collided ? "YES" : "no")
               << std::setw(8) << (m.reached_goal ? "yes" : "no") << std::setw(10)
               << Fixed(m.min_clearance_m) << std::setw(9)
               << (m.time_to_goal_s ? Fixed(*m.time_to_goal_s) : std::string("-"))
               << (why.empty() ? "ok" : "FAIL: " + why.front()) << "\n";
-    for (size_t i = 1; i < why.size(); ++i) std::cout << std::setw(120) << "" << why[i] << "\n";
+    for (size_t i = 1; i < why.size(); ++i) std::cout << std::setw(tw + 74) << "" << why[i] << "\n";
   }
   std::cout << cases.size() - failed << " passed, " << failed << " failed\n";
   if (!json_out.empty()) WriteAtomically(json_out, all.dump(2) + "\n");

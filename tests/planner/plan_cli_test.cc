@@ -2,6 +2,7 @@
 // one line on stderr naming the field, and nothing on stdout.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -21,7 +22,9 @@ struct CliRun {
 CliRun RunPlan(const std::string& problem_text, const std::string& extra = "") {
   static int counter = 0;
   const std::string dir = ::testing::TempDir();
-  const std::string in = dir + "/plan_cli_" + std::to_string(++counter) + ".json";
+  // ctest runs tests in parallel processes: the pid keeps their files apart
+  const std::string in = dir + "/plan_cli_" + std::to_string(::getpid()) + "_" +
+                         std::to_string(++counter) + ".json";
   const std::string out = in + ".out", err = in + ".err";
   std::ofstream(in) << problem_text;
   const std::string cmd = std::string(DDPLAN_BIN_DIR) + "/plan " + extra + " " + in + " >" + out +

@@ -3,6 +3,8 @@
 // the one-screen summary and writes the metrics (interfaces.md §4) and the per-cycle plans
 // (interfaces.md §2).
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -72,7 +74,8 @@ class TwinCliTest : public ::testing::Test {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string(info->test_suite_name()) + "_" + info->name();
     std::replace(name.begin(), name.end(), '/', '_');
-    dir_ = fs::path(::testing::TempDir()) / ("twin_cli_" + name);
+    // the pid keeps concurrent runs of the suite (two build trees) apart
+    dir_ = fs::path(::testing::TempDir()) / ("twin_cli_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
