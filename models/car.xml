@@ -28,8 +28,8 @@
 <mujoco model="ddplan_car">
   <compiler angle="radian" autolimits="true"/>
 
-  <!-- 1 kHz semi-implicit Euler, elliptic friction cone: timestep study in models/README.md -->
-  <option timestep="0.001" integrator="Euler" cone="elliptic" gravity="0 0 -9.81"/>
+  <!-- 500 Hz semi-implicit Euler, elliptic friction cone: timestep study in models/README.md -->
+  <option timestep="0.002" integrator="Euler" cone="elliptic" gravity="0 0 -9.81"/>
 
   <default>
     <default class="wheel">

@@ -38,7 +38,7 @@ TEST_F(WorldTest, LoadsBothScenesWithAgents) {
     World w(Models(), Scene(scene), {Pedestrian(), {"car", AgentKind::kCar, 0.58, 0.31}});
     EXPECT_EQ(w.agent_count(), 2);
     EXPECT_EQ(w.AgentIndex("car"), 1);
-    EXPECT_DOUBLE_EQ(w.timestep(), 0.001);
+    EXPECT_DOUBLE_EQ(w.timestep(), 0.002);  // models/README.md, timestep study
     EXPECT_NEAR(w.wheelbase(), 0.3302, 1e-9);
     EXPECT_THROW(w.AgentIndex("nobody"), std::out_of_range);
   }
