@@ -142,8 +142,7 @@ std::optional<Candidate> SolveBest(const std::vector<FutureBasins>& fb,
   const int d_reveal = p.decision.mode == DecisionConfig::Mode::kSearch
                            ? NearestStep(p.decision.reveal_time, p.horizon)
                            : NearestStep(p.decision.t_d, p.horizon);
-  std::optional<Candidate> best;
-  for (size_t c : order) {
+  auto make_qp = [&](size_t c) {
     MultiFutureQp qp;
     qp.horizon = p.horizon;
     qp.initial = p.ego;
@@ -153,23 +152,39 @@ std::optional<Candidate> SolveBest(const std::vector<FutureBasins>& fb,
       const Basin& b = fb[i].basins[combos[c][i]];
       qp.branches.push_back({prob[i], b.lb, b.ub});
     }
-    DecisionResult r;
-    if (single) {
-      r = FixedDecisionStep(solver, qp, n);  // one future: the whole horizon is the trunk
-    } else if (p.decision.mode == DecisionConfig::Mode::kFixed) {
-      r = FixedDecisionStep(solver, qp, d_reveal);
-    } else {
-      // a problem must at least match the best delay so far to compete
-      const int d_min = best ? best->result.decision_step : 0;
-      r = SearchDecisionStep(solver, qp, d_min, d_reveal);
-    }
+    return qp;
+  };
+  std::optional<Candidate> best;
+  auto consider = [&best](const BasinCombination& combo, DecisionResult r) {
+    if (!r.feasible) return;
+    const bool better = !best || r.decision_step > best->result.decision_step ||
+                        (r.decision_step == best->result.decision_step &&
+                         r.solution.cost < best->result.solution.cost);
+    if (better) best = Candidate{combo, std::move(r)};
+  };
+  const bool search = !single && p.decision.mode == DecisionConfig::Mode::kSearch;
+  // Pass 1: every problem at its fixed step (search mode: the reveal step). In search mode a
+  // problem feasible there cannot be beaten on delay, so pass 2 runs only if none is.
+  std::vector<bool> open(order.size(), false);
+  for (size_t o = 0; o < order.size(); ++o) {
+    const size_t c = order[o];
+    DecisionResult r = FixedDecisionStep(solver, make_qp(c), single ? n : d_reveal);
     ++stats->problems_solved;
     stats->qp_solves += r.qp_solves;
-    if (!r.feasible) continue;
-    const bool better =
-        !best || r.decision_step > best->result.decision_step ||
-        (r.decision_step == best->result.decision_step && r.solution.cost < best->result.solution.cost);
-    if (better) best = Candidate{combos[c], std::move(r)};
+    open[o] = search && !r.feasible && d_reveal > 0;
+    consider(combos[c], std::move(r));
+  }
+  if (search && !best) {
+    // Pass 2: the largest feasible d below the reveal step, per problem; a problem must at
+    // least match the best delay so far to compete (two solves when it cannot)
+    for (size_t o = 0; o < order.size(); ++o) {
+      if (!open[o]) continue;
+      const size_t c = order[o];
+      const int d_min = best ? best->result.decision_step : 0;
+      DecisionResult r = SearchDecisionStep(solver, make_qp(c), d_min, d_reveal - 1);
+      stats->qp_solves += r.qp_solves;
+      consider(combos[c], std::move(r));
+    }
   }
   return best;
 }
@@ -214,6 +229,11 @@ std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future
 SpeedPlanner::SpeedPlanner(PlannerOptions options)
     : options_(std::move(options)),
       solver_(MakeQpSolver(options_.solver.empty() ? QpSolverNames().front() : options_.solver)) {}
+
+SpeedPlanner::SpeedPlanner(PlannerOptions options, std::unique_ptr<QpSolver> solver)
+    : options_(std::move(options)), solver_(std::move(solver)) {
+  options_.solver = solver_->name();
+}
 
 void SpeedPlanner::Reset() {
   previous_.reset();

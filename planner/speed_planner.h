@@ -40,6 +40,8 @@ struct PlannerOptions {
 class SpeedPlanner final {
  public:
   explicit SpeedPlanner(PlannerOptions options = {});
+  /// With a given backend (options.solver is then ignored): tests and instrumentation.
+  SpeedPlanner(PlannerOptions options, std::unique_ptr<QpSolver> solver);
   SpeedPlanner(const SpeedPlanner&) = delete;
   SpeedPlanner& operator=(const SpeedPlanner&) = delete;
   SpeedPlanner(SpeedPlanner&&) = default;
