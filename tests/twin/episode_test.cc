@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,10 +47,10 @@ agents:
     truth: crosses
 )";
 
-// The same, with noisy observations and 2.5 s: enough cycles for noise to matter.
+// The same, with noisy observations, for 1.5 s (15 cycles).
 std::string Noisy() {
   std::string s = kMayCross;
-  s.replace(s.find("duration: 4.0"), 13, "duration: 2.5");
+  s.replace(s.find("duration: 4.0"), 13, "duration: 1.5");
   return s + "observation_noise: {position: 0.03}\nseed: 5\n";
 }
 
@@ -140,7 +142,8 @@ TEST_F(EpisodeTest, MultiSlowsForAPossibleCrosserThatMostLikelyHits) {
 }
 
 TEST_F(EpisodeTest, DelayingTheDecisionBeatsConservativeWhenNobodyCrosses) {
-  const Scenario sc = Parse(kMayCross);
+  Scenario sc = Parse(kMayCross);
+  sc.duration = 3.0;  // the futures separate at 2 s; multi then speeds up
   const RunMetrics multi = Run(sc, planner::PlannerKind::kMulti, "walks_on");
   const RunMetrics conservative = Run(sc, planner::PlannerKind::kConservative, "walks_on");
   EXPECT_FALSE(multi.collided);

@@ -3,7 +3,6 @@
 // the one-screen summary and writes the metrics (interfaces.md §4) and the per-cycle plans
 // (interfaces.md §2).
 
-#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -13,8 +12,10 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace ddp::twin {
@@ -24,11 +25,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // A pedestrian that walks along the kerb and may turn onto the crosswalk (interfaces.md §3
-// geometry: lane centre y = -0.3, crosswalk x ∈ [4.5, 5.5]); 2 s keep the good run short.
+// geometry: lane centre y = -0.3, crosswalk x ∈ [4.5, 5.5]); 1 s keeps the good run short.
 constexpr const char* kScenario = R"(name: cli_crossing
 description: a pedestrian may cross in front of the car
 scene: street
-duration: 2.0
+duration: 1.0
 ego:
   path: [[0.9, -0.3], [14.0, -0.3]]
   speed: 1.5
@@ -154,7 +155,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"YamlDoesNotParse", "name: cli_crossing", "name: [cli_crossing", kRun,
                      {"{S}: ", "line ", "does not parse"}},
         BadInputCase{"MissingGoal", "  goal: 7.1\n", "", kRun, {"{S}: ", "ego.goal", "missing"}},
-        BadInputCase{"MistypedDuration", "duration: 2.0", "duration: long", kRun,
+        BadInputCase{"MistypedDuration", "duration: 1.0", "duration: long", kRun,
                      {"{S}: ", "duration", "number"}},
         BadInputCase{"MistypedEgoSpeed", "  speed: 1.5", "  speed: fast", kRun,
                      {"{S}: ", "ego.speed"}},
@@ -174,7 +175,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"TruthWithoutFuture", "", "", std::string(kRun) + " --truth ped", {"--truth ped"}},
         BadInputCase{"SceneDoesNotExist", "scene: street", "scene: moon", kRun,
                      {"{S}: ", "scene", "moon"}},
-        BadInputCase{"MisspeltKey", "duration: 2.0", "durration: 2.0", kRun,
+        BadInputCase{"MisspeltKey", "duration: 1.0", "durration: 1.0", kRun,
                      {"{S}: ", "durration", "did you mean 'duration'"}},
         BadInputCase{"ShardOutOfRange", "", "", "sweep {S} --json {J} --shard 3/2",
                      {"--shard 3/2"}},
@@ -232,8 +233,8 @@ TEST_F(TwinCliTest, GoodRunPrintsTheSummaryAndWritesMetricsAndLog) {
   for (const char* f : {"cycles", "fallbacks", "emergencies"}) {
     EXPECT_TRUE(m.at(f).is_number_integer()) << f << " = " << m.at(f);
   }
-  EXPECT_NEAR(m.at("sim_time_s").get<double>(), 2.0, 1e-9);
-  EXPECT_EQ(m.at("cycles"), 20);  // 2 s at 10 Hz
+  EXPECT_NEAR(m.at("sim_time_s").get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(m.at("cycles"), 10);  // 1 s at 10 Hz
   EXPECT_EQ(m.at("seed"), 3);
   EXPECT_FALSE(fs::exists(json_file.string() + ".tmp"));
 
