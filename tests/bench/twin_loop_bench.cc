@@ -56,8 +56,7 @@ Scenario CrossingScenario() {
   return ParseScenario(kEmbeddedScenario, "twin_loop_bench.cc (embedded)", models);
 }
 
-void BM_Episode(benchmark::State& state, const Scenario& scenario,
-                planner::PlannerKind planner) {
+void BM_Episode(benchmark::State& state, const Scenario& scenario, planner::PlannerKind planner) {
   const fs::path models = ModelsDir();
   EpisodeOptions opt;
   opt.planner = planner;
@@ -70,8 +69,7 @@ void BM_Episode(benchmark::State& state, const Scenario& scenario,
     benchmark::DoNotOptimize(m.progress_m);
   }
   state.counters["sim_per_wall"] = sim_s / wall_s;
-  state.counters["sim_time_s"] =
-      benchmark::Counter(sim_s, benchmark::Counter::kAvgIterations);
+  state.counters["sim_time_s"] = benchmark::Counter(sim_s, benchmark::Counter::kAvgIterations);
 }
 
 // Registers twin/<scenario>/<planner> once, before benchmark_main parses the flags.
@@ -93,9 +91,9 @@ void BM_Episode(benchmark::State& state, const Scenario& scenario,
       });
       continue;
     }
-    benchmark::RegisterBenchmark(name.c_str(),
-                                 [k](benchmark::State& state) { BM_Episode(state, *scenario, k); })
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(name.c_str(), [k](benchmark::State& state) {
+      BM_Episode(state, *scenario, k);
+    })->Unit(benchmark::kMillisecond);
   }
   return true;
 }();
