@@ -19,12 +19,9 @@ if [ "$sanitize" = 1 ]; then
     -DDDPLAN_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
   echo "== ASan + UBSan tests"
-  # the property sweeps are exercised in full by the Release run; keep the slow
-  # instrumented run to a representative sample
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  DDPLAN_PROPERTY_CASES=${DDPLAN_ASAN_PROPERTY_CASES:-60} \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^twin_sweep$'
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^twin_sweep$'
   # the full sweep ran in Release; instrumented, every 8th case of it
   echo "== ASan + UBSan: one shard of the twin sweep"
   build-asan/bin/twin sweep models/scenarios/*.yaml --shard 0/8
