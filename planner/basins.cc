@@ -10,10 +10,9 @@ namespace ddp::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Slack for the reach test: the discrete-time limits let speed dip below zero between steps
-// (at most J·dt³/12 of travel per step), and the envelope is a relaxation; never prune a
-// basin over less than this.
-constexpr double kReachSlack = 1e-3;
+// Slack for the reach test against rounding only: the envelope is an exact outer bound
+// (planner/reachability.h), the sub-step dip of speed below zero included.
+constexpr double kReachSlack = 1e-9;
 
 void MakeMonotone(const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, Eigen::VectorXd* lbm,
                   Eigen::VectorXd* ubm) {
@@ -44,12 +43,19 @@ struct Search {
   double s0;
   const ReachEnvelope* reach;
   int cap;
+  long node_budget;  // partial assignments left to visit
   BasinSet* out;
   std::vector<Side> decisions;
   Eigen::VectorXd lbm, ubm;  // scratch
 
   // Remaining subtrees at depth `depth` count as cut once the cap is reached.
   void Recurse(size_t depth, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub) {
+    if (node_budget <= 0) {
+      // dead ends can make the tree exponential with no basin at its leaves: bound the work
+      ++out->cut;
+      return;
+    }
+    --node_budget;
     MakeMonotone(lb, ub, &lbm, &ubm);
     if (!Viable(lbm, ubm, s0, *reach)) return;
     if (depth == order.size()) {
@@ -75,7 +81,9 @@ struct Search {
       Recurse(depth + 1, lb, ub);
       return;
     }
-    for (Side side : {Side::kBefore, Side::kAfter}) {
+    // yield first: when the cap cuts the search, the corridors kept are the ones that leave
+    // room to stop, the safe response a multi-future trunk most often has to keep open
+    for (Side side : {Side::kAfter, Side::kBefore}) {
       Eigen::VectorXd lb2 = lb, ub2 = ub;
       for (size_t i = 0; i < os.steps.size(); ++i) {
         const int k = os.steps[i];
@@ -95,9 +103,12 @@ struct Search {
 
 ObstacleSteps SampleObstacle(const StObstacle& obstacle, const Horizon& horizon) {
   ObstacleSteps out;
-  const int k_first = std::max(0, static_cast<int>(std::ceil(obstacle.t_begin() / horizon.dt - 1e-9)));
-  const int k_last =
-      std::min(horizon.steps, static_cast<int>(std::floor(obstacle.t_end() / horizon.dt + 1e-9)));
+  // clamp in double before converting: a span like t1 = 1e10 ("forever") must not overflow
+  const double n = horizon.steps;
+  const double first = std::clamp(std::ceil(obstacle.t_begin() / horizon.dt - 1e-9), 0.0, n + 1);
+  const double last = std::clamp(std::floor(obstacle.t_end() / horizon.dt + 1e-9), -1.0, n);
+  const int k_first = static_cast<int>(first);
+  const int k_last = static_cast<int>(last);
   for (int k = k_first; k <= k_last; ++k) {
     const std::optional<SInterval> iv = obstacle.BlockedAt(k * horizon.dt);
     if (!iv) continue;
@@ -114,6 +125,30 @@ BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const Ego
   for (const StObstacle& o : future.obstacles) sampled.push_back(SampleObstacle(o, horizon));
 
   BasinSet out;
+  const Eigen::VectorXd free_lb = Eigen::VectorXd::Constant(horizon.steps + 1, -kInf);
+  const Eigen::VectorXd free_ub = Eigen::VectorXd::Constant(horizon.steps + 1, kInf);
+  {
+    // an obstacle with neither side viable even alone leaves no basin: answer at once rather
+    // than after exploring every assignment of the others
+    Eigen::VectorXd lbm, ubm;
+    for (const ObstacleSteps& os : sampled) {
+      if (os.steps.empty()) continue;
+      bool any = false;
+      for (Side side : {Side::kAfter, Side::kBefore}) {
+        Eigen::VectorXd lb = free_lb, ub = free_ub;
+        for (size_t i = 0; i < os.steps.size(); ++i) {
+          if (side == Side::kBefore) {
+            lb[os.steps[i]] = os.intervals[i].hi;
+          } else {
+            ub[os.steps[i]] = os.intervals[i].lo;
+          }
+        }
+        MakeMonotone(lb, ub, &lbm, &ubm);
+        any = any || Viable(lbm, ubm, x0.s, reach);
+      }
+      if (!any) return out;
+    }
+  }
   Search search;
   search.sampled = &sampled;
   search.order.resize(sampled.size());
@@ -127,11 +162,10 @@ BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const Ego
   search.s0 = x0.s;
   search.reach = &reach;
   search.cap = options.cap;
+  search.node_budget = options.node_budget;
   search.out = &out;
   search.decisions.assign(sampled.size(), Side::kAfter);
-  const Eigen::VectorXd lb = Eigen::VectorXd::Constant(horizon.steps + 1, -kInf);
-  const Eigen::VectorXd ub = Eigen::VectorXd::Constant(horizon.steps + 1, kInf);
-  search.Recurse(0, lb, ub);
+  search.Recurse(0, free_lb, free_ub);
   return out;
 }
 

@@ -27,7 +27,8 @@ struct Basin {
 
 struct BasinSet {
   std::vector<Basin> basins;
-  /// Partial assignments not explored because the cap was reached (0: enumeration complete).
+  /// Partial assignments not explored because the cap or the node budget was reached
+  /// (0: enumeration complete).
   int cut = 0;
 };
 
@@ -41,12 +42,14 @@ struct ObstacleSteps {
 ObstacleSteps SampleObstacle(const StObstacle& obstacle, const Horizon& horizon);
 
 struct BasinOptions {
-  int cap = 64;  ///< at most this many basins per future
+  int cap = 64;                ///< at most this many basins per future
+  long node_budget = 20000;    ///< at most this many partial assignments visited per future
 };
 
 /// Depth-first enumeration of the basins of one future. Obstacles are branched in order of
-/// their first constrained step, which lets pruning cut early. Bounds in the result are
-/// monotone: lb is the running max forward, ub the running min backward.
+/// their first constrained step, which lets pruning cut early, "after" (yield) before
+/// "before", so a capped enumeration keeps the corridors that can stop. Bounds in the result
+/// are monotone: lb is the running max forward, ub the running min backward.
 BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const EgoState& x0,
                          const ReachEnvelope& reach, const BasinOptions& options = {});
 

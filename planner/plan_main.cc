@@ -2,7 +2,9 @@
 // Exit status: 0 plan printed; 2 bad input or usage (one line on stderr naming the field);
 // 1 an internal error. Nothing is printed on stdout unless the whole plan is ready.
 
+#include <cmath>
 #include <exception>
+#include <stdexcept>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -76,6 +78,7 @@ int main(int argc, char** argv) {
   try {
     SpeedPlanner planner(options);
     const Plan plan = planner.MakePlan(problem);
+    if (!std::isfinite(plan.cost)) throw std::runtime_error("the plan's cost is not finite");
     const std::string out = PlanToJson(plan).dump(compact ? -1 : 2);
     std::cout << out << "\n";
     std::cout.flush();

@@ -20,10 +20,15 @@ const json& Require(const json& obj, const std::string& path, const std::string&
   return obj.at(key);
 }
 
+// Beyond this magnitude no quantity of a 1/10-scale car means anything, and squares in the
+// cost would overflow; rejecting it keeps every plan's cost finite.
+constexpr double kMaxMagnitude = 1e12;
+
 double Number(const json& v, const std::string& field) {
   if (!v.is_number()) throw ProblemError(field, "must be a number");
   const double x = v.get<double>();
   if (!std::isfinite(x)) throw ProblemError(field, "must be finite");
+  if (std::abs(x) > kMaxMagnitude) throw ProblemError(field, "must be within ±1e12");
   return x;
 }
 

@@ -7,11 +7,15 @@ namespace ddp::planner {
 namespace {
 
 // One extreme profile: jerk `j` drives a toward `a_lim`; v is clipped into [0, v_cap].
-// Integration per step is exact for constant jerk, so the clipped speed is an upper (or lower)
-// envelope of every admissible speed at every step, and so is its integral for s.
+// Integration per step is exact for constant jerk, and each step's increment
+// Δs = v_k dt + dt²(a_k/3 + a_{k+1}/6) is monotone in (v_k, a_k, a_{k+1}), which the extreme
+// profile bounds pointwise; so its s is an envelope of every admissible trajectory's.
 Eigen::VectorXd Extreme(const Horizon& h, const EgoState& x0, double j, double a_lim, double v_cap,
-                        bool upper) {
+                        double j_max, bool upper) {
   const double dt = h.dt;
+  // with v ≥ 0 at both ends of a step and jerk ≤ j_max, travel within the step is at least
+  // −j_max·dt³/12 (the speed may dip below zero between steps: v_k = 0, a_k = −j_max·dt/2)
+  const double min_step = -j_max * dt * dt * dt / 12;
   Eigen::VectorXd s(h.steps + 1);
   double sk = x0.s, vk = x0.v, ak = x0.a;
   s[0] = sk;
@@ -27,10 +31,9 @@ Eigen::VectorXd Extreme(const Horizon& h, const EgoState& x0, double j, double a
       // admissible speeds at steps are <= v_cap, so clipping keeps an upper envelope
       if (v_next > v_cap) v_next = v_cap;
     } else {
-      // admissible speeds at steps are >= 0; s at steps is non-decreasing up to the sub-step
-      // dip the discrete constraints allow (at most J·dt³/12 per step, documented in basins)
+      // admissible speeds at steps are >= 0; both bounds on the step's travel are valid
       if (v_next < 0.0) v_next = 0.0;
-      s_next = std::max(s_next, sk);
+      s_next = std::max(s_next, sk + min_step);
     }
     sk = s_next;
     vk = v_next;
@@ -46,8 +49,10 @@ ReachEnvelope ComputeReachEnvelope(const Horizon& horizon, const EgoState& x0,
                                    const Limits& limits) {
   const double v_cap = std::max(x0.v, limits.v_max);
   ReachEnvelope env;
-  env.s_max = Extreme(horizon, x0, limits.j_max, std::max(limits.a_max, x0.a), v_cap, true);
-  env.s_min = Extreme(horizon, x0, limits.j_min, std::min(limits.a_min, x0.a), v_cap, false);
+  env.s_max = Extreme(horizon, x0, limits.j_max, std::max(limits.a_max, x0.a), v_cap,
+                      limits.j_max, true);
+  env.s_min = Extreme(horizon, x0, limits.j_min, std::min(limits.a_min, x0.a), v_cap,
+                      limits.j_max, false);
   return env;
 }
 

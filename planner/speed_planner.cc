@@ -28,7 +28,8 @@ Kept ApplyFloor(const PlanningProblem& p, double floor, PlanStats* stats) {
   Kept kept;
   double total = 0.0;
   for (size_t i = 0; i < p.futures.size(); ++i) {
-    if (p.futures[i].probability >= floor) {
+    // a future of probability 0 carries no weight in the cost: never plan for it
+    if (p.futures[i].probability > 0 && p.futures[i].probability >= floor) {
       kept.index.push_back(static_cast<int>(i));
       total += p.futures[i].probability;
     } else {
@@ -69,7 +70,8 @@ double ApproxCost(const Eigen::VectorXd& s, const Horizon& h, const Weights& w) 
 }
 
 int NearestStep(double t, const Horizon& h) {
-  if (!std::isfinite(t)) return h.steps;
+  // clamp in double first: a reveal time of 3e8 s must mean "beyond the horizon", not overflow
+  if (!std::isfinite(t) || t / h.dt >= h.steps) return h.steps;
   return std::clamp(static_cast<int>(std::lround(t / h.dt)), 0, h.steps);
 }
 

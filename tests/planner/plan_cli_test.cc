@@ -113,6 +113,12 @@ TEST(PlanCliTest, NanAndInfinity) {
   ExpectBadInput(t, "(document)");
 }
 
+TEST(PlanCliTest, MagnitudesBeyondAnyCar) {
+  nlohmann::json p = Good();
+  p["weights"] = {{"v_ref", 1e300}};
+  ExpectBadInput(p.dump(), "weights.v_ref");
+}
+
 TEST(PlanCliTest, NonPositiveDt) {
   nlohmann::json p = Good();
   p["dt"] = 0.0;

@@ -31,9 +31,20 @@ TEST(ReachabilityTest, EnvelopeContainsRandomAdmissibleTrajectories) {
       v = v1;
       a = a1;
       EXPECT_LE(s, env.s_max[k + 1] + 1e-9) << "trial " << trial << " step " << k + 1;
-      EXPECT_GE(s, env.s_min[k + 1] - 1e-3) << "trial " << trial << " step " << k + 1;
+      EXPECT_GE(s, env.s_min[k + 1] - 1e-9) << "trial " << trial << " step " << k + 1;
     }
   }
+}
+
+// Found in review: at rest while still braking, the discrete constraints let the car roll back
+// a little within a step (v_0 = 0, a_0 = −1, j = j_max: s_1 = −6.7 mm at dt = 0.2 s).
+TEST(ReachabilityTest, LowerEdgeAllowsTheSubStepDip) {
+  const Horizon h{0.2, 25};
+  const Limits lim{3.0, -3.0, 2.0, -10.0, 10.0};
+  const ReachEnvelope env = ComputeReachEnvelope(h, {0.0, 0.0, -1.0}, lim);
+  const double s1 = 0.0 + 0.0 * h.dt - 1.0 * h.dt * h.dt / 2 + lim.j_max * h.dt * h.dt * h.dt / 6;
+  EXPECT_LE(env.s_min[1], s1 + 1e-12);
+  for (int k = 0; k <= h.steps; ++k) EXPECT_LE(env.s_min[k], env.s_max[k]);
 }
 
 TEST(ReachabilityTest, FullThrottleAndFullBrakeAreOnTheEnvelope) {

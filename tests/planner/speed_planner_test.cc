@@ -220,6 +220,41 @@ TEST(SpeedPlannerTest, FallbackShiftsThePreviousPlanThenEmergencyBrakes) {
   EXPECT_EQ(fresh.MakePlan(bad).status, PlanStatus::kEmergency);
 }
 
+// Found in review: a reveal time beyond int range collapsed the trunk to d = 0.
+TEST(SpeedPlannerTest, RevealTimesBeyondTheHorizonMeanTheHorizon) {
+  json p = TwoFutureProblem();
+  p["decision"] = {{"mode", "search"}, {"reveal_time", 3e8}};
+  const json far = Solve(p);
+  p["decision"] = {{"mode", "search"}, {"reveal_time", 100.0}};
+  EXPECT_EQ(far["decision_step"], Solve(p)["decision_step"]);
+  EXPECT_GT(far["decision_step"].get<int>(), 0);
+}
+
+// Found in review: with a floor of 0 a future of probability 0 reached the QP.
+TEST(SpeedPlannerTest, ZeroProbabilityFuturesAreAlwaysDropped) {
+  json p = PedestrianProblem();
+  p["futures"][0]["probability"] = 1.0;
+  p["futures"][1]["probability"] = 0.0;
+  PlannerOptions o;
+  o.probability_floor = 0.0;
+  const json plan = Solve(p, o);
+  ASSERT_EQ(plan["status"], "ok");
+  EXPECT_EQ(plan["stats"]["dropped_futures"], json({"crosses"}));
+  ExpectValid(p, plan);
+}
+
+// Found in review: an at-rest start still braking (v = 0, a < 0) at a coarse step was pruned
+// as unreachable although the QP is feasible.
+TEST(SpeedPlannerTest, AtRestWhileBrakingIsPlannable) {
+  json p = Base(0.0, 25);
+  p["dt"] = 0.2;
+  p["ego"]["a"] = -1.0;
+  p["futures"] = json::array({json{{"name", "free"}, {"probability", 1.0}, {"obstacles", json::array()}}});
+  const json plan = Solve(p);
+  EXPECT_EQ(plan["status"], "ok");
+  ExpectValid(p, plan);
+}
+
 // Properties of every plan over random problems, checked by the test-side checker.
 TEST(SpeedPlannerTest, RandomProblemsGiveValidPlans) {
   const char* env = std::getenv("DDPLAN_PROPERTY_CASES");
@@ -230,6 +265,10 @@ TEST(SpeedPlannerTest, RandomProblemsGiveValidPlans) {
   const char* kinds[] = {"multi", "multi", "most_likely", "conservative"};
   for (int c = 0; c < cases; ++c) {
     json p = Base(3.0 * u(rng), 20 + static_cast<int>(u(rng) * 40));
+    // vary the step and the initial acceleration too (review: coarse steps, braking starts)
+    const double dts[] = {0.05, 0.1, 0.2};
+    p["dt"] = dts[c % 3];
+    p["ego"]["a"] = -2.5 + 4.0 * u(rng);
     p["planner"] = kinds[c % 4];
     const int m = 1 + static_cast<int>(u(rng) * 4);
     json futures = json::array();
