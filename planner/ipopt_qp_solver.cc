@@ -3,7 +3,6 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -246,10 +245,9 @@ class TreeTnlp final : public Ipopt::TNLP {
   }
 
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
-                         const Ipopt::Number* /*z_L*/, const Ipopt::Number* /*z_U*/,
-                         Ipopt::Index m, const Ipopt::Number* g,
-                         const Ipopt::Number* /*lambda*/, Ipopt::Number /*obj_value*/,
-                         const Ipopt::IpoptData* /*ip_data*/,
+                         const Ipopt::Number* /*z_L*/, const Ipopt::Number* /*z_U*/, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* /*lambda*/,
+                         Ipopt::Number /*obj_value*/, const Ipopt::IpoptData* /*ip_data*/,
                          Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     status_ = status;
     x_.assign(x, x + n);

@@ -1,11 +1,10 @@
 #include "planner/tree_ipm_qp_solver.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "planner/qp_verify.h"
 
@@ -14,50 +13,72 @@ namespace ddp::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kComponents = 4;  // s, v, a of a node and the jerk on the edge into it
-constexpr int kGroups = 8;      // component × {lower, upper} bound
 // Starting complementarity per unit penalty: every bound starts centred with its duals
 // near the middle of [0, ρ] and slacks of a few metres, so the large dual residual of a
 // start that breaks bounds is balanced by an equally large μ.
 constexpr double kInitialMuPerPenalty = 3.0;
-// Fraction-to-boundary factor of the step length.
-constexpr double kStepFraction = 0.995;
+// Smallest fraction-to-boundary factor of the step length.
+constexpr double kMinStepFraction = 0.995;
 // Corridors narrower than this are an equality s = (lb + ub)/2: two opposite bounds that
 // are both active have degenerate duals, which an interior method cannot centre.
 constexpr double kPinWidth = 1e-7;
 // Complementarity floor per squared multiplier size: the barrier curvature λ²/μ must stay
 // well below 1/ε for the Newton steps to keep their accuracy.
 constexpr double kCurvatureFloor = 1e-16;
-// A Newton step is refined once when its own model's reduced gradient exceeds this (times
-// the multiplier scale): well below the dual tolerance, so refinement never limits it.
+// A corrector step is refined once when its own model's reduced gradient exceeds this
+// (times the multiplier scale): well below the dual tolerance, so it never limits it.
 constexpr double kRefineTolerance = 1e-11;
+// Refinement is considered only once μ (relative to the multipliers) is below this: before
+// that the barrier curvature is moderate and the next iteration corrects any roundoff.
+constexpr double kRefineBelowMu = 1e-6;
+// Below this largest diagonal entry of P the Riccati step uses the plain (cheaper) form;
+// above it the square-root form, which does not cancel huge barrier terms.
+constexpr double kPlainRiccatiLimit = 1e8;
 // Largest primal residual (bound rows, pins) accepted at convergence.
 constexpr double kPrimalTolerance = 1e-9;
 
-/// +1 for a lower bound (Y − b ≥ 0), −1 for an upper one (b − Y ≥ 0).
-constexpr double Sign(int group) { return (group & 1) ? -1.0 : 1.0; }
-constexpr int ComponentOf(int group) { return group >> 1; }
+/// One value per bound of a node: (s, v, a, jerk) × (lower, upper). Each bound is the
+/// elastic row σ(Y − b) + e − w = 0 with slack w ≥ 0 (dual z) and elastic slack e ≥ 0
+/// (dual f) that costs ρ·e, so stationarity in e reads ρ − z − f = 0.
+using Side8 = Eigen::Array<double, 8, 1>;
+/// s, v, a of a node and the jerk on the edge into it.
+using Vec4 = Eigen::Vector4d;
 
-/// One kind of bound (say "v ≤ v_max") at every node. Per node the elastic row
-/// σ(Y − b) + e − w = 0 with slack w ≥ 0 (dual z) and elastic slack e ≥ 0 (dual f) costs
-/// ρ·e, so stationarity in e reads ρ − z − f = 0.
-struct SideGroup {
-  std::vector<double> bound, mask;     // mask 0: no bound at that node
-  std::vector<double> w, z, e, f;      // iterate
-  std::vector<double> inv_w, inv_z, inv_e, inv_f;
-  std::vector<double> cond;            // 1 / (e/f + w/z): curvature the bound adds to Y
-  std::vector<double> rc, rf;          // bound-row and elastic-stationarity residuals
-  std::vector<double> rhs;             // dz = cond·(rhs − σΔY) once w, e, f are eliminated
-  std::vector<double> rwz, ref;        // complementarity right-hand sides
-  std::vector<double> dw, dz, de, df;  // step
-  std::vector<double> cwz, cef;        // affine cross products for the corrector
+Side8 Expand(const Vec4& y) {
+  Side8 r;
+  r << y(0), y(0), y(1), y(1), y(2), y(2), y(3), y(3);
+  return r;
+}
 
-  void Reserve(int count) {
-    for (std::vector<double>* v : {&bound, &mask, &w, &z, &e, &f, &inv_w, &inv_z, &inv_e, &inv_f,
-                                   &cond, &rc, &rf, &rhs, &rwz, &ref, &dw, &dz, &de, &df, &cwz,
-                                   &cef}) {
-      v->resize(count);
-    }
+Vec4 Collapse(const Side8& x) { return Vec4(x(0) + x(1), x(2) + x(3), x(4) + x(5), x(6) + x(7)); }
+
+/// x ↦ Ax, Aᵀx and the products with A for the triple integrator A = [1 h h²/2; 0 1 h;
+/// 0 0 1], written out since A is unit upper triangular (about half of a dense product).
+struct Integrator {
+  double h = 0.0, h2 = 0.0;  // dt, dt²/2
+
+  Eigen::Vector3d Mul(const Eigen::Vector3d& x) const {
+    return Eigen::Vector3d(x(0) + h * x(1) + h2 * x(2), x(1) + h * x(2), x(2));
+  }
+  Eigen::Vector3d MulT(const Eigen::Vector3d& x) const {
+    return Eigen::Vector3d(x(0), h * x(0) + x(1), h2 * x(0) + h * x(1) + x(2));
+  }
+  /// M·A for any M.
+  Eigen::Matrix3d RightMul(const Eigen::Matrix3d& m) const {
+    Eigen::Matrix3d r;
+    r.col(0) = m.col(0);
+    r.col(1) = h * m.col(0) + m.col(1);
+    r.col(2) = h2 * m.col(0) + h * m.col(1) + m.col(2);
+    return r;
+  }
+  /// AᵀPA.
+  Eigen::Matrix3d Congruence(const Eigen::Matrix3d& p) const {
+    const Eigen::Matrix3d q = RightMul(p);
+    Eigen::Matrix3d r;
+    r.row(0) = q.row(0);
+    r.row(1) = h * q.row(0) + q.row(1);
+    r.row(2) = h2 * q.row(0) + h * q.row(1) + q.row(2);
+    return r;
   }
 };
 
@@ -65,18 +86,21 @@ struct SideGroup {
 /// roundoff drives to zero or below gives a zero column (its true column is zero too).
 Eigen::Matrix3d SemidefiniteCholesky(const Eigen::Matrix3d& p) {
   Eigen::Matrix3d l = Eigen::Matrix3d::Zero();
-  for (int j = 0; j < 3; ++j) {
-    double pivot = p(j, j);
-    for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
-    if (pivot <= 0.0) continue;
-    const double root = std::sqrt(pivot);
-    l(j, j) = root;
-    for (int i = j + 1; i < 3; ++i) {
-      double x = p(i, j);
-      for (int k = 0; k < j; ++k) x -= l(i, k) * l(j, k);
-      l(i, j) = x / root;
-    }
+  const double d0 = p(0, 0);
+  if (d0 > 0.0) {
+    const double r = std::sqrt(d0);
+    l(0, 0) = r;
+    l(1, 0) = p(1, 0) / r;
+    l(2, 0) = p(2, 0) / r;
   }
+  const double d1 = p(1, 1) - l(1, 0) * l(1, 0);
+  if (d1 > 0.0) {
+    const double r = std::sqrt(d1);
+    l(1, 1) = r;
+    l(2, 1) = (p(2, 1) - l(2, 0) * l(1, 0)) / r;
+  }
+  const double d2 = p(2, 2) - l(2, 0) * l(2, 0) - l(2, 1) * l(2, 1);
+  if (d2 > 0.0) l(2, 2) = std::sqrt(d2);
   return l;
 }
 
@@ -90,97 +114,101 @@ void CentredSide(double c0, double mu, double rho, double& w, double& z, double&
   e = mu / f;
 }
 
+/// Everything about one tree node, kept together so that each sweep over the tree streams
+/// one record per node.
+struct Node {
+  // problem
+  int parent = -1;      // -1: the fixed initial state
+  bool pinned = false;  // s is fixed at pin (a zero-width corridor)
+  double pin = 0.0;
+  Vec4 cost_diag, cost_lin;  // diagonal Hessian and gradient at zero of the cost
+  Side8 bound, mask, sign;   // mask 0 where there is no bound; sign = σ·mask
+  // iterate and step
+  Vec4 y, dy, ddy;  // ddy: a refinement of dy
+  Side8 w, z, e, f, dw, dz, de, df;
+  // per iteration
+  Side8 inv_w, inv_z, inv_e, inv_f;
+  Side8 cond;            // 1 / (e/f + w/z): curvature the eliminated bound adds to Y
+  Side8 rc, rf;          // bound-row and elastic-stationarity residuals
+  Side8 rhs;             // dz = cond·(rhs − σΔY) once w, e and f are eliminated
+  Side8 cwz, cef;        // affine cross products for the corrector
+  Vec4 grad;             // ∇cost − Σσz
+  Vec4 hdiag;            // Newton Hessian diagonal: cost plus bounds
+  Vec4 lin;              // Newton linear term
+  double pin_res = 0.0;  // pin − s
+  // Riccati: the jerk law Δj = k + gain·Δx_parent, and the sums children leave here
+  Eigen::Matrix3d p_full;     // cost-to-go Hessian of a pinned node's subtree
+  Eigen::Matrix3d schur_sum;  // Σ over children of their Schur complements
+  Eigen::Vector3d p_sum, adj_sum;
+  Eigen::Vector3d m_vec, gain;
+  double s_inv = 0.0, k_ff = 0.0;
+};
+
+/// What a residual sweep measures at the current iterate.
+struct Measures {
+  double mu = 0.0;      // mean complementarity
+  double primal = 0.0;  // largest bound-row, elastic or pin residual
+  double dual = 0.0;    // reduced gradient relative to scale
+  double scale = 1.0;   // largest net multiplier, at least 1
+};
+
+/// What a step does: its largest −dx/x over slacks and duals (for the fraction to
+/// boundary), and for the affine step c2 = Σ dw·dz + de·df, as its complementarity is
+/// Σ(w+αdw)(z+αdz) + (e+αde)(f+αdf) = (1 − α)·Σ(wz + ef) + α²·c2.
+struct StepSums {
+  double ratio = 0.0;
+  double c2 = 0.0;
+};
+
 }  // namespace
 
-/// Everything one solve needs, sized for the largest tree seen so far and reused.
+/// The tree and its sweeps, sized for the largest tree seen so far and reused.
 struct TreeIpmQpSolver::Workspace {
-  using Vectors = std::vector<double>[kComponents];
-
-  // tree shape (m, N, d) of the last setup; nodes = d + m(N − d)
-  int m = -1, n = -1, d = -1, nodes = 0;
-  double dt = -1.0;
-  double rho = 0.0;
-  std::vector<int> parent;  // -1: the fixed initial state
-  Eigen::Matrix3d a;        // x_{k+1} = a x_k + b j_k
+  int m = -1, n = -1, d = -1;  // shape of the last setup; nodes = d + m(N − d)
+  int count = 0;
+  double dt = -1.0, rho = 0.0, active = 0.0;
+  Eigen::Matrix3d a;  // x_{k+1} = a x_k + b j_k
+  Integrator ai;      // the same a, structured
   Eigen::Vector3d b;
   Eigen::RowVector3d pin_gain;  // jerk that keeps s_{k+1} fixed: j = pin_gain·x_k + Δ/b_s
-  Eigen::Matrix3d pin_a;        // a + b·pin_gain: the dynamics with that jerk
+  Eigen::Matrix3d pin_a;        // a + b·pin_gain: the dynamics under that jerk
+  std::vector<Node> nodes;
 
-  std::vector<double> cost_diag[kComponents];  // Hessian diagonal of the cost
-  std::vector<double> cost_lin[kComponents];   // gradient of the cost at zero
-  std::vector<double> y[kComponents];          // primal iterate
-  std::vector<double> dy[kComponents];         // primal step
-  std::vector<double> grad[kComponents];       // ∇cost − Σσz
-  std::vector<double> hdiag[kComponents];      // Newton Hessian diagonal (cost + bounds)
-  std::vector<double> lin[kComponents];        // Newton linear term
-  std::vector<double> model_grad[kComponents];  // gradient of the Newton model at the step
-  std::vector<double> ddy[kComponents];         // refinement of the step
-  std::vector<char> pinned;                    // s of the node is fixed (zero-width corridor)
-  std::vector<double> pin, pin_res;            // its value and pin − s
-  SideGroup side[kGroups];
-
-  // Riccati per node: P (cost-to-go Hessian of the subtree), S = G + BᵀPB, M = AᵀPB and
-  // the jerk law Δj = k + K·Δx_parent
-  std::vector<Eigen::Matrix3d> p_mat;
-  std::vector<Eigen::Vector3d> m_vec, gain, p_vec, adj;
-  std::vector<double> s_inv, k_ff;
-
-  void Reserve(int count);
-  int Node(int i, int k) const { return k <= d ? k - 1 : d + i * (n - d) + (k - d - 1); }
+  // branch nodes are stored step-major, so a sweep interleaves the m independent chains
+  int Index(int i, int k) const { return k <= d ? k - 1 : d + (k - d - 1) * m + i; }
   void SetShape(int branches, int steps, int decision, double step_dt);
   void Load(const MultiFutureQp& qp);
   void Initialize(const MultiFutureQp& qp);
-  double Residuals(double& primal, double& dual, double& scale);
-  void Factor();
-  void Direction(double target_mu, bool corrector, double scale);
-  void Riccati(const Vectors& l, bool with_pins, Vectors& out);
+  Measures ResidualsAndPredictor(double alpha);
+  void Corrector(double alpha_aff, double target_mu);
+  void FactorNode(Node& node);
+  void SweepNode(Node& node, const Vec4& lin, bool with_pins);
+  void Forward();
   double ModelResidual();
-  double ReducedGradient(const Vectors& g);
-  double MaxStep() const;
-  double PredictedMu(double alpha);
-  void Step(double alpha);
+  void Refine();
+  StepSums Recover(bool corrector, double alpha_aff, double target_mu);
   void Simulate(const MultiFutureQp& qp, std::vector<BranchTrajectory>& out) const;
 };
 
-void TreeIpmQpSolver::Workspace::Reserve(int count) {
-  if (static_cast<int>(parent.size()) >= count) return;
-  parent.resize(count);
-  for (int c = 0; c < kComponents; ++c) {
-    for (std::vector<double>* v :
-         {&cost_diag[c], &cost_lin[c], &y[c], &dy[c], &grad[c], &hdiag[c], &lin[c],
-          &model_grad[c], &ddy[c]}) {
-      v->resize(count);
-    }
-  }
-  pinned.resize(count);
-  pin.resize(count);
-  pin_res.resize(count);
-  for (SideGroup& g : side) g.Reserve(count);
-  p_mat.resize(count);
-  m_vec.resize(count);
-  gain.resize(count);
-  p_vec.resize(count);
-  adj.resize(count);
-  s_inv.resize(count);
-  k_ff.resize(count);
-}
-
-void TreeIpmQpSolver::Workspace::SetShape(int branches, int steps, int decision,
-                                          double step_dt) {
+void TreeIpmQpSolver::Workspace::SetShape(int branches, int steps, int decision, double step_dt) {
   if (branches != m || steps != n || decision != d) {
     m = branches;
     n = steps;
     d = decision;
-    nodes = d + m * (n - d);
-    Reserve(nodes);
-    for (int k = 1; k <= d; ++k) parent[k - 1] = k - 2;
+    count = d + m * (n - d);
+    if (static_cast<int>(nodes.size()) < count) nodes.resize(count);
+    for (int k = 1; k <= d; ++k) nodes[k - 1].parent = k - 2;
     for (int i = 0; i < m; ++i) {
-      for (int k = d + 1; k <= n; ++k) parent[Node(i, k)] = k == d + 1 ? d - 1 : Node(i, k - 1);
+      for (int k = d + 1; k <= n; ++k) {
+        nodes[Index(i, k)].parent = k == d + 1 ? d - 1 : Index(i, k - 1);
+      }
     }
   }
   if (step_dt != dt) {
     dt = step_dt;
     a << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
+    ai.h = dt;
+    ai.h2 = dt * dt / 2;
     b << dt * dt * dt / 6, dt * dt / 2, dt;
     pin_gain = -a.row(0) / b(0);
     pin_a = a + b * pin_gain;
@@ -192,11 +220,13 @@ void TreeIpmQpSolver::Workspace::Load(const MultiFutureQp& qp) {
   const Limits& lim = qp.limits;
   double total = 0.0;
   for (const QpBranch& br : qp.branches) total += br.probability;
-  for (int node = 0; node < nodes; ++node) {
+  active = 0.0;
+  for (int i = 0; i < count; ++i) {
+    Node& node = nodes[i];
     // the trunk carries every branch: weight Σp and the intersection of the corridors
-    const bool trunk = node < d;
-    const int k = trunk ? node + 1 : d + 1 + (node - d) % (n - d);
-    const int branch = trunk ? -1 : (node - d) / (n - d);
+    const bool trunk = i < d;
+    const int k = trunk ? i + 1 : d + 1 + (i - d) / m;
+    const int branch = trunk ? -1 : (i - d) % m;
     const double p = trunk ? total : qp.branches[branch].probability;
     double lo = -kInf, hi = kInf;
     if (trunk) {
@@ -208,296 +238,264 @@ void TreeIpmQpSolver::Workspace::Load(const MultiFutureQp& qp) {
       lo = qp.branches[branch].lb[k];
       hi = qp.branches[branch].ub[k];
     }
-    cost_diag[0][node] = 0.0;
-    cost_diag[1][node] = 2 * p * wt.w_v;
-    cost_diag[2][node] = 2 * p * wt.w_a;
-    cost_diag[3][node] = 2 * p * wt.w_j;
-    cost_lin[0][node] = k == n ? -p * wt.w_s : 0.0;
-    cost_lin[1][node] = -2 * p * wt.w_v * wt.v_ref;
-    cost_lin[2][node] = 0.0;
-    cost_lin[3][node] = 0.0;
-    pinned[node] = std::abs(hi - lo) <= kPinWidth;
-    pin[node] = pinned[node] ? 0.5 * (lo + hi) : 0.0;
-    const double bounds[kGroups] = {lo, hi, 0.0, lim.v_max, lim.a_min, lim.a_max, lim.j_min,
-                                    lim.j_max};
-    for (int g = 0; g < kGroups; ++g) {
-      const bool active = std::isfinite(bounds[g]) && !(g < 2 && pinned[node]);
-      side[g].bound[node] = active ? bounds[g] : 0.0;
-      side[g].mask[node] = active ? 1.0 : 0.0;
+    node.cost_diag = Vec4(0.0, 2 * p * wt.w_v, 2 * p * wt.w_a, 2 * p * wt.w_j);
+    node.cost_lin = Vec4(k == n ? -p * wt.w_s : 0.0, -2 * p * wt.w_v * wt.v_ref, 0.0, 0.0);
+    node.pinned = std::abs(hi - lo) <= kPinWidth;
+    node.pin = node.pinned ? 0.5 * (lo + hi) : 0.0;
+    const double bounds[8] = {lo, hi, 0.0, lim.v_max, lim.a_min, lim.a_max, lim.j_min, lim.j_max};
+    for (int g = 0; g < 8; ++g) {
+      const bool used = std::isfinite(bounds[g]) && !(g < 2 && node.pinned);
+      node.bound(g) = used ? bounds[g] : 0.0;
+      node.mask(g) = used ? 1.0 : 0.0;
+      node.sign(g) = used ? ((g & 1) ? -1.0 : 1.0) : 0.0;
     }
+    active += node.mask.sum();
+    node.schur_sum.setZero();
+    node.p_sum.setZero();
+    node.adj_sum.setZero();
   }
 }
 
 void TreeIpmQpSolver::Workspace::Initialize(const MultiFutureQp& qp) {
   // coast at zero jerk from the initial state; the elastic slacks make any point interior
   const Eigen::Vector3d x0(qp.initial.s, qp.initial.v, qp.initial.a);
-  for (int node = 0; node < nodes; ++node) {
-    const int par = parent[node];
-    const Eigen::Vector3d x =
-        a * (par < 0 ? x0 : Eigen::Vector3d(y[0][par], y[1][par], y[2][par]));
-    for (int c = 0; c < 3; ++c) y[c][node] = x(c);
-    y[3][node] = 0.0;
-  }
   const double mu = kInitialMuPerPenalty * rho;
-  for (int g = 0; g < kGroups; ++g) {
-    SideGroup& sg = side[g];
-    const double sigma = Sign(g);
-    const double* yc = y[ComponentOf(g)].data();
-    for (int i = 0; i < nodes; ++i) {
-      if (sg.mask[i] == 0.0) {
+  for (int i = 0; i < count; ++i) {
+    Node& node = nodes[i];
+    const Eigen::Vector3d xp = node.parent < 0 ? x0 : nodes[node.parent].y.head<3>().eval();
+    node.y << a * xp, 0.0;
+    node.dy.setZero();
+    const Side8 y8 = Expand(node.y);
+    for (int g = 0; g < 8; ++g) {
+      if (node.mask(g) == 0.0) {
         // unused: benign values that the mask keeps out of every sum and step
-        sg.w[i] = sg.z[i] = sg.e[i] = sg.f[i] = 1.0;
+        node.w(g) = node.z(g) = node.e(g) = node.f(g) = 1.0;
         continue;
       }
-      CentredSide(sigma * (yc[i] - sg.bound[i]), mu, rho, sg.w[i], sg.z[i], sg.e[i], sg.f[i]);
+      CentredSide(node.sign(g) * (y8(g) - node.bound(g)), mu, rho, node.w(g), node.z(g), node.e(g),
+                  node.f(g));
     }
+    node.dw.setZero();
+    node.dz.setZero();
+    node.de.setZero();
+    node.df.setZero();
   }
 }
 
-// Returns the mean complementarity. Sets primal to the largest bound-row, elastic and pin
-// residual, and dual to the reduced gradient (stationarity with the dynamics and pins
-// eliminated by the adjoint recursion) relative to the size of the multipliers.
-double TreeIpmQpSolver::Workspace::Residuals(double& primal, double& dual, double& scale) {
-  for (int c = 0; c < kComponents; ++c) {
-    for (int i = 0; i < nodes; ++i) grad[c][i] = cost_diag[c][i] * y[c][i] + cost_lin[c][i];
-  }
-  double comp = 0.0, active = 0.0;
-  primal = 0.0;
-  for (int g = 0; g < kGroups; ++g) {
-    SideGroup& sg = side[g];
-    const double sigma = Sign(g);
-    const double* yc = y[ComponentOf(g)].data();
-    double* gc = grad[ComponentOf(g)].data();
-    for (int i = 0; i < nodes; ++i) {
-      const double mk = sg.mask[i];
-      sg.rc[i] = mk * (sigma * (yc[i] - sg.bound[i]) + sg.e[i] - sg.w[i]);
-      sg.rf[i] = mk * (rho - sg.z[i] - sg.f[i]);
-      gc[i] -= mk * sigma * sg.z[i];
-      comp += mk * (sg.w[i] * sg.z[i] + sg.e[i] * sg.f[i]);
-      active += mk;
-      primal = std::max({primal, std::abs(sg.rc[i]), std::abs(sg.rf[i]) / rho});
+// Riccati factorization of one node, children first: they have added their Schur
+// complements to schur_sum. Adds this edge's Schur complement to the parent's.
+void TreeIpmQpSolver::Workspace::FactorNode(Node& node) {
+  Eigen::Matrix3d p = node.schur_sum;
+  p.diagonal() += node.hdiag.head<3>();
+  node.schur_sum.setZero();
+  const double g = node.hdiag(3);
+  if (!node.pinned && p.diagonal().maxCoeff() <= kPlainRiccatiLimit) {
+    // plain form: AᵀPA − MMᵀ/S loses only ε·|P| to cancellation, negligible while P is small
+    const Eigen::Vector3d pb = p * b;
+    node.s_inv = 1.0 / (g + b.dot(pb));
+    node.m_vec = ai.MulT(pb);
+    node.gain = -node.s_inv * node.m_vec;
+    if (node.parent >= 0) {
+      // gain = −M/S, so M·gainᵀ = −MMᵀ/S
+      nodes[node.parent].schur_sum += ai.Congruence(p) + node.m_vec * node.gain.transpose();
     }
+    return;
   }
-  scale = 1.0;
-  for (int c = 0; c < kComponents; ++c) {
-    for (int i = 0; i < nodes; ++i) {
-      scale = std::max(scale, std::abs(grad[c][i] - cost_diag[c][i] * y[c][i] - cost_lin[c][i]));
+  const Eigen::Matrix3d lt = SemidefiniteCholesky(p).transpose();
+  if (node.pinned) {
+    // the pin fixes the jerk: the parent sees P through pin_a plus the jerk cost G·KᵀK
+    node.p_full = p;
+    node.gain = pin_gain.transpose();
+    if (node.parent >= 0) {
+      const Eigen::Matrix3d w = lt * pin_a;
+      nodes[node.parent].schur_sum.noalias() +=
+          w.transpose() * w + g * node.gain * node.gain.transpose();
     }
+    return;
   }
-  for (int i = 0; i < nodes; ++i) {
-    pin_res[i] = pinned[i] ? pin[i] - y[0][i] : 0.0;
-    primal = std::max(primal, std::abs(pin_res[i]));
-  }
-  dual = ReducedGradient(grad) / scale;
-  return active > 0.0 ? comp / (2 * active) : 0.0;
+  // square-root form: with P = LLᵀ, Z = [√G 0; LᵀB LᵀA] has ZᵀZ = [S Mᵀ; M AᵀPA]; one
+  // Householder reflection of Z's first column leaves W with WᵀW = AᵀPA − MMᵀ/S, so the
+  // Schur complement is formed without cancelling huge barrier terms against each other
+  const Eigen::Vector3d ltb = lt * b;
+  const Eigen::Matrix3d lta = ai.RightMul(lt);
+  const double s = g + ltb.squaredNorm();
+  node.s_inv = 1.0 / s;
+  node.m_vec.noalias() = lta.transpose() * ltb;
+  node.gain = -node.s_inv * node.m_vec;
+  if (node.parent < 0) return;
+  // reflector v = [√G; LᵀB] + β e₁ with β = √S, so vᵀv = 2β(β + √G)
+  const double beta = std::sqrt(s);
+  const double tau = 1.0 / (beta * (std::sqrt(g) + beta));
+  const Eigen::Matrix3d w = lta - (tau * ltb) * node.m_vec.transpose();
+  nodes[node.parent].schur_sum.noalias() += w.transpose() * w;
 }
 
-void TreeIpmQpSolver::Workspace::Factor() {
-  for (int c = 0; c < kComponents; ++c) {
-    std::copy(cost_diag[c].begin(), cost_diag[c].begin() + nodes, hdiag[c].begin());
-  }
-  for (int g = 0; g < kGroups; ++g) {
-    SideGroup& sg = side[g];
-    double* h = hdiag[ComponentOf(g)].data();
-    for (int i = 0; i < nodes; ++i) {
-      sg.inv_w[i] = 1.0 / sg.w[i];
-      sg.inv_z[i] = 1.0 / sg.z[i];
-      sg.inv_e[i] = 1.0 / sg.e[i];
-      sg.inv_f[i] = 1.0 / sg.f[i];
-      // the eliminated pair (w, e) acts on Y like two springs in series
-      sg.cond[i] = sg.mask[i] / (sg.e[i] * sg.inv_f[i] + sg.w[i] * sg.inv_z[i]);
-      h[i] += sg.cond[i];
+// Backward Riccati sweep of one node for the Newton model ½ΔᵀHΔ + linᵀΔ: its feedforward
+// jerk, and its share of the parent's cost-to-go gradient. Pins move s by pin_res when
+// with_pins, else they hold it.
+void TreeIpmQpSolver::Workspace::SweepNode(Node& node, const Vec4& lin, bool with_pins) {
+  const Eigen::Vector3d p = lin.head<3>() + node.p_sum;
+  node.p_sum.setZero();
+  if (node.pinned) {
+    node.k_ff = with_pins ? node.pin_res / b(0) : 0.0;
+    if (node.parent >= 0) {
+      const Eigen::Vector3d dx = b * node.k_ff;  // the step of x when x_parent stays
+      nodes[node.parent].p_sum += pin_a.transpose() * (node.p_full * dx + p) +
+                                  node.gain * (node.hdiag(3) * node.k_ff + lin(3));
     }
+    return;
   }
-  // Riccati over the tree: children (higher index) before parents, the Schur complement
-  // of every edge added to its parent's P (branch chains first, then the trunk)
-  for (int i = 0; i < nodes; ++i) {
-    p_mat[i].setZero();
-    p_mat[i].diagonal() << hdiag[0][i], hdiag[1][i], hdiag[2][i];
-  }
-  for (int i = nodes - 1; i >= 0; --i) {
-    const int par = parent[i];
-    const Eigen::Matrix3d lt = SemidefiniteCholesky(p_mat[i]).transpose();
-    if (pinned[i]) {
-      // the pin fixes the jerk: the parent sees Pᵢ through pin_a plus the jerk cost G·KᵀK
-      gain[i] = pin_gain.transpose();
-      if (par >= 0) {
-        const Eigen::Matrix3d w = lt * pin_a;
-        p_mat[par].noalias() += w.transpose() * w + hdiag[3][i] * gain[i] * gain[i].transpose();
-      }
-      continue;
-    }
-    // square-root form: with P = LLᵀ, Z = [√G 0; LᵀB LᵀA] has ZᵀZ = [S Mᵀ; M AᵀPA]; one
-    // Householder reflection of Z's first column leaves W with WᵀW = AᵀPA − MMᵀ/S, so the
-    // Schur complement is formed without cancelling huge barrier terms against each other
-    const Eigen::Vector3d ltb = lt * b;
-    const Eigen::Matrix3d lta = lt * a;
-    const double s = hdiag[3][i] + ltb.squaredNorm();
-    s_inv[i] = 1.0 / s;
-    m_vec[i].noalias() = lta.transpose() * ltb;
-    gain[i] = -s_inv[i] * m_vec[i];
-    if (par < 0) continue;
-    // reflector v = [√G; LᵀB] + β e₁ with β = √S, so vᵀv = 2β(β + √G)
-    const double beta = std::sqrt(s);
-    const double tau = 1.0 / (beta * (std::sqrt(hdiag[3][i]) + beta));
-    const Eigen::Matrix3d w = lta - (tau * ltb) * m_vec[i].transpose();
-    p_mat[par].noalias() += w.transpose() * w;
-  }
+  node.k_ff = -(lin(3) + b.dot(p)) * node.s_inv;
+  if (node.parent >= 0) nodes[node.parent].p_sum += ai.MulT(p) + node.m_vec * node.k_ff;
 }
 
-// Newton direction for the current factorization. Predictor: complementarity target 0;
-// corrector: target_mu plus Mehrotra's second-order term from the stored affine step.
-void TreeIpmQpSolver::Workspace::Direction(double target_mu, bool corrector, double scale) {
-  for (int c = 0; c < kComponents; ++c) {
-    std::copy(grad[c].begin(), grad[c].begin() + nodes, lin[c].begin());
-  }
-  for (int g = 0; g < kGroups; ++g) {
-    SideGroup& sg = side[g];
-    const double sigma = Sign(g);
-    double* l = lin[ComponentOf(g)].data();
-    for (int i = 0; i < nodes; ++i) {
-      double rwz = sg.w[i] * sg.z[i];
-      double ref = sg.e[i] * sg.f[i];
-      if (corrector) {
-        rwz += sg.cwz[i] - target_mu;
-        ref += sg.cef[i] - target_mu;
-      }
-      sg.rwz[i] = rwz;
-      sg.ref[i] = ref;
-      sg.rhs[i] = -sg.rc[i] + (ref + sg.e[i] * sg.rf[i]) * sg.inv_f[i] - rwz * sg.inv_z[i];
-      l[i] -= sigma * sg.cond[i] * sg.rhs[i];
-    }
-  }
-  Riccati(lin, true, dy);
-  // one step of iterative refinement where roundoff (barrier terms far beyond the cost's
-  // scale) left the step short of solving its own model
-  if (ModelResidual() > kRefineTolerance * scale) {
-    Riccati(model_grad, false, ddy);
-    for (int c = 0; c < kComponents; ++c) {
-      for (int i = 0; i < nodes; ++i) dy[c][i] += ddy[c][i];
-    }
-  }
-  for (int g = 0; g < kGroups; ++g) {
-    SideGroup& sg = side[g];
-    const double sigma = Sign(g);
-    const double* dyc = dy[ComponentOf(g)].data();
-    for (int i = 0; i < nodes; ++i) {
-      const double mk = sg.mask[i];
-      const double dz = sg.cond[i] * (sg.rhs[i] - sigma * dyc[i]);
-      const double df = sg.rf[i] - dz;
-      sg.dz[i] = mk * dz;
-      sg.df[i] = mk * df;
-      sg.dw[i] = -mk * (sg.rwz[i] + sg.w[i] * dz) * sg.inv_z[i];
-      sg.de[i] = -mk * (sg.ref[i] + sg.e[i] * df) * sg.inv_f[i];
-    }
-  }
-}
-
-// Riccati solve of the Newton model ½ΔᵀHΔ + lᵀΔ with the current factor: backward for the
-// feedforward jerks, forward from the fixed initial state (its step is zero). Pins move s
-// by pin_res when with_pins, else they hold it.
-void TreeIpmQpSolver::Workspace::Riccati(const Vectors& l, bool with_pins, Vectors& out) {
-  for (int i = 0; i < nodes; ++i) p_vec[i] = Eigen::Vector3d(l[0][i], l[1][i], l[2][i]);
-  for (int i = nodes - 1; i >= 0; --i) {
-    const int par = parent[i];
-    if (pinned[i]) {
-      k_ff[i] = with_pins ? pin_res[i] / b(0) : 0.0;
-      if (par >= 0) {
-        const Eigen::Vector3d dx = b * k_ff[i];  // the step of x_i when x_parent stays
-        p_vec[par] += pin_a.transpose() * (p_mat[i] * dx + p_vec[i]) +
-                      gain[i] * (hdiag[3][i] * k_ff[i] + l[3][i]);
-      }
-      continue;
-    }
-    k_ff[i] = -(l[3][i] + b.dot(p_vec[i])) * s_inv[i];
-    if (par >= 0) p_vec[par] += a.transpose() * p_vec[i] + m_vec[i] * k_ff[i];
-  }
-  for (int i = 0; i < nodes; ++i) {
-    const int par = parent[i];
+// Forward Riccati sweep: the step dy of every node from the fixed initial state.
+void TreeIpmQpSolver::Workspace::Forward() {
+  for (int i = 0; i < count; ++i) {
+    Node& node = nodes[i];
     Eigen::Vector3d dxp = Eigen::Vector3d::Zero();
-    if (par >= 0) dxp = Eigen::Vector3d(out[0][par], out[1][par], out[2][par]);
-    const double du = k_ff[i] + gain[i].dot(dxp);
-    const Eigen::Vector3d dx = a * dxp + b * du;
-    out[0][i] = dx(0);
-    out[1][i] = dx(1);
-    out[2][i] = dx(2);
-    out[3][i] = du;
+    if (node.parent >= 0) dxp = nodes[node.parent].dy.head<3>();
+    const double du = node.k_ff + node.gain.dot(dxp);
+    node.dy << ai.Mul(dxp) + b * du, du;
   }
 }
 
-// Reduced gradient (max norm) of the Newton model at the step dy; leaves the model's
-// gradient HΔ + l in model_grad.
-double TreeIpmQpSolver::Workspace::ModelResidual() {
-  for (int c = 0; c < kComponents; ++c) {
-    for (int i = 0; i < nodes; ++i) model_grad[c][i] = hdiag[c][i] * dy[c][i] + lin[c][i];
-  }
-  return ReducedGradient(model_grad);
-}
-
-// Max-norm of the gradient g projected on the dynamics (and pins) by the adjoint recursion.
-double TreeIpmQpSolver::Workspace::ReducedGradient(const Vectors& g) {
-  double worst = 0.0;
-  for (int i = 0; i < nodes; ++i) adj[i] = Eigen::Vector3d(g[0][i], g[1][i], g[2][i]);
-  for (int i = nodes - 1; i >= 0; --i) {
-    const int par = parent[i];
-    if (pinned[i]) {
-      // the jerk is a function of the parent state: j = pin_gain·x_parent + const
-      if (par >= 0) adj[par] += pin_a.transpose() * adj[i] + pin_gain.transpose() * g[3][i];
+// Sweep 1 (backward): takes the pending step alpha·d, measures residuals, the adjoint
+// (reduced gradient), factors the Newton matrix and runs the predictor's backward sweep.
+Measures TreeIpmQpSolver::Workspace::ResidualsAndPredictor(double alpha) {
+  Measures out;
+  double comp = 0.0, dual = 0.0;
+  for (int i = count - 1; i >= 0; --i) {
+    Node& node = nodes[i];
+    if (alpha > 0.0) {
+      node.y += alpha * node.dy;
+      node.w += alpha * node.dw;
+      node.z += alpha * node.dz;
+      node.e += alpha * node.de;
+      node.f += alpha * node.df;
+    }
+    const Side8 y8 = Expand(node.y);
+    node.rc = node.sign * (y8 - node.bound) + node.mask * (node.e - node.w);
+    node.rf = node.mask * (rho - node.z - node.f);
+    const Vec4 net = Collapse(node.sign * node.z);
+    node.grad = node.cost_diag.cwiseProduct(node.y) + node.cost_lin - net;
+    comp += (node.mask * (node.w * node.z + node.e * node.f)).sum();
+    node.pin_res = node.pinned ? node.pin - node.y(0) : 0.0;
+    out.primal = std::max({out.primal, node.rc.abs().maxCoeff(), node.rf.abs().maxCoeff() / rho,
+                           std::abs(node.pin_res)});
+    out.scale = std::max(out.scale, net.cwiseAbs().maxCoeff());
+    // adjoint: the total derivative through the subtree, the dynamics (and pin) eliminated
+    const Eigen::Vector3d adj = node.grad.head<3>() + node.adj_sum;
+    node.adj_sum.setZero();
+    if (node.pinned) {
+      if (node.parent >= 0) {
+        nodes[node.parent].adj_sum += pin_a.transpose() * adj + pin_gain.transpose() * node.grad(3);
+      }
     } else {
-      worst = std::max(worst, std::abs(g[3][i] + b.dot(adj[i])));
-      if (par >= 0) adj[par] += a.transpose() * adj[i];
+      dual = std::max(dual, std::abs(node.grad(3) + b.dot(adj)));
+      if (node.parent >= 0) nodes[node.parent].adj_sum += ai.MulT(adj);
+    }
+    // Newton matrix: the bounds eliminated per scalar, then the Riccati factor
+    // three divisions per bound instead of five: 1/w and 1/z from 1/(wz), 1/e and 1/f
+    // from 1/(ef)
+    const Side8 inv_wz = (node.w * node.z).inverse();
+    const Side8 inv_ef = (node.e * node.f).inverse();
+    node.inv_w = node.z * inv_wz;
+    node.inv_z = node.w * inv_wz;
+    node.inv_e = node.f * inv_ef;
+    node.inv_f = node.e * inv_ef;
+    // the eliminated pair (w, e) acts on Y like two springs in series
+    node.cond = node.mask / (node.e * node.inv_f + node.w * node.inv_z);
+    node.hdiag = node.cost_diag + Collapse(node.cond);
+    FactorNode(node);
+    // predictor (complementarity target 0): rhs = −rc + (ef + e·rf)/f − wz/z
+    node.rhs = node.e * (1.0 + node.rf * node.inv_f) - node.w - node.rc;
+    node.lin = node.grad - Collapse(node.sign * node.cond * node.rhs);
+    SweepNode(node, node.lin, true);
+  }
+  out.mu = active > 0.0 ? comp / (2 * active) : 0.0;
+  out.dual = dual / out.scale;
+  return out;
+}
+
+// Sweep 3 (backward): the corrector's right-hand side (centring target_mu, the affine
+// cross products scaled by the affine step) and its backward Riccati sweep.
+void TreeIpmQpSolver::Workspace::Corrector(double alpha_aff, double target_mu) {
+  for (int i = count - 1; i >= 0; --i) {
+    Node& node = nodes[i];
+    const Side8 rwz = node.w * node.z + alpha_aff * node.cwz - target_mu;
+    const Side8 ref = node.e * node.f + alpha_aff * node.cef - target_mu;
+    node.rhs = (ref + node.e * node.rf) * node.inv_f - rwz * node.inv_z - node.rc;
+    node.lin = node.grad - Collapse(node.sign * node.cond * node.rhs);
+    SweepNode(node, node.lin, true);
+  }
+}
+
+// Reduced gradient (max norm) of the Newton model ½ΔᵀHΔ + linᵀΔ at the current step:
+// zero in exact arithmetic.
+double TreeIpmQpSolver::Workspace::ModelResidual() {
+  double worst = 0.0;
+  for (int i = count - 1; i >= 0; --i) {
+    Node& node = nodes[i];
+    const Vec4 g = node.hdiag.cwiseProduct(node.dy) + node.lin;
+    const Eigen::Vector3d adj = g.head<3>() + node.adj_sum;
+    node.adj_sum.setZero();
+    if (node.pinned) {
+      if (node.parent >= 0) {
+        nodes[node.parent].adj_sum += pin_a.transpose() * adj + pin_gain.transpose() * g(3);
+      }
+    } else {
+      worst = std::max(worst, std::abs(g(3) + b.dot(adj)));
+      if (node.parent >= 0) nodes[node.parent].adj_sum += ai.MulT(adj);
     }
   }
   return worst;
 }
 
-// Largest step in (0, 1] that keeps every slack and dual positive (fraction to boundary).
-double TreeIpmQpSolver::Workspace::MaxStep() const {
-  double worst = 0.0;
-  for (int g = 0; g < kGroups; ++g) {
-    const SideGroup& sg = side[g];
-    for (int i = 0; i < nodes; ++i) {
-      worst = std::max({worst, -sg.dw[i] * sg.inv_w[i], -sg.dz[i] * sg.inv_z[i],
-                        -sg.de[i] * sg.inv_e[i], -sg.df[i] * sg.inv_f[i]});
-    }
+// One step of iterative refinement: solves the model again with its residual gradient as
+// the linear term (pins held) and adds the correction.
+void TreeIpmQpSolver::Workspace::Refine() {
+  for (int i = count - 1; i >= 0; --i) {
+    Node& node = nodes[i];
+    SweepNode(node, node.hdiag.cwiseProduct(node.dy) + node.lin, false);
   }
-  return worst > kStepFraction ? kStepFraction / worst : 1.0;
+  for (int i = 0; i < count; ++i) {
+    Node& node = nodes[i];
+    Eigen::Vector3d dxp = Eigen::Vector3d::Zero();
+    if (node.parent >= 0) dxp = nodes[node.parent].ddy.head<3>();
+    const double du = node.k_ff + node.gain.dot(dxp);
+    node.ddy << ai.Mul(dxp) + b * du, du;
+  }
+  for (int i = 0; i < count; ++i) nodes[i].dy += nodes[i].ddy;
 }
 
-// Mean complementarity after a step alpha along the current direction; also stores the
-// direction's cross products for Mehrotra's corrector.
-double TreeIpmQpSolver::Workspace::PredictedMu(double alpha) {
-  // the second-order term scaled by the affine step: at full size it overshoots (and can
-  // cycle) when a short affine step shows the linearization is poor
-  const double corr_scale = alpha;
-  double comp = 0.0, active = 0.0;
-  for (int g = 0; g < kGroups; ++g) {
-    SideGroup& sg = side[g];
-    for (int i = 0; i < nodes; ++i) {
-      const double mk = sg.mask[i];
-      comp += mk * ((sg.w[i] + alpha * sg.dw[i]) * (sg.z[i] + alpha * sg.dz[i]) +
-                    (sg.e[i] + alpha * sg.de[i]) * (sg.f[i] + alpha * sg.df[i]));
-      active += mk;
-      sg.cwz[i] = corr_scale * sg.dw[i] * sg.dz[i];
-      sg.cef[i] = corr_scale * sg.de[i] * sg.df[i];
+// Recovers the eliminated bound variables from dy and measures the step: the largest
+// ratio for the fraction to boundary and the complementarity polynomial. The predictor
+// also keeps its cross products for the corrector.
+StepSums TreeIpmQpSolver::Workspace::Recover(bool corrector, double alpha_aff, double target_mu) {
+  StepSums out;
+  for (int i = 0; i < count; ++i) {
+    Node& node = nodes[i];
+    const Side8 dy8 = Expand(node.dy);
+    const Side8 rwz = corrector ? (node.w * node.z + alpha_aff * node.cwz - target_mu).eval()
+                                : (node.w * node.z).eval();
+    const Side8 ref = corrector ? (node.e * node.f + alpha_aff * node.cef - target_mu).eval()
+                                : (node.e * node.f).eval();
+    node.dz = node.cond * (node.rhs - node.sign * dy8);
+    node.df = node.rf - node.dz;
+    node.dw = -node.mask * (rwz + node.w * node.dz) * node.inv_z;
+    node.de = -node.mask * (ref + node.e * node.df) * node.inv_f;
+    out.ratio = std::max(out.ratio, ((-node.dw * node.inv_w).max(-node.dz * node.inv_z))
+                                        .max((-node.de * node.inv_e).max(-node.df * node.inv_f))
+                                        .maxCoeff());
+    if (!corrector) {
+      // the affine step solves z·dw + w·dz = −wz exactly, so only the α² term is needed
+      node.cwz = node.dw * node.dz;
+      node.cef = node.de * node.df;
+      out.c2 += (node.cwz + node.cef).sum();
     }
   }
-  return active > 0.0 ? comp / (2 * active) : 0.0;
-}
-
-void TreeIpmQpSolver::Workspace::Step(double alpha) {
-  for (int c = 0; c < kComponents; ++c) {
-    for (int i = 0; i < nodes; ++i) y[c][i] += alpha * dy[c][i];
-  }
-  for (int g = 0; g < kGroups; ++g) {
-    SideGroup& sg = side[g];
-    for (int i = 0; i < nodes; ++i) {
-      sg.w[i] += alpha * sg.dw[i];
-      sg.z[i] += alpha * sg.dz[i];
-      sg.e[i] += alpha * sg.de[i];
-      sg.f[i] += alpha * sg.df[i];
-    }
-  }
+  return out;
 }
 
 void TreeIpmQpSolver::Workspace::Simulate(const MultiFutureQp& qp,
@@ -515,7 +513,7 @@ void TreeIpmQpSolver::Workspace::Simulate(const MultiFutureQp& qp,
     br.a[0] = qp.initial.a;
     // exact dynamics from the jerks (clipped to their limits), so only bounds can be off
     for (int k = 0; k < n; ++k) {
-      const double j = std::min(std::max(y[3][Node(i, k + 1)], lim.j_min), lim.j_max);
+      const double j = std::min(std::max(nodes[Index(i, k + 1)].y(3), lim.j_min), lim.j_max);
       br.j[k] = j;
       br.s[k + 1] = br.s[k] + br.v[k] * dt + br.a[k] * dt * dt / 2 + j * dt * dt * dt / 6;
       br.v[k + 1] = br.v[k] + br.a[k] * dt + j * dt * dt / 2;
@@ -541,26 +539,39 @@ QpSolution TreeIpmQpSolver::Solve(const MultiFutureQp& problem) {
   QpSolution solution;
   bool converged = false;
   int iter = 0;
+  double alpha = 0.0;  // the step taken last, applied by the next sweep
   for (;; ++iter) {
-    double primal = 0.0, dual = 0.0, scale = 1.0;
-    const double mu = ws.Residuals(primal, dual, scale);
+    const Measures at = ws.ResidualsAndPredictor(alpha);
     // with multipliers of size λ the barrier curvature λ²/μ must stay far from 1/ε, so
     // large multipliers (an infeasible problem's are near ρ) end the descent earlier
-    const double mu_target = std::max(options_.mu_tolerance, kCurvatureFloor * scale * scale);
-    if (mu <= mu_target && primal <= kPrimalTolerance && dual <= options_.dual_tolerance) {
+    const double mu_target = std::max(options_.mu_tolerance, kCurvatureFloor * at.scale * at.scale);
+    if (at.mu <= mu_target && at.primal <= kPrimalTolerance && at.dual <= options_.dual_tolerance) {
       converged = true;
       break;
     }
     if (iter >= options_.max_iterations) break;
-    ws.Factor();
     // Mehrotra predictor: the affine-scaling step and the complementarity it would reach
-    ws.Direction(0.0, false, scale);
-    const double mu_aff = ws.PredictedMu(ws.MaxStep());
-    const double ratio = std::min(1.0, mu_aff / mu);
-    // corrector: centring σμ with σ = (μ_aff/μ)³ plus the (scaled) second-order term
-    ws.Direction(ratio * ratio * ratio * mu, true, scale);
-    const double alpha = ws.MaxStep();
-    ws.Step(alpha);
+    ws.Forward();
+    const StepSums aff = ws.Recover(false, 0.0, 0.0);
+    // fraction to boundary, nearer 1 as μ falls (relative to the multipliers) for a fast
+    // endgame
+    const double tau = std::max(kMinStepFraction, 1.0 - at.mu / at.scale);
+    const double alpha_aff = aff.ratio > tau ? tau / aff.ratio : 1.0;
+    const double mu_aff =
+        (1.0 - alpha_aff) * at.mu + alpha_aff * alpha_aff * aff.c2 / (2 * std::max(ws.active, 1.0));
+    const double ratio = std::clamp(mu_aff / at.mu, 0.0, 1.0);
+    // corrector: centring σμ with σ = (μ_aff/μ)³ plus the second-order term, scaled by the
+    // affine step (at full size it overshoots, and can cycle, when that step is short)
+    const double target_mu = ratio * ratio * ratio * at.mu;
+    ws.Corrector(alpha_aff, target_mu);
+    ws.Forward();
+    // one step of iterative refinement where roundoff (barrier terms far beyond the
+    // cost's scale) left the step short of solving its own model
+    if (at.mu < kRefineBelowMu * at.scale && ws.ModelResidual() > kRefineTolerance * at.scale) {
+      ws.Refine();
+    }
+    const StepSums step = ws.Recover(true, alpha_aff, target_mu);
+    alpha = step.ratio > tau ? tau / step.ratio : 1.0;
   }
   solution.iterations = iter;
   if (!converged) {

@@ -2,12 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "planner/qp_solver.h"
 #include "planner/qp_verify.h"
@@ -43,7 +42,8 @@ BranchTrajectory UnconstrainedOptimum(const MultiFutureQp& qp) {
   for (int k = 1; k <= n; ++k) {
     const Eigen::RowVectorXd fv = sens[k].row(1), fa = sens[k].row(2);
     h += 2 * w.w_v * fv.transpose() * fv + 2 * w.w_a * fa.transpose() * fa;
-    g += 2 * w.w_v * (free[k](1) - w.v_ref) * fv.transpose() + 2 * w.w_a * free[k](2) * fa.transpose();
+    g += 2 * w.w_v * (free[k](1) - w.v_ref) * fv.transpose() +
+         2 * w.w_a * free[k](2) * fa.transpose();
   }
   g -= w.w_s * sens[n].row(0).transpose();
   const Eigen::VectorXd j = h.ldlt().solve(-g);

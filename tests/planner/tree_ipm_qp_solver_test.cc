@@ -45,7 +45,8 @@ double IndependentViolation(const MultiFutureQp& qp, const QpSolution& sol) {
     for (int k = 1; k <= n; ++k) {
       const double j = b.j[k - 1];
       outside(j, l.j_min, l.j_max);
-      const double s = b.s[k - 1] + dt * b.v[k - 1] + dt * dt * b.a[k - 1] / 2 + dt * dt * dt * j / 6;
+      const double s =
+          b.s[k - 1] + dt * b.v[k - 1] + dt * dt * b.a[k - 1] / 2 + dt * dt * dt * j / 6;
       const double v = b.v[k - 1] + dt * b.a[k - 1] + dt * dt * j / 2;
       const double a = b.a[k - 1] + dt * j;
       outside(b.s[k], s, s);
@@ -85,9 +86,9 @@ QpStatus ExpectAgreement(const MultiFutureQp& qp, const std::string& what) {
   const QpSolution ref = ipopt.Solve(qp);
   EXPECT_TRUE(ref.status == QpStatus::kOptimal || ref.status == QpStatus::kInfeasible)
       << what << ": ipopt " << ToString(ref.status);
-  EXPECT_EQ(fast.status, ref.status) << what << ": tree_ipm " << ToString(fast.status)
-                                     << " (" << fast.iterations << " iterations), ipopt "
-                                     << ToString(ref.status);
+  EXPECT_EQ(fast.status, ref.status)
+      << what << ": tree_ipm " << ToString(fast.status) << " (" << fast.iterations
+      << " iterations), ipopt " << ToString(ref.status);
   if (fast.status == QpStatus::kOptimal) {
     EXPECT_LE(IndependentViolation(qp, fast), kQpFeasibilityTol) << what;
     EXPECT_NEAR(fast.cost, TreeCost(qp, fast.branches), 1e-9 * (1 + std::abs(fast.cost)));
@@ -101,8 +102,7 @@ QpStatus ExpectAgreement(const MultiFutureQp& qp, const std::string& what) {
 
 std::string Describe(int index, const MultiFutureQp& qp) {
   return "problem " + std::to_string(index) + " (m=" + std::to_string(qp.branches.size()) +
-         " N=" + std::to_string(qp.horizon.steps) + " d=" + std::to_string(qp.decision_step) +
-         ")";
+         " N=" + std::to_string(qp.horizon.steps) + " d=" + std::to_string(qp.decision_step) + ")";
 }
 
 TEST(TreeIpmQpSolver, IsTheDefaultBackend) {
