@@ -114,11 +114,19 @@ TEST(TreeIpmQpSolver, IsTheDefaultBackend) {
   EXPECT_EQ(TreeIpmQpSolver().name(), "tree_ipm");
 }
 
+// Problems in the agreement test: Ipopt needs about 40 ms each, and under AddressSanitizer
+// (whose allocator Ipopt's many allocations go through) about ten times that.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kDefaultAgreementProblems = 60;
+#else
+constexpr int kDefaultAgreementProblems = 500;
+#endif
+
 // The main property: on generated problems of every shape, feasible and infeasible, the
 // tree IPM gives Ipopt's verdict, cost and trajectories. DDPLAN_QP_AGREEMENT_PROBLEMS
-// changes the count (500 by default; sanitizer builds may use fewer).
+// overrides the count.
 TEST(TreeIpmQpSolver, AgreesWithIpoptOnGeneratedProblems) {
-  int count = 500;
+  int count = kDefaultAgreementProblems;
   if (const char* env = std::getenv("DDPLAN_QP_AGREEMENT_PROBLEMS")) count = std::atoi(env);
   std::mt19937 rng(20240611);
   TreeIpmQpSolver tree;  // one solver for all: its workspace is reused across shapes
