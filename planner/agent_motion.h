@@ -21,7 +21,8 @@ struct Pose2 {
 /// An agent that starts at the route's first point at t = 0 and follows it.
 class AgentMotion final {
  public:
-  AgentMotion(Path route, SpeedProfile speed) : route_(std::move(route)), speed_(std::move(speed)) {}
+  AgentMotion(Path route, SpeedProfile speed)
+      : route_(std::move(route)), speed_(std::move(speed)) {}
 
   /// Arc length along the route at time t ≥ 0 (held at the route's end: the agent stops).
   double ArcAt(double t) const;

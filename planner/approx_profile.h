@@ -6,9 +6,8 @@
 /// the largest possible safety margin, then split a straight proposal at its largest violation
 /// of the lower or upper bound, alternating between the two, until no part violates either.
 
-#include <optional>
-
 #include <Eigen/Dense>
+#include <optional>
 
 namespace ddp::planner {
 

@@ -7,9 +7,8 @@
 /// The worst case is 2^k basins (the appendix's "frogger" scene): enumeration is depth-first
 /// with pruning and a cap, and reports how much the cap left out.
 
-#include <vector>
-
 #include <Eigen/Dense>
+#include <vector>
 
 #include "planner/limits.h"
 #include "planner/plan.h"
@@ -42,8 +41,8 @@ struct ObstacleSteps {
 ObstacleSteps SampleObstacle(const StObstacle& obstacle, const Horizon& horizon);
 
 struct BasinOptions {
-  int cap = 64;                ///< at most this many basins per future
-  long node_budget = 20000;    ///< at most this many partial assignments visited per future
+  int cap = 64;              ///< at most this many basins per future
+  long node_budget = 20000;  ///< at most this many partial assignments visited per future
 };
 
 /// Depth-first enumeration of the basins of one future. Obstacles are branched in order of

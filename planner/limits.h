@@ -23,7 +23,8 @@ struct Limits {
   double j_max = 10.0;
 };
 
-/// Weights of the cost  Σ_{k=1..N}[w_v (v_k − v_ref)² + w_a a_k²] + Σ_{k=0..N−1} w_j j_k² − w_s s_N.
+/// Weights of the cost  Σ_{k=1..N}[w_v (v_k − v_ref)² + w_a a_k²] + Σ_{k=0..N−1} w_j j_k² − w_s
+/// s_N.
 struct Weights {
   double v_ref = 3.0;
   double w_v = 1.0;

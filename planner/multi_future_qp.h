@@ -16,10 +16,9 @@
 /// Bounds at steps 1..N: lb_i[k] ≤ s_k ≤ ub_i[k], 0 ≤ v_k ≤ v_max, a_min ≤ a_k ≤ a_max;
 /// j_min ≤ j_k ≤ j_max at steps 0..N−1. Infinite s bounds mean "no bound".
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "planner/limits.h"
 

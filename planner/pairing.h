@@ -6,10 +6,9 @@
 /// basin per future (c̄^m multi-future problems), combine each basin with the basins of the
 /// other futures whose approximate profiles (Algorithm 1) are closest to it (O(c̄) problems).
 
+#include <Eigen/Dense>
 #include <cstddef>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace ddp::planner {
 

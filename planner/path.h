@@ -4,9 +4,8 @@
 /// A planar polyline parametrised by arc length: the ego's reference path, an agent's
 /// hypothesised route. Beyond its ends the path continues straight along the end segments.
 
-#include <vector>
-
 #include <Eigen/Dense>
+#include <vector>
 
 namespace ddp::planner {
 
@@ -15,9 +14,9 @@ using Point2 = Eigen::Vector2d;
 
 /// Where a point lies relative to a path.
 struct PathProjection {
-  double s = 0.0;        ///< arc length of the closest point (clamped to [0, length])
-  double lateral = 0.0;  ///< signed offset, positive to the left of the direction of travel
-  double distance = 0.0; ///< Euclidean distance to the closest point
+  double s = 0.0;         ///< arc length of the closest point (clamped to [0, length])
+  double lateral = 0.0;   ///< signed offset, positive to the left of the direction of travel
+  double distance = 0.0;  ///< Euclidean distance to the closest point
 };
 
 /// Immutable polyline with precomputed cumulative arc length.

@@ -43,15 +43,15 @@ struct PlanBranch {
 
 /// How the plan was found; written under "stats" in the plan JSON.
 struct PlanStats {
-  std::vector<int> basins;            ///< basins found per (kept) future
-  std::vector<int> basins_cut;        ///< partial assignments the enumeration cap left out
-  int problems = 0;                   ///< multi-future problems (basin pairings) formed
-  int problems_solved = 0;            ///< of those, how many reached the QP solver
-  int qp_solves = 0;                  ///< QPs solved, decision-time search included
-  double solve_ms = 0.0;              ///< wall time of the whole planning call
+  std::vector<int> basins;                   ///< basins found per (kept) future
+  std::vector<int> basins_cut;               ///< partial assignments the enumeration cap left out
+  int problems = 0;                          ///< multi-future problems (basin pairings) formed
+  int problems_solved = 0;                   ///< of those, how many reached the QP solver
+  int qp_solves = 0;                         ///< QPs solved, decision-time search included
+  double solve_ms = 0.0;                     ///< wall time of the whole planning call
   std::vector<std::string> dropped_futures;  ///< below the probability floor
-  std::string solver;                 ///< QP backend used
-  int reveal_step = 0;                ///< the step nearest the reveal time (search mode)
+  std::string solver;                        ///< QP backend used
+  int reveal_step = 0;                       ///< the step nearest the reveal time (search mode)
 };
 
 struct Plan {

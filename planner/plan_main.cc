@@ -2,15 +2,14 @@
 // Exit status: 0 plan printed; 2 bad input or usage (one line on stderr naming the field);
 // 1 an internal error. Nothing is printed on stdout unless the whole plan is ready.
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <exception>
-#include <stdexcept>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "planner/plan_json.h"
 #include "planner/problem_json.h"
@@ -31,8 +30,9 @@ std::string JoinNames() {
 
 int main(int argc, char** argv) {
   using namespace ddp::planner;
-  CLI::App app{"Delayed-decision multi-future speed planner: reads a planning problem (JSON), "
-               "prints the plan (JSON) on stdout."};
+  CLI::App app{
+      "Delayed-decision multi-future speed planner: reads a planning problem (JSON), "
+      "prints the plan (JSON) on stdout."};
   std::string path;
   PlannerOptions options;
   std::string pairing = "closest";

@@ -68,7 +68,8 @@ StObstacle ObstacleFromJson(const json& o, const std::string& path) {
   if (!o.is_object()) throw ProblemError(path, "must be an object");
   StObstacle out;
   out.agent = OptionalString(o, path, "agent", "");
-  const bool rect = o.contains("t0") || o.contains("t1") || o.contains("s_lo") || o.contains("s_hi");
+  const bool rect =
+      o.contains("t0") || o.contains("t1") || o.contains("s_lo") || o.contains("s_hi");
   const bool band = o.contains("samples");
   if (rect && band) {
     throw ProblemError(path, "is either a rectangle {t0, t1, s_lo, s_hi} or a band {samples}");
@@ -206,8 +207,8 @@ PlanningProblem ProblemFromJson(const json& doc) {
     p.futures.push_back(std::move(fut));
   }
   if (std::abs(total - 1.0) > 1e-6) {
-    throw ProblemError("futures", "probabilities sum to " + std::to_string(total) +
-                                      ", must sum to 1 within 1e-6");
+    throw ProblemError(
+        "futures", "probabilities sum to " + std::to_string(total) + ", must sum to 1 within 1e-6");
   }
   return p;
 }

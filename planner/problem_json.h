@@ -4,10 +4,9 @@
 /// Parsing and validation of the planning problem (interfaces.md §1) into a PlanningProblem
 /// that cannot be invalid. Every error names the offending field by its JSON path.
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "planner/planning_problem.h"
 

@@ -59,8 +59,8 @@ double MaxViolation(const MultiFutureQp& problem, const std::vector<BranchTrajec
     // trunk: identical states over 0..d and jerks over 0..d−1
     const BranchTrajectory& r = branches[0];
     for (int k = 0; k <= problem.decision_step; ++k) {
-      worst = std::max({worst, std::abs(b.s[k] - r.s[k]), std::abs(b.v[k] - r.v[k]),
-                        std::abs(b.a[k] - r.a[k])});
+      worst = std::max(
+          {worst, std::abs(b.s[k] - r.s[k]), std::abs(b.v[k] - r.v[k]), std::abs(b.a[k] - r.a[k])});
       if (k < problem.decision_step) worst = std::max(worst, std::abs(b.j[k] - r.j[k]));
     }
   }

@@ -49,10 +49,10 @@ ReachEnvelope ComputeReachEnvelope(const Horizon& horizon, const EgoState& x0,
                                    const Limits& limits) {
   const double v_cap = std::max(x0.v, limits.v_max);
   ReachEnvelope env;
-  env.s_max = Extreme(horizon, x0, limits.j_max, std::max(limits.a_max, x0.a), v_cap,
-                      limits.j_max, true);
-  env.s_min = Extreme(horizon, x0, limits.j_min, std::min(limits.a_min, x0.a), v_cap,
-                      limits.j_max, false);
+  env.s_max =
+      Extreme(horizon, x0, limits.j_max, std::max(limits.a_max, x0.a), v_cap, limits.j_max, true);
+  env.s_min =
+      Extreme(horizon, x0, limits.j_min, std::min(limits.a_min, x0.a), v_cap, limits.j_max, false);
   return env;
 }
 

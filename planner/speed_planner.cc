@@ -38,15 +38,14 @@ Kept ApplyFloor(const PlanningProblem& p, double floor, PlanStats* stats) {
   }
   if (kept.index.empty()) {
     // every future under the floor: keep the most probable one rather than none
-    const auto it = std::max_element(p.futures.begin(), p.futures.end(),
-                                     [](const Future& a, const Future& b) {
-                                       return a.probability < b.probability;
-                                     });
+    const auto it = std::max_element(
+        p.futures.begin(), p.futures.end(),
+        [](const Future& a, const Future& b) { return a.probability < b.probability; });
     const int i = static_cast<int>(it - p.futures.begin());
     kept.index.push_back(i);
     total = p.futures[i].probability;
-    stats->dropped_futures.erase(std::find(stats->dropped_futures.begin(),
-                                           stats->dropped_futures.end(), p.futures[i].name));
+    stats->dropped_futures.erase(
+        std::find(stats->dropped_futures.begin(), stats->dropped_futures.end(), p.futures[i].name));
   }
   for (int i : kept.index) {
     kept.prob.push_back(total > 0 ? p.futures[i].probability / total
@@ -108,8 +107,7 @@ FutureBasins BasinsOf(const Future& f, const PlanningProblem& p, const ReachEnve
 
 std::optional<Candidate> SolveBest(const std::vector<FutureBasins>& fb,
                                    const std::vector<double>& prob, const PlanningProblem& p,
-                                   const PlannerOptions& opts, QpSolver& solver,
-                                   PlanStats* stats) {
+                                   const PlannerOptions& opts, QpSolver& solver, PlanStats* stats) {
   for (const FutureBasins& f : fb) {
     if (f.basins.empty()) return std::nullopt;  // a future nothing can serve
   }
@@ -256,7 +254,7 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& p) {
   const int n = p.horizon.steps;
 
   // which futures are planned for, and as what
-  std::vector<Future> planned;     // the futures the QP sees (one merged for conservative)
+  std::vector<Future> planned;  // the futures the QP sees (one merged for conservative)
   std::vector<double> planned_p;
   int most_probable = kept.index.front();
   for (int i : kept.index) {
@@ -373,8 +371,7 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& p) {
   }
   plan.cost = PlanCost(plan, p.weights);
   plan.stats.solve_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start)
-          .count();
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   previous_ = plan;
   return plan;
 }

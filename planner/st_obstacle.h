@@ -32,8 +32,7 @@ struct StObstacle {
   std::vector<BandSample> samples;
 
   /// The rectangle t ∈ [t0, t1], s ∈ (s_lo, s_hi).
-  static StObstacle Rectangle(std::string agent, double t0, double t1, double s_lo,
-                              double s_hi);
+  static StObstacle Rectangle(std::string agent, double t0, double t1, double s_lo, double s_hi);
 
   /// Blocked interval at time t, or nothing when t lies outside [t_first, t_last].
   /// Times within 1e-9 s of the span's ends count as inside (steps land on k·dt).

@@ -56,8 +56,7 @@ int StepsPer(double rate_hz, double timestep, const char* what) {
 // What the twin observes of an agent: its pose, with optional Gaussian noise (seeded).
 class AgentObserver {
  public:
-  AgentObserver(const ObservationNoise& noise, std::uint64_t seed)
-      : noise_(noise), rng_(seed) {}
+  AgentObserver(const ObservationNoise& noise, std::uint64_t seed) : noise_(noise), rng_(seed) {}
   planner::AgentObservation Observe(const planner::Pose2& pose, double speed, double t) {
     planner::AgentObservation o{t, pose.x, pose.y, speed};
     if (noise_.position > 0) {
@@ -167,8 +166,8 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
       for (size_t i = 0; i < sc.agents.size(); ++i) {
         for (int h = 0; h < static_cast<int>(beliefs[i].hypotheses().size()); ++h) {
           obs[i].push_back(planner::ObstaclesFromTrajectory(
-              path, ego_fp, beliefs[i].Predict(h, now, horizon), agent_fp[i],
-              opt.planning_margin_m, sc.agents[i].name));
+              path, ego_fp, beliefs[i].Predict(h, now, horizon), agent_fp[i], opt.planning_margin_m,
+              sc.agents[i].name));
         }
       }
       planner::PlanningProblem problem;

@@ -5,11 +5,10 @@
 
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace ddp::twin {
 
@@ -28,11 +27,11 @@ struct RunMetrics {
   double min_clearance_m = 0.0;  ///< smallest ego–agent footprint distance (0 when touching)
   bool reached_goal = false;
   std::optional<double> time_to_goal_s;
-  double progress_m = 0.0;       ///< arc length covered along the ego path
-  double min_speed_mps = 0.0;    ///< lowest speed before the goal
-  double max_decel_mps2 = 0.0;   ///< largest deceleration (10 Hz speed differences)
-  double rms_jerk_mps3 = 0.0;    ///< RMS of the second difference of speed at 10 Hz
-  TimingSummary plan_ms;         ///< wall time per planning cycle
+  double progress_m = 0.0;      ///< arc length covered along the ego path
+  double min_speed_mps = 0.0;   ///< lowest speed before the goal
+  double max_decel_mps2 = 0.0;  ///< largest deceleration (10 Hz speed differences)
+  double rms_jerk_mps3 = 0.0;   ///< RMS of the second difference of speed at 10 Hz
+  TimingSummary plan_ms;        ///< wall time per planning cycle
   int cycles = 0;
   int fallbacks = 0;
   int emergencies = 0;

@@ -13,8 +13,9 @@ std::vector<SweepCase> EnumerateSweep(const std::vector<Scenario>& scenarios) {
     while (true) {
       Scenario s = sc;
       for (size_t i = 0; i < s.agents.size(); ++i) s.agents[i].truth = pick[i];
-      for (planner::PlannerKind k : {planner::PlannerKind::kMulti, planner::PlannerKind::kMostLikely,
-                                     planner::PlannerKind::kConservative}) {
+      for (planner::PlannerKind k :
+           {planner::PlannerKind::kMulti, planner::PlannerKind::kMostLikely,
+            planner::PlannerKind::kConservative}) {
         cases.push_back({s, k});
       }
       int i = static_cast<int>(pick.size()) - 1;
@@ -52,11 +53,10 @@ std::vector<std::string> FailedExpectations(const Scenario& sc, const RunMetrics
     if (e.min_clearance_m && !(m.min_clearance_m >= *e.min_clearance_m)) {
       why << "min_clearance_m " << m.min_clearance_m << " < " << *e.min_clearance_m << "; ";
     }
-    if (e.max_time_to_goal_s &&
-        !(m.time_to_goal_s && *m.time_to_goal_s <= *e.max_time_to_goal_s)) {
+    if (e.max_time_to_goal_s && !(m.time_to_goal_s && *m.time_to_goal_s <= *e.max_time_to_goal_s)) {
       why << "time_to_goal_s "
-          << (m.time_to_goal_s ? std::to_string(*m.time_to_goal_s) : std::string("none"))
-          << " > " << *e.max_time_to_goal_s << "; ";
+          << (m.time_to_goal_s ? std::to_string(*m.time_to_goal_s) : std::string("none")) << " > "
+          << *e.max_time_to_goal_s << "; ";
     }
     std::string w = why.str();
     if (!w.empty()) failed.push_back(w.substr(0, w.size() - 2));

@@ -5,6 +5,7 @@
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or the
 // physics went wrong; 2 bad input or usage (one line naming the file and field).
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -12,12 +13,10 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "planner/qp_solver.h"
 #include "twin/episode.h"
@@ -72,8 +71,8 @@ void PrintSummary(const twin::RunMetrics& m) {
   std::cout << "scenario      " << m.scenario << "\n"
             << "planner       " << m.planner << " (QP backend " << m.solver << ")\n"
             << "truth         " << TruthText(m.truth) << "\n"
-            << "collided      " << (m.collided ? "YES at " + Fixed(*m.first_collision_s) + " s" : "no")
-            << "\n"
+            << "collided      "
+            << (m.collided ? "YES at " + Fixed(*m.first_collision_s) + " s" : "no") << "\n"
             << "min clearance " << Fixed(m.min_clearance_m) << " m\n"
             << "goal          "
             << (m.reached_goal ? "reached at " + Fixed(*m.time_to_goal_s) + " s" : "not reached")
@@ -84,8 +83,7 @@ void PrintSummary(const twin::RunMetrics& m) {
             << " ms, p95 " << Fixed(m.plan_ms.p95, 3) << " ms, max " << Fixed(m.plan_ms.max, 3)
             << " ms; " << m.fallbacks << " fallbacks, " << m.emergencies << " emergencies\n"
             << "time          " << Fixed(m.sim_time_s) << " s simulated in " << Fixed(m.wall_time_s)
-            << " s (" << Fixed(m.sim_time_s / std::max(m.wall_time_s, 1e-9), 1)
-            << "x real time)\n";
+            << " s (" << Fixed(m.sim_time_s / std::max(m.wall_time_s, 1e-9), 1) << "x real time)\n";
 }
 
 twin::Scenario Load(const std::string& file, const std::filesystem::path& models) {
@@ -144,8 +142,7 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
   const std::filesystem::path models = twin::ModelsDir();
   std::vector<twin::Scenario> scenarios;
   for (const std::string& f : files) scenarios.push_back(Load(f, models));
-  const std::vector<twin::SweepCase> cases =
-      twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
+  const std::vector<twin::SweepCase> cases = twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
   nlohmann::json all = nlohmann::json::array();
   int failed = 0;
   // the truth column is as wide as the widest truth of this sweep
@@ -156,7 +153,8 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
   const int tw = static_cast<int>(truth_w);
   std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
             << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(8) << "goal"
-            << std::setw(10) << "clear_m" << std::setw(9) << "t_goal" << "result\n";
+            << std::setw(10) << "clear_m" << std::setw(9) << "t_goal"
+            << "result\n";
   for (const twin::SweepCase& c : cases) {
     twin::EpisodeOptions opt;
     opt.planner = c.planner;
@@ -183,7 +181,8 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
+  CLI::App app{
+      "The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
   app.require_subcommand(1);
   std::string solver;
   app.add_option("--solver", solver, "QP backend (default: the first of the built-in list)");
@@ -202,7 +201,8 @@ int main(int argc, char** argv) {
   run->add_option("--solver", solver, "QP backend");
   run->add_flag("--realtime", realtime, "pace simulated time by the wall clock");
 
-  CLI::App* sweep = app.add_subcommand("sweep", "run every scenario x truth x planner, check expectations");
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "run every scenario x truth x planner, check expectations");
   std::vector<std::string> files;
   std::string sweep_json, shard;
   sweep->add_option("SCENARIOS", files, "scenario YAML files")->required();

@@ -4,8 +4,8 @@
 
 namespace ddp::twin {
 
-VescEmulator::VescEmulator(const CarHardware& hardware, bridge::InProcessLink& link,
-                           World& world, double command_timeout_s)
+VescEmulator::VescEmulator(const CarHardware& hardware, bridge::InProcessLink& link, World& world,
+                           double command_timeout_s)
     : hardware_(hardware),
       link_(link),
       world_(world),

@@ -1,8 +1,8 @@
 // Algorithm 1 (approximate profile from bounds) on one basin's monotone bounds.
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <random>
-
-#include <benchmark/benchmark.h>
 
 #include "planner/approx_profile.h"
 

@@ -37,8 +37,9 @@ PlanningProblem CycleProblem(int k, int m) {
       }
       if (a % 3 == 2) {
         // a car moving along the path ahead: a band, not a rectangle
-        fut.obstacles.push_back(StObstacle{"agent" + std::to_string(a),
-                                           {{t0, s_lo, s_lo + 0.6}, {t0 + 1.5, s_lo + 1.5, s_lo + 2.1}}});
+        fut.obstacles.push_back(
+            StObstacle{"agent" + std::to_string(a),
+                       {{t0, s_lo, s_lo + 0.6}, {t0 + 1.5, s_lo + 1.5, s_lo + 2.1}}});
       } else {
         fut.obstacles.push_back(
             StObstacle::Rectangle("agent" + std::to_string(a), t0, t0 + 0.8, s_lo, s_lo + 0.5));
@@ -62,7 +63,9 @@ void BM_Cycle(benchmark::State& state, int k, int m) {
     ok += plan.status == PlanStatus::kOk;
   }
   std::sort(ms.begin(), ms.end());
-  const auto pct = [&ms](double q) { return ms[std::min(ms.size() - 1, static_cast<size_t>(q * ms.size()))]; };
+  const auto pct = [&ms](double q) {
+    return ms[std::min(ms.size() - 1, static_cast<size_t>(q * ms.size()))];
+  };
   state.counters["p50_ms"] = pct(0.50);
   state.counters["p95_ms"] = pct(0.95);
   state.counters["ok_fraction"] = static_cast<double>(ok) / static_cast<double>(ms.size());
@@ -71,8 +74,9 @@ void BM_Cycle(benchmark::State& state, int k, int m) {
 void Register() {
   for (int k : {1, 5, 16}) {
     for (int m : {1, 4, 8}) {
-      benchmark::RegisterBenchmark(("cycle/k" + std::to_string(k) + "/m" + std::to_string(m)).c_str(),
-                                   [k, m](benchmark::State& s) { BM_Cycle(s, k, m); })
+      benchmark::RegisterBenchmark(
+          ("cycle/k" + std::to_string(k) + "/m" + std::to_string(m)).c_str(),
+          [k, m](benchmark::State& s) { BM_Cycle(s, k, m); })
           ->Unit(benchmark::kMillisecond);
     }
   }

@@ -1,9 +1,9 @@
 // ST obstacles from agent trajectories, as the twin computes them every planning cycle.
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <string>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "planner/speed_profile.h"
 #include "planner/st_geometry.h"

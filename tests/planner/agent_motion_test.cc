@@ -1,8 +1,8 @@
 #include "planner/agent_motion.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace ddp::planner {
 namespace {

@@ -1,13 +1,13 @@
 #include "planner/approx_profile.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace ddp::planner {
 namespace {

@@ -1,8 +1,8 @@
 #include "planner/basins.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace ddp::planner {
 namespace {
@@ -23,7 +23,8 @@ TEST(BasinsTest, NoObstacleGivesOneUnboundedBasin) {
 
 TEST(BasinsTest, ReachableObstacleGivesBeforeAndAfter) {
   // at 1.5 m/s the ego can be past 4 m by t = 2 s or stop short of 3 m
-  const BasinSet set = Enumerate(Future{"f", 1.0, {StObstacle::Rectangle("a", 2.0, 3.0, 3.0, 4.0)}});
+  const BasinSet set =
+      Enumerate(Future{"f", 1.0, {StObstacle::Rectangle("a", 2.0, 3.0, 3.0, 4.0)}});
   ASSERT_EQ(set.basins.size(), 2u);
   EXPECT_EQ(set.basins[0].decisions[0], Side::kAfter);  // yield is enumerated first
   EXPECT_EQ(set.basins[1].decisions[0], Side::kBefore);
@@ -38,10 +39,12 @@ TEST(BasinsTest, ReachableObstacleGivesBeforeAndAfter) {
 
 TEST(BasinsTest, UnreachableSidesArePruned) {
   // passing 12 m by t = 1 s is beyond v_max; stopping before 0.1 m from 1.5 m/s is impossible
-  const BasinSet ahead = Enumerate(Future{"f", 1.0, {StObstacle::Rectangle("a", 1.0, 2.0, 5.0, 12.0)}});
+  const BasinSet ahead =
+      Enumerate(Future{"f", 1.0, {StObstacle::Rectangle("a", 1.0, 2.0, 5.0, 12.0)}});
   ASSERT_EQ(ahead.basins.size(), 1u);
   EXPECT_EQ(ahead.basins[0].decisions[0], Side::kAfter);
-  const BasinSet behind = Enumerate(Future{"f", 1.0, {StObstacle::Rectangle("a", 1.0, 2.0, 0.1, 0.4)}});
+  const BasinSet behind =
+      Enumerate(Future{"f", 1.0, {StObstacle::Rectangle("a", 1.0, 2.0, 0.1, 0.4)}});
   ASSERT_EQ(behind.basins.size(), 1u);
   EXPECT_EQ(behind.basins[0].decisions[0], Side::kBefore);
   // both sides impossible: no basin

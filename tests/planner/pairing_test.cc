@@ -1,5 +1,7 @@
 #include "planner/pairing.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -7,8 +9,6 @@
 #include <set>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace ddp::planner {
 namespace {

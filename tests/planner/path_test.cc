@@ -1,9 +1,9 @@
 #include "planner/path.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace ddp::planner {
 namespace {

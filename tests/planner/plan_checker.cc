@@ -35,13 +35,16 @@ std::optional<std::pair<double, double>> Blocked(const json& o, double t) {
     const json& s = o["samples"];
     const double tf = s.front()[0].get<double>(), tl = s.back()[0].get<double>();
     if (t < tf - eps || t > tl + eps) return std::nullopt;
-    if (s.size() == 1 || t <= tf) return std::make_pair(s.front()[1].get<double>(), s.front()[2].get<double>());
+    if (s.size() == 1 || t <= tf)
+      return std::make_pair(s.front()[1].get<double>(), s.front()[2].get<double>());
     for (size_t i = 0; i + 1 < s.size(); ++i) {
       const double ta = s[i][0], tb = s[i + 1][0];
       if (t >= ta && t <= tb) {
         const double u = (t - ta) / (tb - ta);
-        const double lo = s[i][1].get<double>() + u * (s[i + 1][1].get<double>() - s[i][1].get<double>());
-        const double hi = s[i][2].get<double>() + u * (s[i + 1][2].get<double>() - s[i][2].get<double>());
+        const double lo =
+            s[i][1].get<double>() + u * (s[i + 1][1].get<double>() - s[i][1].get<double>());
+        const double hi =
+            s[i][2].get<double>() + u * (s[i + 1][2].get<double>() - s[i][2].get<double>());
         return std::make_pair(lo, hi);
       }
     }
@@ -75,8 +78,7 @@ double RecomputeCost(const json& problem, const json& plan) {
   return c;
 }
 
-std::vector<std::string> CheckPlan(const json& problem, const json& plan,
-                                   const CheckOptions& opt) {
+std::vector<std::string> CheckPlan(const json& problem, const json& plan, const CheckOptions& opt) {
   std::vector<std::string> errors;
   auto fail = [&errors](const std::string& what) { errors.push_back(what); };
   const int n = problem["steps"];
@@ -108,7 +110,8 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan,
     auto A = [&](int k) { return b["a"][k].get<double>(); };
     auto J = [&](int k) { return b["j"][k].get<double>(); };
     const json& ego = problem["ego"];
-    if (std::abs(S(0) - ego["s"].get<double>()) > tol || std::abs(V(0) - ego["v"].get<double>()) > tol ||
+    if (std::abs(S(0) - ego["s"].get<double>()) > tol ||
+        std::abs(V(0) - ego["v"].get<double>()) > tol ||
         std::abs(A(0) - ego["a"].get<double>()) > tol) {
       fail(id.str() + ": does not start at the ego state");
     }
@@ -123,11 +126,13 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan,
       }
     }
     for (int k = 1; k <= n && opt.check_limits; ++k) {
-      if (V(k) < -tol || V(k) > lim["v_max"].get<double>() + tol) fail(id.str() + ": v limit at " + std::to_string(k));
+      if (V(k) < -tol || V(k) > lim["v_max"].get<double>() + tol)
+        fail(id.str() + ": v limit at " + std::to_string(k));
       if (A(k) < lim["a_min"].get<double>() - tol || A(k) > lim["a_max"].get<double>() + tol) {
         fail(id.str() + ": a limit at " + std::to_string(k));
       }
-      if (J(k - 1) < lim["j_min"].get<double>() - tol || J(k - 1) > lim["j_max"].get<double>() + tol) {
+      if (J(k - 1) < lim["j_min"].get<double>() - tol ||
+          J(k - 1) > lim["j_max"].get<double>() + tol) {
         fail(id.str() + ": j limit at " + std::to_string(k - 1));
       }
     }
@@ -150,7 +155,7 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan,
       for (int k = 0; k <= n; ++k) {
         const auto iv = Blocked(obstacles[oi], k * dt);
         if (!iv) continue;
-        const bool ok = side == "before" ? S(k) >= iv->second - tol
+        const bool ok = side == "before"  ? S(k) >= iv->second - tol
                         : side == "after" ? S(k) <= iv->first + tol
                                           : false;
         if (!ok) {
@@ -163,7 +168,8 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan,
     // the trunk: identical s, v, a over 0..d and j over 0..d-1
     const json& r = branches[0];
     for (int k = 0; k <= d; ++k) {
-      if (std::abs(S(k) - r["s"][k].get<double>()) > tol || std::abs(V(k) - r["v"][k].get<double>()) > tol ||
+      if (std::abs(S(k) - r["s"][k].get<double>()) > tol ||
+          std::abs(V(k) - r["v"][k].get<double>()) > tol ||
           std::abs(A(k) - r["a"][k].get<double>()) > tol ||
           (k < d && std::abs(J(k) - r["j"][k].get<double>()) > tol)) {
         fail(id.str() + ": trunk differs at step " + std::to_string(k));

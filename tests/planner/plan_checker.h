@@ -4,16 +4,15 @@
 // and sharing no code with the planner: dynamics, limits, each branch outside its future's
 // obstacles on the side it declares, the identical trunk up to d, and the cost as defined.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace ddp::planner::testing {
 
 struct CheckOptions {
-  double tol = 1e-4;            // interfaces.md §2 tolerance
-  bool check_limits = true;     // ok plans: always; emergency stops may exceed jerk limits
+  double tol = 1e-4;         // interfaces.md §2 tolerance
+  bool check_limits = true;  // ok plans: always; emergency stops may exceed jerk limits
   bool check_dynamics = true;
 };
 

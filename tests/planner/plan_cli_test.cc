@@ -1,16 +1,15 @@
 // The `plan` command line: bad input of every class of interfaces.md §1 gives exit status 2 and
 // one line on stderr naming the field, and nothing on stdout.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -23,12 +22,12 @@ CliRun RunPlan(const std::string& problem_text, const std::string& extra = "") {
   static int counter = 0;
   const std::string dir = ::testing::TempDir();
   // ctest runs tests in parallel processes: the pid keeps their files apart
-  const std::string in = dir + "/plan_cli_" + std::to_string(::getpid()) + "_" +
-                         std::to_string(++counter) + ".json";
+  const std::string in =
+      dir + "/plan_cli_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".json";
   const std::string out = in + ".out", err = in + ".err";
   std::ofstream(in) << problem_text;
-  const std::string cmd = std::string(DDPLAN_BIN_DIR) + "/plan " + extra + " " + in + " >" + out +
-                          " 2>" + err;
+  const std::string cmd =
+      std::string(DDPLAN_BIN_DIR) + "/plan " + extra + " " + in + " >" + out + " 2>" + err;
   const int raw = std::system(cmd.c_str());
   CliRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

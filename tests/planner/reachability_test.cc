@@ -1,8 +1,8 @@
 #include "planner/reachability.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 namespace ddp::planner {
 namespace {

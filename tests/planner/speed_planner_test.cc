@@ -1,11 +1,11 @@
 #include "planner/speed_planner.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "plan_checker.h"
 #include "planner/plan_json.h"
@@ -17,12 +17,13 @@ namespace {
 using nlohmann::json;
 
 json Base(double v0, int steps = 50) {
-  return json{{"dt", 0.1},
-              {"steps", steps},
-              {"ego", {{"s", 0.0}, {"v", v0}, {"a", 0.0}}},
-              {"limits",
-               {{"v_max", 3.0}, {"a_min", -3.0}, {"a_max", 2.0}, {"j_min", -10.0}, {"j_max", 10.0}}},
-              {"weights", {{"v_ref", 3.0}, {"w_v", 1.0}, {"w_a", 1.0}, {"w_j", 0.1}, {"w_s", 0.1}}}};
+  return json{
+      {"dt", 0.1},
+      {"steps", steps},
+      {"ego", {{"s", 0.0}, {"v", v0}, {"a", 0.0}}},
+      {"limits",
+       {{"v_max", 3.0}, {"a_min", -3.0}, {"a_max", 2.0}, {"j_min", -10.0}, {"j_max", 10.0}}},
+      {"weights", {{"v_ref", 3.0}, {"w_v", 1.0}, {"w_a", 1.0}, {"w_j", 0.1}, {"w_s", 0.1}}}};
 }
 
 json Rect(const std::string& agent, double t0, double t1, double s_lo, double s_hi) {
@@ -52,7 +53,9 @@ json TwoFutureProblem() {
   json p = Base(1.5);
   p["futures"] = json::array(
       {json{{"name", "A"}, {"probability", 0.6}, {"obstacles", {Rect("red", 2.5, 5.0, 3.0, 12.0)}}},
-       json{{"name", "B"}, {"probability", 0.4}, {"obstacles", {Rect("blue", 3.0, 5.0, -1.0, 4.5)}}}});
+       json{{"name", "B"},
+            {"probability", 0.4},
+            {"obstacles", {Rect("blue", 3.0, 5.0, -1.0, 4.5)}}}});
   p["decision"] = {{"mode", "search"}, {"reveal_time", 1.0}};
   return p;
 }
@@ -71,7 +74,8 @@ TEST(SpeedPlannerTest, TwoFuturesNoSingleTrajectoryButADelayedDecisionServesBoth
   EXPECT_EQ(plan["branches"][0]["decisions"][0], "after");
   EXPECT_EQ(plan["branches"][1]["decisions"][0], "before");
   // they do split after the decision
-  EXPECT_GT(plan["branches"][1]["s"][30].get<double>(), plan["branches"][0]["s"][30].get<double>() + 1.0);
+  EXPECT_GT(plan["branches"][1]["s"][30].get<double>(),
+            plan["branches"][0]["s"][30].get<double>() + 1.0);
 }
 
 TEST(SpeedPlannerTest, SearchFindsTheLongestFeasibleTrunkWhenTheRevealIsLate) {
@@ -95,8 +99,8 @@ TEST(SpeedPlannerTest, SearchFindsTheLongestFeasibleTrunkWhenTheRevealIsLate) {
 // into 3.
 json FiveAgentProblem() {
   json p = Base(1.5);
-  const double ped_t[2] = {2.0, 2.3};   // the pedestrian crosses now or a little later
-  const double car_t[2] = {4.5, 4.8};   // car y crosses at one of two times
+  const double ped_t[2] = {2.0, 2.3};  // the pedestrian crosses now or a little later
+  const double car_t[2] = {4.5, 4.8};  // car y crosses at one of two times
   const double ped_p[2] = {0.7, 0.3};
   const double car_p[2] = {0.6, 0.4};
   json futures = json::array();
@@ -105,9 +109,9 @@ json FiveAgentProblem() {
       json obs = json::array();
       obs.push_back(Rect("ped", ped_t[a], ped_t[a] + 1.0, 3.0, 4.0));
       obs.push_back(Rect("car_y", car_t[y], car_t[y] + 1.0, 3.0, 4.0));
-      obs.push_back(Rect("car_far", 0.0, 5.0, 25.0, 30.0));      // far ahead: always yield
-      obs.push_back(Rect("car_behind", 0.0, 5.0, -3.0, -1.0));   // behind: always ahead of it
-      obs.push_back(Rect("car_late", 4.9, 5.0, 40.0, 41.0));     // beyond reach
+      obs.push_back(Rect("car_far", 0.0, 5.0, 25.0, 30.0));     // far ahead: always yield
+      obs.push_back(Rect("car_behind", 0.0, 5.0, -3.0, -1.0));  // behind: always ahead of it
+      obs.push_back(Rect("car_late", 4.9, 5.0, 40.0, 41.0));    // beyond reach
       futures.push_back({{"name", "ped" + std::to_string(a) + "_y" + std::to_string(y)},
                          {"probability", ped_p[a] * car_p[y]},
                          {"obstacles", obs}});
@@ -146,9 +150,11 @@ TEST(SpeedPlannerTest, FiveAgentsFourFuturesPairingTurns81ProblemsInto3) {
 // stopping, and its 20% branch still stops before the crossing.
 json PedestrianProblem() {
   json p = Base(2.0);
-  p["futures"] = json::array(
-      {json{{"name", "walks_on"}, {"probability", 0.8}, {"obstacles", json::array()}},
-       json{{"name", "crosses"}, {"probability", 0.2}, {"obstacles", {Rect("ped", 1.5, 4.0, 4.0, 6.0)}}}});
+  p["futures"] =
+      json::array({json{{"name", "walks_on"}, {"probability", 0.8}, {"obstacles", json::array()}},
+                   json{{"name", "crosses"},
+                        {"probability", 0.2},
+                        {"obstacles", {Rect("ped", 1.5, 4.0, 4.0, 6.0)}}}});
   p["decision"] = {{"mode", "search"}, {"reveal_time", 1.0}};
   return p;
 }
@@ -249,7 +255,8 @@ TEST(SpeedPlannerTest, AtRestWhileBrakingIsPlannable) {
   json p = Base(0.0, 25);
   p["dt"] = 0.2;
   p["ego"]["a"] = -1.0;
-  p["futures"] = json::array({json{{"name", "free"}, {"probability", 1.0}, {"obstacles", json::array()}}});
+  p["futures"] =
+      json::array({json{{"name", "free"}, {"probability", 1.0}, {"obstacles", json::array()}}});
   const json plan = Solve(p);
   EXPECT_EQ(plan["status"], "ok");
   ExpectValid(p, plan);
@@ -281,14 +288,18 @@ TEST(SpeedPlannerTest, RandomProblemsGiveValidPlans) {
       for (int o = 0; o < k; ++o) {
         const double t0 = u(rng) * 4, s0 = 1 + u(rng) * 10;
         if (u(rng) < 0.5) {
-          obs.push_back(Rect("a" + std::to_string(o), t0, t0 + 0.3 + u(rng) * 2, s0, s0 + 0.3 + u(rng) * 2));
+          obs.push_back(
+              Rect("a" + std::to_string(o), t0, t0 + 0.3 + u(rng) * 2, s0, s0 + 0.3 + u(rng) * 2));
         } else {
           const double t1 = t0 + 0.5 + u(rng) * 2, v = 2 * u(rng) - 1;
-          obs.push_back({{"agent", "b" + std::to_string(o)},
-                         {"samples", {{t0, s0, s0 + 0.8}, {t1, s0 + v * (t1 - t0), s0 + 0.8 + v * (t1 - t0)}}}});
+          obs.push_back(
+              {{"agent", "b" + std::to_string(o)},
+               {"samples",
+                {{t0, s0, s0 + 0.8}, {t1, s0 + v * (t1 - t0), s0 + 0.8 + v * (t1 - t0)}}}});
         }
       }
-      futures.push_back({{"name", "f" + std::to_string(i)}, {"probability", prob}, {"obstacles", obs}});
+      futures.push_back(
+          {{"name", "f" + std::to_string(i)}, {"probability", prob}, {"obstacles", obs}});
     }
     p["futures"] = futures;
     p["decision"] = u(rng) < 0.7 ? json{{"mode", "search"}, {"reveal_time", u(rng) * 3}}

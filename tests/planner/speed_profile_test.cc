@@ -1,8 +1,8 @@
 #include "planner/speed_profile.h"
 
-#include <stdexcept>
-
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 namespace ddp::planner {
 namespace {
@@ -19,9 +19,9 @@ TEST(SpeedProfileTest, PiecewiseLinearIntegratesExactly) {
   EXPECT_DOUBLE_EQ(p.SpeedAt(0.0), 0.0);
   EXPECT_DOUBLE_EQ(p.SpeedAt(2.0), 1.0);
   EXPECT_DOUBLE_EQ(p.SpeedAt(10.0), 2.0);
-  EXPECT_NEAR(p.Distance(0.0, 3.0), 2.0, 1e-12);   // triangle ½·2·2
-  EXPECT_NEAR(p.Distance(0.0, 4.0), 4.0, 1e-12);   // plus 1 s at 2 m/s
-  EXPECT_NEAR(p.Distance(2.0, 3.0), 1.5, 1e-12);   // trapezoid (1+2)/2
+  EXPECT_NEAR(p.Distance(0.0, 3.0), 2.0, 1e-12);  // triangle ½·2·2
+  EXPECT_NEAR(p.Distance(0.0, 4.0), 4.0, 1e-12);  // plus 1 s at 2 m/s
+  EXPECT_NEAR(p.Distance(2.0, 3.0), 1.5, 1e-12);  // trapezoid (1+2)/2
 }
 
 TEST(SpeedProfileTest, RejectsBadKnots) {

@@ -1,12 +1,12 @@
 #include "planner/st_geometry.h"
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "planner/speed_profile.h"
 

@@ -4,11 +4,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "mujoco_test_fixture.h"
 #include "twin/scenario.h"
@@ -170,7 +169,7 @@ TEST_F(EpisodeTest, TheGoalEndsTheRun) {
   EXPECT_DOUBLE_EQ(m.sim_time_s, *m.time_to_goal_s);  // it stopped there, not at duration
   EXPECT_GE(m.progress_m, 3.0);
   EXPECT_LT(m.progress_m, 3.0 + 1.6 * 0.02 + 1e-6);  // at most one tick past the goal
-  EXPECT_EQ(m.cycles, (ticks + 4) / 5);  // a plan every fifth tick, from the first
+  EXPECT_EQ(m.cycles, (ticks + 4) / 5);              // a plan every fifth tick, from the first
   EXPECT_EQ(ticks, static_cast<int>(std::lround(m.sim_time_s * 50.0)));
   EXPECT_DOUBLE_EQ(last_t, m.sim_time_s);
   EXPECT_FALSE(m.collided);

@@ -3,6 +3,7 @@
 // the one-screen summary and writes the metrics (interfaces.md §4) and the per-cycle plans
 // (interfaces.md §2).
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,14 +11,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 namespace ddp::twin {
 namespace {
@@ -154,43 +153,68 @@ constexpr char kRun[] = "run {S} --json {J}";
 INSTANTIATE_TEST_SUITE_P(
     Classes, TwinCliBadInputTest,
     ::testing::Values(
-        BadInputCase{"YamlDoesNotParse", "name: cli_crossing", "name: [cli_crossing", kRun,
+        BadInputCase{"YamlDoesNotParse",
+                     "name: cli_crossing",
+                     "name: [cli_crossing",
+                     kRun,
                      {"{S}: ", "line ", "does not parse"}},
         BadInputCase{"MissingGoal", "  goal: 7.1\n", "", kRun, {"{S}: ", "ego.goal", "missing"}},
-        BadInputCase{"MistypedDuration", "duration: 1.0", "duration: long", kRun,
+        BadInputCase{"MistypedDuration",
+                     "duration: 1.0",
+                     "duration: long",
+                     kRun,
                      {"{S}: ", "duration", "number"}},
-        BadInputCase{"MistypedEgoSpeed", "  speed: 1.5", "  speed: fast", kRun,
-                     {"{S}: ", "ego.speed"}},
-        BadInputCase{"EgoPathOfOnePoint", "[[0.9, -0.3], [14.0, -0.3]]", "[[0.9, -0.3]]", kRun,
+        BadInputCase{
+            "MistypedEgoSpeed", "  speed: 1.5", "  speed: fast", kRun, {"{S}: ", "ego.speed"}},
+        BadInputCase{"EgoPathOfOnePoint",
+                     "[[0.9, -0.3], [14.0, -0.3]]",
+                     "[[0.9, -0.3]]",
+                     kRun,
                      {"{S}: ", "ego.path", "two points"}},
-        BadInputCase{"FuturePathOfOnePoint", "[[3.0, 0.75], [5.0, 0.75], [5.0, -2.0]]",
-                     "[[3.0, 0.75]]", kRun,
+        BadInputCase{"FuturePathOfOnePoint",
+                     "[[3.0, 0.75], [5.0, 0.75], [5.0, -2.0]]",
+                     "[[3.0, 0.75]]",
+                     kRun,
                      {"{S}: ", "agents[0].futures[1].path", "two points"}},
-        BadInputCase{"ProbabilitiesDoNotSumTo1", "probability: 0.2", "probability: 0.3", kRun,
+        BadInputCase{"ProbabilitiesDoNotSumTo1",
+                     "probability: 0.2",
+                     "probability: 0.3",
+                     kRun,
                      {"{S}: ", "agents[0].futures", "sum"}},
-        BadInputCase{"TruthNamesNoFutureInTheFile", "truth: walks_on", "truth: flies", kRun,
+        BadInputCase{"TruthNamesNoFutureInTheFile",
+                     "truth: walks_on",
+                     "truth: flies",
+                     kRun,
                      {"{S}: ", "agents[0].truth", "flies"}},
-        BadInputCase{"TruthNamesNoFutureOnTheCommandLine", "", "",
+        BadInputCase{"TruthNamesNoFutureOnTheCommandLine",
+                     "",
+                     "",
                      "run {S} --json {J} --truth ped=flies",
                      {"{S}: ", "--truth ped=flies", "flies"}},
-        BadInputCase{"TruthNamesNoAgent", "", "", "run {S} --json {J} --truth nobody=x",
+        BadInputCase{"TruthNamesNoAgent",
+                     "",
+                     "",
+                     "run {S} --json {J} --truth nobody=x",
                      {"{S}: ", "--truth nobody=x", "nobody"}},
-        BadInputCase{"TruthWithoutFuture", "", "",
-                     "run {S} --json {J} --truth ped",
-                     {"--truth ped"}},
-        BadInputCase{"SceneDoesNotExist", "scene: street", "scene: moon", kRun,
-                     {"{S}: ", "scene", "moon"}},
-        BadInputCase{"MisspeltKey", "duration: 1.0", "durration: 1.0", kRun,
+        BadInputCase{
+            "TruthWithoutFuture", "", "", "run {S} --json {J} --truth ped", {"--truth ped"}},
+        BadInputCase{
+            "SceneDoesNotExist", "scene: street", "scene: moon", kRun, {"{S}: ", "scene", "moon"}},
+        BadInputCase{"MisspeltKey",
+                     "duration: 1.0",
+                     "durration: 1.0",
+                     kRun,
                      {"{S}: ", "durration", "did you mean 'duration'"}},
-        BadInputCase{"ShardOutOfRange", "", "", "sweep {S} --json {J} --shard 3/2",
-                     {"--shard 3/2"}},
-        BadInputCase{"UnknownPlanner", "", "",
-                     "run {S} --json {J} --planner bold",
-                     {"--planner", "bold"}},
-        BadInputCase{"UnknownSolver", "", "",
-                     "run {S} --json {J} --solver nosuch",
-                     {"--solver", "nosuch"}},
-        BadInputCase{"MissingScenarioFile", "", "", "run {S}.missing --json {J}",
+        BadInputCase{
+            "ShardOutOfRange", "", "", "sweep {S} --json {J} --shard 3/2", {"--shard 3/2"}},
+        BadInputCase{
+            "UnknownPlanner", "", "", "run {S} --json {J} --planner bold", {"--planner", "bold"}},
+        BadInputCase{
+            "UnknownSolver", "", "", "run {S} --json {J} --solver nosuch", {"--solver", "nosuch"}},
+        BadInputCase{"MissingScenarioFile",
+                     "",
+                     "",
+                     "run {S}.missing --json {J}",
                      {"{S}.missing: ", "cannot read"}}),
     [](const ::testing::TestParamInfo<BadInputCase>& info) { return info.param.name; });
 
@@ -286,9 +310,9 @@ TEST_F(TwinCliTest, GoodRunPrintsTheSummaryAndWritesMetricsAndLog) {
       const bool dropped = b.contains("dropped") && b.at("dropped") == true;
       for (const json& d : b.at("decisions")) {
         // plan.h: "none" only in fallback, emergency and dropped branches
-        const std::set<std::string> sides =
-            status == "ok" && !dropped ? std::set<std::string>{"before", "after"}
-                                       : std::set<std::string>{"before", "after", "none"};
+        const std::set<std::string> sides = status == "ok" && !dropped
+                                                ? std::set<std::string>{"before", "after"}
+                                                : std::set<std::string>{"before", "after", "none"};
         EXPECT_TRUE(d.is_string() && sides.count(d.get<std::string>())) << d;
       }
       const size_t n1 = static_cast<size_t>(steps) + 1;
