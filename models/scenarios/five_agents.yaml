@@ -7,11 +7,11 @@ description: Five agents, two with two futures each (four joint futures).
 scene: street
 duration: 18.0
 ego:
-  path: [[-8.0, -0.3], [14.0, -0.3]]
-  speed: 1.5
-  goal: 20.0
+  path: [[-10.1, -0.3], [14.0, -0.3]]
+  speed: 2.5
+  goal: 22.0
   limits: {v_max: 2.5, a_min: -3.0, a_max: 1.5, j_min: -10.0, j_max: 10.0}
-  weights: {v_ref: 2.0}
+  weights: {v_ref: 2.5}
 agents:
   - name: ped
     type: pedestrian
