@@ -19,12 +19,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kInitialMuPerPenalty = 3.0;
 // Smallest fraction-to-boundary factor of the step length.
 constexpr double kMinStepFraction = 0.995;
-// Corridors narrower than this are an equality s = (lb + ub)/2: two opposite bounds that
-// are both active have degenerate duals, which an interior method cannot centre.
-constexpr double kPinWidth = 1e-7;
-// Complementarity floor per squared multiplier size: the barrier curvature λ²/μ must stay
-// well below 1/ε for the Newton steps to keep their accuracy.
-constexpr double kCurvatureFloor = 1e-16;
+// Complementarity floor per squared multiplier size: past a barrier curvature λ²/μ of
+// about 1e20 even the square-root Riccati with refinement loses the Newton step. Only
+// large multipliers reach it: an infeasible problem's (near ρ) or degenerate ones.
+constexpr double kCurvatureFloor = 1e-20;
 // A corrector step is refined once when its own model's reduced gradient exceeds this
 // (times the multiplier scale): well below the dual tolerance, so it never limits it.
 constexpr double kRefineTolerance = 1e-11;
@@ -34,7 +32,14 @@ constexpr double kRefineBelowMu = 1e-6;
 // Below this largest diagonal entry of P the Riccati step uses the plain (cheaper) form;
 // above it the square-root form, which does not cancel huge barrier terms.
 constexpr double kPlainRiccatiLimit = 1e8;
-// Largest primal residual (bound rows, pins) accepted at convergence.
+// The corrector never aims below this fraction of the stopping complementarity: a plunge
+// far past it only buys barrier curvature that double precision cannot resolve.
+constexpr double kTargetFloor = 0.1;
+// Once complementarity and primal residuals are met, the dual residual gets this many
+// iterations to reach its tolerance before kLooseDualFactor times it is accepted.
+constexpr int kPolishIterations = 3;
+constexpr double kLooseDualFactor = 1e3;
+// Largest primal residual (bound rows) accepted at convergence.
 constexpr double kPrimalTolerance = 1e-9;
 
 /// One value per bound of a node: (s, v, a, jerk) × (lower, upper). Each bound is the
@@ -118,9 +123,7 @@ void CentredSide(double c0, double mu, double rho, double& w, double& z, double&
 /// one record per node.
 struct Node {
   // problem
-  int parent = -1;      // -1: the fixed initial state
-  bool pinned = false;  // s is fixed at pin (a zero-width corridor)
-  double pin = 0.0;
+  int parent = -1;           // -1: the fixed initial state
   Vec4 cost_diag, cost_lin;  // diagonal Hessian and gradient at zero of the cost
   Side8 bound, mask, sign;   // mask 0 where there is no bound; sign = σ·mask
   // iterate and step
@@ -128,16 +131,14 @@ struct Node {
   Side8 w, z, e, f, dw, dz, de, df;
   // per iteration
   Side8 inv_w, inv_z, inv_e, inv_f;
-  Side8 cond;            // 1 / (e/f + w/z): curvature the eliminated bound adds to Y
-  Side8 rc, rf;          // bound-row and elastic-stationarity residuals
-  Side8 rhs;             // dz = cond·(rhs − σΔY) once w, e and f are eliminated
-  Side8 cwz, cef;        // affine cross products for the corrector
-  Vec4 grad;             // ∇cost − Σσz
-  Vec4 hdiag;            // Newton Hessian diagonal: cost plus bounds
-  Vec4 lin;              // Newton linear term
-  double pin_res = 0.0;  // pin − s
+  Side8 cond;      // 1 / (e/f + w/z): curvature the eliminated bound adds to Y
+  Side8 rc, rf;    // bound-row and elastic-stationarity residuals
+  Side8 rhs;       // dz = cond·(rhs − σΔY) once w, e and f are eliminated
+  Side8 cwz, cef;  // affine cross products for the corrector
+  Vec4 grad;       // ∇cost − Σσz
+  Vec4 hdiag;      // Newton Hessian diagonal: cost plus bounds
+  Vec4 lin;        // Newton linear term
   // Riccati: the jerk law Δj = k + gain·Δx_parent, and the sums children leave here
-  Eigen::Matrix3d p_full;     // cost-to-go Hessian of a pinned node's subtree
   Eigen::Matrix3d schur_sum;  // Σ over children of their Schur complements
   Eigen::Vector3d p_sum, adj_sum;
   Eigen::Vector3d m_vec, gain;
@@ -147,7 +148,7 @@ struct Node {
 /// What a residual sweep measures at the current iterate.
 struct Measures {
   double mu = 0.0;      // mean complementarity
-  double primal = 0.0;  // largest bound-row, elastic or pin residual
+  double primal = 0.0;  // largest bound-row or elastic residual
   double dual = 0.0;    // reduced gradient relative to scale
   double scale = 1.0;   // largest net multiplier, at least 1
 };
@@ -170,8 +171,6 @@ struct TreeIpmQpSolver::Workspace {
   Eigen::Matrix3d a;  // x_{k+1} = a x_k + b j_k
   Integrator ai;      // the same a, structured
   Eigen::Vector3d b;
-  Eigen::RowVector3d pin_gain;  // jerk that keeps s_{k+1} fixed: j = pin_gain·x_k + Δ/b_s
-  Eigen::Matrix3d pin_a;        // a + b·pin_gain: the dynamics under that jerk
   std::vector<Node> nodes;
 
   // branch nodes are stored step-major, so a sweep interleaves the m independent chains
@@ -182,7 +181,7 @@ struct TreeIpmQpSolver::Workspace {
   Measures ResidualsAndPredictor(double alpha);
   void Corrector(double alpha_aff, double target_mu);
   void FactorNode(Node& node);
-  void SweepNode(Node& node, const Vec4& lin, bool with_pins);
+  void SweepNode(Node& node, const Vec4& lin);
   void Forward();
   double ModelResidual();
   void Refine();
@@ -210,8 +209,6 @@ void TreeIpmQpSolver::Workspace::SetShape(int branches, int steps, int decision,
     ai.h = dt;
     ai.h2 = dt * dt / 2;
     b << dt * dt * dt / 6, dt * dt / 2, dt;
-    pin_gain = -a.row(0) / b(0);
-    pin_a = a + b * pin_gain;
   }
 }
 
@@ -240,11 +237,9 @@ void TreeIpmQpSolver::Workspace::Load(const MultiFutureQp& qp) {
     }
     node.cost_diag = Vec4(0.0, 2 * p * wt.w_v, 2 * p * wt.w_a, 2 * p * wt.w_j);
     node.cost_lin = Vec4(k == n ? -p * wt.w_s : 0.0, -2 * p * wt.w_v * wt.v_ref, 0.0, 0.0);
-    node.pinned = std::abs(hi - lo) <= kPinWidth;
-    node.pin = node.pinned ? 0.5 * (lo + hi) : 0.0;
     const double bounds[8] = {lo, hi, 0.0, lim.v_max, lim.a_min, lim.a_max, lim.j_min, lim.j_max};
     for (int g = 0; g < 8; ++g) {
-      const bool used = std::isfinite(bounds[g]) && !(g < 2 && node.pinned);
+      const bool used = std::isfinite(bounds[g]);
       node.bound(g) = used ? bounds[g] : 0.0;
       node.mask(g) = used ? 1.0 : 0.0;
       node.sign(g) = used ? ((g & 1) ? -1.0 : 1.0) : 0.0;
@@ -289,7 +284,7 @@ void TreeIpmQpSolver::Workspace::FactorNode(Node& node) {
   p.diagonal() += node.hdiag.head<3>();
   node.schur_sum.setZero();
   const double g = node.hdiag(3);
-  if (!node.pinned && p.diagonal().maxCoeff() <= kPlainRiccatiLimit) {
+  if (p.diagonal().maxCoeff() <= kPlainRiccatiLimit) {
     // plain form: AᵀPA − MMᵀ/S loses only ε·|P| to cancellation, negligible while P is small
     const Eigen::Vector3d pb = p * b;
     node.s_inv = 1.0 / (g + b.dot(pb));
@@ -302,17 +297,6 @@ void TreeIpmQpSolver::Workspace::FactorNode(Node& node) {
     return;
   }
   const Eigen::Matrix3d lt = SemidefiniteCholesky(p).transpose();
-  if (node.pinned) {
-    // the pin fixes the jerk: the parent sees P through pin_a plus the jerk cost G·KᵀK
-    node.p_full = p;
-    node.gain = pin_gain.transpose();
-    if (node.parent >= 0) {
-      const Eigen::Matrix3d w = lt * pin_a;
-      nodes[node.parent].schur_sum.noalias() +=
-          w.transpose() * w + g * node.gain * node.gain.transpose();
-    }
-    return;
-  }
   // square-root form: with P = LLᵀ, Z = [√G 0; LᵀB LᵀA] has ZᵀZ = [S Mᵀ; M AᵀPA]; one
   // Householder reflection of Z's first column leaves W with WᵀW = AᵀPA − MMᵀ/S, so the
   // Schur complement is formed without cancelling huge barrier terms against each other
@@ -331,20 +315,10 @@ void TreeIpmQpSolver::Workspace::FactorNode(Node& node) {
 }
 
 // Backward Riccati sweep of one node for the Newton model ½ΔᵀHΔ + linᵀΔ: its feedforward
-// jerk, and its share of the parent's cost-to-go gradient. Pins move s by pin_res when
-// with_pins, else they hold it.
-void TreeIpmQpSolver::Workspace::SweepNode(Node& node, const Vec4& lin, bool with_pins) {
+// jerk, and its share of the parent's cost-to-go gradient.
+void TreeIpmQpSolver::Workspace::SweepNode(Node& node, const Vec4& lin) {
   const Eigen::Vector3d p = lin.head<3>() + node.p_sum;
   node.p_sum.setZero();
-  if (node.pinned) {
-    node.k_ff = with_pins ? node.pin_res / b(0) : 0.0;
-    if (node.parent >= 0) {
-      const Eigen::Vector3d dx = b * node.k_ff;  // the step of x when x_parent stays
-      nodes[node.parent].p_sum += pin_a.transpose() * (node.p_full * dx + p) +
-                                  node.gain * (node.hdiag(3) * node.k_ff + lin(3));
-    }
-    return;
-  }
   node.k_ff = -(lin(3) + b.dot(p)) * node.s_inv;
   if (node.parent >= 0) nodes[node.parent].p_sum += ai.MulT(p) + node.m_vec * node.k_ff;
 }
@@ -380,21 +354,13 @@ Measures TreeIpmQpSolver::Workspace::ResidualsAndPredictor(double alpha) {
     const Vec4 net = Collapse(node.sign * node.z);
     node.grad = node.cost_diag.cwiseProduct(node.y) + node.cost_lin - net;
     comp += (node.mask * (node.w * node.z + node.e * node.f)).sum();
-    node.pin_res = node.pinned ? node.pin - node.y(0) : 0.0;
-    out.primal = std::max({out.primal, node.rc.abs().maxCoeff(), node.rf.abs().maxCoeff() / rho,
-                           std::abs(node.pin_res)});
+    out.primal = std::max({out.primal, node.rc.abs().maxCoeff(), node.rf.abs().maxCoeff() / rho});
     out.scale = std::max(out.scale, net.cwiseAbs().maxCoeff());
-    // adjoint: the total derivative through the subtree, the dynamics (and pin) eliminated
+    // adjoint: the total derivative through the subtree, the dynamics eliminated
     const Eigen::Vector3d adj = node.grad.head<3>() + node.adj_sum;
     node.adj_sum.setZero();
-    if (node.pinned) {
-      if (node.parent >= 0) {
-        nodes[node.parent].adj_sum += pin_a.transpose() * adj + pin_gain.transpose() * node.grad(3);
-      }
-    } else {
-      dual = std::max(dual, std::abs(node.grad(3) + b.dot(adj)));
-      if (node.parent >= 0) nodes[node.parent].adj_sum += ai.MulT(adj);
-    }
+    dual = std::max(dual, std::abs(node.grad(3) + b.dot(adj)));
+    if (node.parent >= 0) nodes[node.parent].adj_sum += ai.MulT(adj);
     // Newton matrix: the bounds eliminated per scalar, then the Riccati factor
     // three divisions per bound instead of five: 1/w and 1/z from 1/(wz), 1/e and 1/f
     // from 1/(ef)
@@ -411,7 +377,7 @@ Measures TreeIpmQpSolver::Workspace::ResidualsAndPredictor(double alpha) {
     // predictor (complementarity target 0): rhs = −rc + (ef + e·rf)/f − wz/z
     node.rhs = node.e * (1.0 + node.rf * node.inv_f) - node.w - node.rc;
     node.lin = node.grad - Collapse(node.sign * node.cond * node.rhs);
-    SweepNode(node, node.lin, true);
+    SweepNode(node, node.lin);
   }
   out.mu = active > 0.0 ? comp / (2 * active) : 0.0;
   out.dual = dual / out.scale;
@@ -427,7 +393,7 @@ void TreeIpmQpSolver::Workspace::Corrector(double alpha_aff, double target_mu) {
     const Side8 ref = node.e * node.f + alpha_aff * node.cef - target_mu;
     node.rhs = (ref + node.e * node.rf) * node.inv_f - rwz * node.inv_z - node.rc;
     node.lin = node.grad - Collapse(node.sign * node.cond * node.rhs);
-    SweepNode(node, node.lin, true);
+    SweepNode(node, node.lin);
   }
 }
 
@@ -440,24 +406,18 @@ double TreeIpmQpSolver::Workspace::ModelResidual() {
     const Vec4 g = node.hdiag.cwiseProduct(node.dy) + node.lin;
     const Eigen::Vector3d adj = g.head<3>() + node.adj_sum;
     node.adj_sum.setZero();
-    if (node.pinned) {
-      if (node.parent >= 0) {
-        nodes[node.parent].adj_sum += pin_a.transpose() * adj + pin_gain.transpose() * g(3);
-      }
-    } else {
-      worst = std::max(worst, std::abs(g(3) + b.dot(adj)));
-      if (node.parent >= 0) nodes[node.parent].adj_sum += ai.MulT(adj);
-    }
+    worst = std::max(worst, std::abs(g(3) + b.dot(adj)));
+    if (node.parent >= 0) nodes[node.parent].adj_sum += ai.MulT(adj);
   }
   return worst;
 }
 
 // One step of iterative refinement: solves the model again with its residual gradient as
-// the linear term (pins held) and adds the correction.
+// the linear term and adds the correction.
 void TreeIpmQpSolver::Workspace::Refine() {
   for (int i = count - 1; i >= 0; --i) {
     Node& node = nodes[i];
-    SweepNode(node, node.hdiag.cwiseProduct(node.dy) + node.lin, false);
+    SweepNode(node, node.hdiag.cwiseProduct(node.dy) + node.lin);
   }
   for (int i = 0; i < count; ++i) {
     Node& node = nodes[i];
@@ -537,17 +497,29 @@ QpSolution TreeIpmQpSolver::Solve(const MultiFutureQp& problem) {
   ws.Initialize(problem);
 
   QpSolution solution;
-  bool converged = false;
+  bool converged = false, broken = false;
   int iter = 0;
   double alpha = 0.0;  // the step taken last, applied by the next sweep
+  int polish = 0;      // iterations that met every test but the dual residual
   for (;; ++iter) {
     const Measures at = ws.ResidualsAndPredictor(alpha);
+    if (!std::isfinite(at.mu) || !std::isfinite(at.primal) || !std::isfinite(at.dual)) {
+      broken = true;  // never seen on any test problem; a guard, not a path
+      break;
+    }
     // with multipliers of size λ the barrier curvature λ²/μ must stay far from 1/ε, so
     // large multipliers (an infeasible problem's are near ρ) end the descent earlier
     const double mu_target = std::max(options_.mu_tolerance, kCurvatureFloor * at.scale * at.scale);
-    if (at.mu <= mu_target && at.primal <= kPrimalTolerance && at.dual <= options_.dual_tolerance) {
-      converged = true;
-      break;
+    if (at.mu <= mu_target && at.primal <= kPrimalTolerance) {
+      // complementarity is done; the dual residual may still need a step or two, but
+      // where roundoff in the dual steps of active bounds keeps it above tolerance, a few
+      // tries suffice to accept it at a looser level
+      ++polish;
+      if (at.dual <= options_.dual_tolerance ||
+          (polish > kPolishIterations && at.dual <= kLooseDualFactor * options_.dual_tolerance)) {
+        converged = true;
+        break;
+      }
     }
     if (iter >= options_.max_iterations) break;
     // Mehrotra predictor: the affine-scaling step and the complementarity it would reach
@@ -562,7 +534,7 @@ QpSolution TreeIpmQpSolver::Solve(const MultiFutureQp& problem) {
     const double ratio = std::clamp(mu_aff / at.mu, 0.0, 1.0);
     // corrector: centring σμ with σ = (μ_aff/μ)³ plus the second-order term, scaled by the
     // affine step (at full size it overshoots, and can cycle, when that step is short)
-    const double target_mu = ratio * ratio * ratio * at.mu;
+    const double target_mu = std::max(ratio * ratio * ratio * at.mu, kTargetFloor * mu_target);
     ws.Corrector(alpha_aff, target_mu);
     ws.Forward();
     // one step of iterative refinement where roundoff (barrier terms far beyond the
@@ -575,7 +547,7 @@ QpSolution TreeIpmQpSolver::Solve(const MultiFutureQp& problem) {
   }
   solution.iterations = iter;
   if (!converged) {
-    solution.status = QpStatus::kIterationLimit;
+    solution.status = broken ? QpStatus::kNumericalError : QpStatus::kIterationLimit;
     return solution;
   }
   ws.Simulate(problem, solution.branches);

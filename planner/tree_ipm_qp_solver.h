@@ -30,7 +30,10 @@ struct TreeIpmOptions {
 };
 
 /// Interior-point QP backend over the scenario tree (name "tree_ipm", the default).
-/// Keeps its workspace between calls and reallocates only when the tree grows.
+/// Statuses: kOptimal (checked with MaxViolation), kInfeasible (the elastic optimum breaks
+/// a bound by more than kQpFeasibilityTol), kIterationLimit, and kNumericalError should an
+/// iterate ever turn non-finite. Keeps its workspace between calls (reallocating only when
+/// the tree grows); no warm start, so an answer never depends on earlier calls.
 class TreeIpmQpSolver final : public QpSolver {
  public:
   explicit TreeIpmQpSolver(const TreeIpmOptions& options = {});

@@ -186,7 +186,7 @@ TEST(TreeIpmQpSolver, ZeroWidthCorridorIsMet) {
   MultiFutureQp qp = FreeProblem(2, 30, 10, 1.5, 0.0);
   qp.branches[0].lb[20] = qp.branches[0].ub[20] = 2.9;  // at exactly 2.9 m at t = 2 s
   qp.branches[1].lb[5] = qp.branches[1].ub[5] = 0.8;    // in the trunk: binds both
-  // three pinned steps in a row at 1.5 m/s: the jerks into them are fixed by the pins
+  // three zero-width steps in a row at 1.5 m/s
   for (int k = 25; k <= 27; ++k) qp.branches[1].lb[k] = qp.branches[1].ub[k] = 0.05 + 0.15 * k;
   TreeIpmQpSolver tree;
   const QpSolution sol = tree.Solve(qp);
@@ -197,9 +197,23 @@ TEST(TreeIpmQpSolver, ZeroWidthCorridorIsMet) {
   EXPECT_EQ(ExpectAgreement(qp, "zero width"), QpStatus::kOptimal);
 }
 
+TEST(TreeIpmQpSolver, LongZeroWidthRuns) {
+  // standing still between two touching obstacles for the whole horizon
+  MultiFutureQp qp = FreeProblem(2, 40, 10, 0.0, 0.0);
+  for (int k = 1; k <= 40; ++k) qp.branches[1].lb[k] = qp.branches[1].ub[k] = 0.0;
+  EXPECT_EQ(ExpectAgreement(qp, "standing"), QpStatus::kOptimal);
+  // the same while rolling at 1 m/s: the car cannot stop in zero distance
+  qp.initial.v = 1.0;
+  EXPECT_EQ(ExpectAgreement(qp, "rolling"), QpStatus::kInfeasible);
+  // a run that starts later, once the car has stopped behind a stop line
+  qp = FreeProblem(2, 50, 5, 1.0, 0.0);
+  for (int k = 30; k <= 50; ++k) qp.branches[1].lb[k] = qp.branches[1].ub[k] = 1.5;
+  EXPECT_EQ(ExpectAgreement(qp, "stop line"), QpStatus::kOptimal);
+}
+
 TEST(TreeIpmQpSolver, TouchingCorridorsOfTwoFutures) {
   // one future must be ahead of 1.5 m at step 10, the other behind it: only exactly 1.5
-  // m serves both, so a trunk through step 10 is pinned there
+  // m serves both, so a trunk through step 10 has a zero-width corridor there
   MultiFutureQp qp = FreeProblem(2, 30, 12, 1.5, 0.0);
   for (int k = 10; k <= 30; ++k) qp.branches[0].lb[k] = 1.5;
   for (int k = 1; k <= 10; ++k) qp.branches[1].ub[k] = 1.5;
