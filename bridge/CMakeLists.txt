@@ -1,9 +1,6 @@
 # bridge/: the actuator link to the car. POSIX only, never MuJoCo.
 file(GLOB DDPLAN_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER DDPLAN_BRIDGE_SOURCES EXCLUDE REGEX "_main\\.cc$")
-if(NOT DDPLAN_BRIDGE_SOURCES)
-  return()
-endif()
 
 add_library(ddplan_bridge STATIC ${DDPLAN_BRIDGE_SOURCES})
 target_include_directories(ddplan_bridge PUBLIC ${PROJECT_SOURCE_DIR})

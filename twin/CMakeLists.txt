@@ -11,9 +11,7 @@ target_include_directories(ddplan_twin PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ddplan_twin
   PUBLIC ddplan_planner mujoco::mujoco yaml-cpp
   PRIVATE ddplan_warnings)
-if(TARGET ddplan_bridge)
-  target_link_libraries(ddplan_twin PUBLIC ddplan_bridge)
-endif()
+target_link_libraries(ddplan_twin PUBLIC ddplan_bridge)
 # fallback for finding models/ when the binary does not sit in <repo>/build/bin
 target_compile_definitions(ddplan_twin PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
