@@ -366,13 +366,8 @@ QpSolution IpoptQpSolver::Solve(const MultiFutureQp& problem) {
       b.j[k - 1] = x[4 * node + 3];
     }
   }
-  if (MaxViolation(problem, solution.branches) > kQpFeasibilityTol) {
-    solution.status = QpStatus::kNumericalError;
-    solution.branches.clear();
-    return solution;
-  }
-  solution.status = QpStatus::kOptimal;
-  solution.cost = TreeCost(problem, solution.branches);
+  // Ipopt said solved: a violation here is a numerical failure, not infeasibility
+  FinishVerified(problem, QpStatus::kNumericalError, &solution);
   return solution;
 }
 

@@ -67,6 +67,16 @@ double MaxViolation(const MultiFutureQp& problem, const std::vector<BranchTrajec
   return worst;
 }
 
+void FinishVerified(const MultiFutureQp& problem, QpStatus otherwise, QpSolution* solution) {
+  if (MaxViolation(problem, solution->branches) > kQpFeasibilityTol) {
+    solution->status = otherwise;
+    solution->branches.clear();
+    return;
+  }
+  solution->status = QpStatus::kOptimal;
+  solution->cost = TreeCost(problem, solution->branches);
+}
+
 const char* ToString(QpStatus status) {
   switch (status) {
     case QpStatus::kOptimal:

@@ -22,4 +22,9 @@ double MaxViolation(const MultiFutureQp& problem, const std::vector<BranchTrajec
 /// Tolerance under which MaxViolation counts as satisfied.
 inline constexpr double kQpFeasibilityTol = 1e-6;
 
+/// The last step of every backend: a solution whose branches hold to kQpFeasibilityTol
+/// becomes kOptimal with its TreeCost; otherwise its branches are dropped and it gets
+/// `otherwise` (what a violation means depends on the backend).
+void FinishVerified(const MultiFutureQp& problem, QpStatus otherwise, QpSolution* solution);
+
 }  // namespace ddp::planner

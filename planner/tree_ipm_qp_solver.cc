@@ -552,13 +552,7 @@ QpSolution TreeIpmQpSolver::Solve(const MultiFutureQp& problem) {
   }
   ws.Simulate(problem, solution.branches);
   // the elastic optimum breaks a bound only when no trajectory meets them all
-  if (MaxViolation(problem, solution.branches) > kQpFeasibilityTol) {
-    solution.status = QpStatus::kInfeasible;
-    solution.branches.clear();
-    return solution;
-  }
-  solution.status = QpStatus::kOptimal;
-  solution.cost = TreeCost(problem, solution.branches);
+  FinishVerified(problem, QpStatus::kInfeasible, &solution);
   return solution;
 }
 
