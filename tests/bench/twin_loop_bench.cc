@@ -22,38 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Used when models/scenarios/pedestrian_may_cross.yaml is not there: a pedestrian on the kerb
-// may turn onto the crosswalk (x = 5) as the car comes; the truth is the crossing.
-constexpr const char* kEmbeddedScenario = R"(name: embedded_may_cross
-scene: street
-duration: 6.0
-ego:
-  path: [[0.9, -0.3], [14.0, -0.3]]
-  speed: 1.5
-  goal: 9.0
-  limits: {v_max: 1.6, a_min: -3.0, a_max: 1.5, j_min: -10.0, j_max: 10.0}
-  weights: {v_ref: 1.5}
-agents:
-  - name: ped
-    type: pedestrian
-    size: [0.3, 0.3]
-    futures:
-      - name: walks_on
-        probability: 0.8
-        path: [[3.0, 0.75], [12.0, 0.75]]
-        speed: 1.0
-      - name: crosses
-        probability: 0.2
-        path: [[3.0, 0.75], [5.0, 0.75], [5.0, -2.0]]
-        speed: 1.0
-    truth: crosses
-)";
-
+// The shipped scenario the README's real-time factor is quoted for.
 Scenario CrossingScenario() {
   const fs::path models = ModelsDir();
-  const fs::path shipped = models / "scenarios" / "pedestrian_may_cross.yaml";
-  if (fs::exists(shipped)) return LoadScenario(shipped, models);
-  return ParseScenario(kEmbeddedScenario, "twin_loop_bench.cc (embedded)", models);
+  return LoadScenario(models / "scenarios" / "pedestrian_may_cross.yaml", models);
 }
 
 void BM_Episode(benchmark::State& state, const Scenario& scenario, planner::PlannerKind planner) {
