@@ -12,22 +12,14 @@ void Step(double dt, double j, double* s, double* v, double* a) {
   *a += j * dt;
 }
 
-BranchTrajectory Allocate(int n) {
-  BranchTrajectory out;
-  out.s.resize(n + 1);
-  out.v.resize(n + 1);
-  out.a.resize(n + 1);
-  out.j.resize(n);
-  return out;
-}
-
 }  // namespace
 
 BranchTrajectory ShiftOneStep(const BranchTrajectory& branch, const Horizon& horizon,
                               const Limits& limits) {
   const int n = horizon.steps;
   const double dt = horizon.dt;
-  BranchTrajectory out = Allocate(n);
+  // every entry is overwritten below
+  BranchTrajectory out = BranchTrajectory::Starting(EgoState{}, n);
   out.s.head(n) = branch.s.tail(n);
   out.v.head(n) = branch.v.tail(n);
   out.a.head(n) = branch.a.tail(n);
@@ -47,11 +39,8 @@ BranchTrajectory ShiftOneStep(const BranchTrajectory& branch, const Horizon& hor
 BranchTrajectory EmergencyStop(const EgoState& x0, const Horizon& horizon, const Limits& limits) {
   const int n = horizon.steps;
   const double dt = horizon.dt;
-  BranchTrajectory out = Allocate(n);
+  BranchTrajectory out = BranchTrajectory::Starting(x0, n);
   double s = x0.s, v = std::max(x0.v, 0.0), a = x0.a;
-  out.s[0] = s;
-  out.v[0] = x0.v;
-  out.a[0] = a;
   bool stopped = v <= 0.0 && a <= 0.0;
   for (int k = 0; k < n; ++k) {
     double j = 0.0;

@@ -351,13 +351,7 @@ QpSolution IpoptQpSolver::Solve(const MultiFutureQp& problem) {
   solution.branches.resize(problem.branches.size());
   for (size_t i = 0; i < problem.branches.size(); ++i) {
     BranchTrajectory& b = solution.branches[i];
-    b.s.resize(n + 1);
-    b.v.resize(n + 1);
-    b.a.resize(n + 1);
-    b.j.resize(n);
-    b.s[0] = problem.initial.s;
-    b.v[0] = problem.initial.v;
-    b.a[0] = problem.initial.a;
+    b = BranchTrajectory::Starting(problem.initial, n);
     for (int k = 1; k <= n; ++k) {
       const int node = tree.Node(problem, static_cast<int>(i), k);
       b.s[k] = x[4 * node];

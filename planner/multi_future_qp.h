@@ -45,6 +45,19 @@ struct MultiFutureQp {
 /// One branch of a solution: s, v, a (N+1 values) and j (N values).
 struct BranchTrajectory {
   Eigen::VectorXd s, v, a, j;
+
+  /// A branch sized for `steps` steps, starting at `x0` (step 0); the rest is zero.
+  static BranchTrajectory Starting(const EgoState& x0, int steps) {
+    BranchTrajectory b;
+    b.s = Eigen::VectorXd::Zero(steps + 1);
+    b.v = Eigen::VectorXd::Zero(steps + 1);
+    b.a = Eigen::VectorXd::Zero(steps + 1);
+    b.j = Eigen::VectorXd::Zero(steps);
+    b.s[0] = x0.s;
+    b.v[0] = x0.v;
+    b.a[0] = x0.a;
+    return b;
+  }
 };
 
 enum class QpStatus {

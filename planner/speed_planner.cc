@@ -189,7 +189,7 @@ std::optional<Candidate> SolveBest(const std::vector<FutureBasins>& fb,
   return best;
 }
 
-// Copies branch `from` of the plan into a branch for future `f` with after-the-fact sides.
+// A branch for future `f` that follows `traj`, its sides classified after the fact.
 PlanBranch ClassifiedBranch(const Future& f, double prob, const BranchTrajectory& traj,
                             const Horizon& h) {
   PlanBranch b;

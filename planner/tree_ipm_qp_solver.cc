@@ -464,13 +464,7 @@ void TreeIpmQpSolver::Workspace::Simulate(const MultiFutureQp& qp,
   out.resize(qp.branches.size());
   for (int i = 0; i < m; ++i) {
     BranchTrajectory& br = out[i];
-    br.s.resize(n + 1);
-    br.v.resize(n + 1);
-    br.a.resize(n + 1);
-    br.j.resize(n);
-    br.s[0] = qp.initial.s;
-    br.v[0] = qp.initial.v;
-    br.a[0] = qp.initial.a;
+    br = BranchTrajectory::Starting(qp.initial, n);
     // exact dynamics from the jerks (clipped to their limits), so only bounds can be off
     for (int k = 0; k < n; ++k) {
       const double j = std::min(std::max(nodes[Index(i, k + 1)].y(3), lim.j_min), lim.j_max);
