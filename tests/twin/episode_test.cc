@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "crossing_scenario.h"
 #include "mujoco_test_fixture.h"
 #include "twin/scenario.h"
 
@@ -17,34 +18,8 @@ namespace {
 
 using nlohmann::json;
 
-// A pedestrian walks along the kerb (y = 0.75) towards the crosswalk and may turn at x = 5 to
-// cross the ego's lane (centre y = -0.3). It turns at t = 2 s, when the car, started at
-// x = 0.9 at 1.5 m/s, is too close to stop or to pass first: a planner that ignores the
-// crossing until it sees it cannot avoid it, one that hedges (slows early) can.
-constexpr const char* kMayCross = R"(name: may_cross
-scene: street
-duration: 4.0
-ego:
-  path: [[0.9, -0.3], [14.0, -0.3]]
-  speed: 1.5
-  goal: 7.1
-  limits: {v_max: 1.6, a_min: -3.0, a_max: 1.5, j_min: -10.0, j_max: 10.0}
-  weights: {v_ref: 1.5}
-agents:
-  - name: ped
-    type: pedestrian
-    size: [0.3, 0.3]
-    futures:
-      - name: walks_on
-        probability: 0.8
-        path: [[3.0, 0.75], [12.0, 0.75]]
-        speed: 1.0
-      - name: crosses
-        probability: 0.2
-        path: [[3.0, 0.75], [5.0, 0.75], [5.0, -2.0]]
-        speed: 1.0
-    truth: crosses
-)";
+// tests/twin/crossing_scenario.h, its pedestrian really crossing, over 4 s.
+const std::string kMayCross = testing::CrossingScenarioYaml("may_cross", "4.0", "crosses");
 
 // The same, with noisy observations, for 1.5 s (15 cycles).
 std::string Noisy() {

@@ -18,39 +18,17 @@
 #include <utility>
 #include <vector>
 
+#include "crossing_scenario.h"
+
 namespace ddp::twin {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A pedestrian that walks along the kerb and may turn onto the crosswalk (interfaces.md §3
-// geometry: lane centre y = -0.3, crosswalk x ∈ [4.5, 5.5]); 1 s keeps the good run short.
-constexpr const char* kScenario = R"(name: cli_crossing
-description: a pedestrian may cross in front of the car
-scene: street
-duration: 1.0
-ego:
-  path: [[0.9, -0.3], [14.0, -0.3]]
-  speed: 1.5
-  goal: 7.1
-  limits: {v_max: 1.6, a_min: -3.0, a_max: 1.5, j_min: -10.0, j_max: 10.0}
-  weights: {v_ref: 1.5}
-agents:
-  - name: ped
-    type: pedestrian
-    size: [0.3, 0.3]
-    futures:
-      - name: walks_on
-        probability: 0.8
-        path: [[3.0, 0.75], [12.0, 0.75]]
-        speed: 1.0
-      - name: crosses
-        probability: 0.2
-        path: [[3.0, 0.75], [5.0, 0.75], [5.0, -2.0]]
-        speed: 1.0
-    truth: walks_on
-)";
+// tests/twin/crossing_scenario.h, its pedestrian walking on; 1 s keeps the good run short.
+const std::string kScenario = testing::CrossingScenarioYaml(
+    "cli_crossing", "1.0", "walks_on", "a pedestrian may cross in front of the car");
 
 std::string ReadAll(const fs::path& p) {
   std::ifstream in(p);
