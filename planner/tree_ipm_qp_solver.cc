@@ -7,8 +7,16 @@
 #include <vector>
 
 #include "planner/qp_verify.h"
+#include "planner/tree_ipm_bounds.h"
 
 namespace ddp::planner {
+
+using tree_ipm::BoundPasses;
+using tree_ipm::BoundSums;
+using tree_ipm::Lanes4;
+using tree_ipm::Lanes8;
+using tree_ipm::NodeBounds;
+using tree_ipm::StepSums;
 
 namespace {
 
@@ -42,47 +50,24 @@ constexpr double kLooseDualFactor = 1e3;
 // Largest primal residual (bound rows) accepted at convergence.
 constexpr double kPrimalTolerance = 1e-9;
 
-/// One value per bound of a node: (s, v, a, jerk) × (lower, upper). Each bound is the
-/// elastic row σ(Y − b) + e − w = 0 with slack w ≥ 0 (dual z) and elastic slack e ≥ 0
-/// (dual f) that costs ρ·e, so stationarity in e reads ρ − z − f = 0.
-using Side8 = Eigen::Array<double, 8, 1>;
-/// s, v, a of a node and the jerk on the edge into it.
-using Vec4 = Eigen::Vector4d;
-
-Side8 Expand(const Vec4& y) {
-  Side8 r;
-  r << y(0), y(0), y(1), y(1), y(2), y(2), y(3), y(3);
-  return r;
-}
-
-Vec4 Collapse(const Side8& x) { return Vec4(x(0) + x(1), x(2) + x(3), x(4) + x(5), x(6) + x(7)); }
-
 /// x ↦ Ax, Aᵀx and the products with A for the triple integrator A = [1 h h²/2; 0 1 h;
 /// 0 0 1], written out since A is unit upper triangular (about half of a dense product).
 struct Integrator {
   double h = 0.0, h2 = 0.0;  // dt, dt²/2
 
-  Eigen::Vector3d Mul(const Eigen::Vector3d& x) const {
-    return Eigen::Vector3d(x(0) + h * x(1) + h2 * x(2), x(1) + h * x(2), x(2));
+  /// acc += Aᵀx.
+  void AddMulT(const double* x, double* acc) const {
+    acc[0] += x[0];
+    acc[1] += h * x[0] + x[1];
+    acc[2] += h2 * x[0] + h * x[1] + x[2];
   }
-  Eigen::Vector3d MulT(const Eigen::Vector3d& x) const {
-    return Eigen::Vector3d(x(0), h * x(0) + x(1), h2 * x(0) + h * x(1) + x(2));
-  }
+
   /// M·A for any M.
   Eigen::Matrix3d RightMul(const Eigen::Matrix3d& m) const {
     Eigen::Matrix3d r;
     r.col(0) = m.col(0);
     r.col(1) = h * m.col(0) + m.col(1);
     r.col(2) = h2 * m.col(0) + h * m.col(1) + m.col(2);
-    return r;
-  }
-  /// AᵀPA.
-  Eigen::Matrix3d Congruence(const Eigen::Matrix3d& p) const {
-    const Eigen::Matrix3d q = RightMul(p);
-    Eigen::Matrix3d r;
-    r.row(0) = q.row(0);
-    r.row(1) = h * q.row(0) + q.row(1);
-    r.row(2) = h2 * q.row(0) + h * q.row(1) + q.row(2);
     return r;
   }
 };
@@ -119,29 +104,15 @@ void CentredSide(double c0, double mu, double rho, double& w, double& z, double&
   e = mu / f;
 }
 
-/// Everything about one tree node, kept together so that each sweep over the tree streams
-/// one record per node.
+/// The Riccati record of one tree node: the jerk law Δj = k_ff + gain·Δx_parent, and the
+/// sums its children leave here. Plain scalars: the recursion is sequential along each
+/// chain, so the latency of a step is what counts, and small Eigen objects assembled from
+/// vector lanes go through the stack (a store-forwarding stall per node).
 struct Node {
-  // problem
-  int parent = -1;           // -1: the fixed initial state
-  Vec4 cost_diag, cost_lin;  // diagonal Hessian and gradient at zero of the cost
-  Side8 bound, mask, sign;   // mask 0 where there is no bound; sign = σ·mask
-  // iterate and step
-  Vec4 y, dy, ddy;  // ddy: a refinement of dy
-  Side8 w, z, e, f, dw, dz, de, df;
-  // per iteration
-  Side8 inv_w, inv_z, inv_e, inv_f;
-  Side8 cond;      // 1 / (e/f + w/z): curvature the eliminated bound adds to Y
-  Side8 rc, rf;    // bound-row and elastic-stationarity residuals
-  Side8 rhs;       // dz = cond·(rhs − σΔY) once w, e and f are eliminated
-  Side8 cwz, cef;  // affine cross products for the corrector
-  Vec4 grad;       // ∇cost − Σσz
-  Vec4 hdiag;      // Newton Hessian diagonal: cost plus bounds
-  Vec4 lin;        // Newton linear term
-  // Riccati: the jerk law Δj = k + gain·Δx_parent, and the sums children leave here
-  Eigen::Matrix3d schur_sum;  // Σ over children of their Schur complements
-  Eigen::Vector3d p_sum, adj_sum;
-  Eigen::Vector3d m_vec, gain;
+  int parent = -1;      // -1: the fixed initial state
+  double schur_sum[6];  // Σ over children of their Schur complements: 00 01 02 11 12 22
+  double p_sum[3], adj_sum[3];
+  double m_vec[3], gain[3];
   double s_inv = 0.0, k_ff = 0.0;
 };
 
@@ -153,13 +124,7 @@ struct Measures {
   double scale = 1.0;   // largest net multiplier, at least 1
 };
 
-/// What a step does: its largest −dx/x over slacks and duals (for the fraction to
-/// boundary), and for the affine step c2 = Σ dw·dz + de·df, as its complementarity is
-/// Σ(w+αdw)(z+αdz) + (e+αde)(f+αdf) = (1 − α)·Σ(wz + ef) + α²·c2.
-struct StepSums {
-  double ratio = 0.0;
-  double c2 = 0.0;
-};
+Eigen::Vector3d Head3(const Lanes4& x) { return Eigen::Vector3d(x[0], x[1], x[2]); }
 
 }  // namespace
 
@@ -171,7 +136,9 @@ struct TreeIpmQpSolver::Workspace {
   Eigen::Matrix3d a;  // x_{k+1} = a x_k + b j_k
   Integrator ai;      // the same a, structured
   Eigen::Vector3d b;
-  std::vector<Node> nodes;
+  std::vector<Node> nodes;         // Riccati records
+  std::vector<NodeBounds> bounds;  // the same nodes' bounds, iterate and Newton terms
+  BoundPasses passes;
 
   // branch nodes are stored step-major, so a sweep interleaves the m independent chains
   int Index(int i, int k) const { return k <= d ? k - 1 : d + (k - d - 1) * m + i; }
@@ -180,12 +147,16 @@ struct TreeIpmQpSolver::Workspace {
   void Initialize(const MultiFutureQp& qp);
   Measures ResidualsAndPredictor(double alpha);
   void Corrector(double alpha_aff, double target_mu);
-  void FactorNode(Node& node);
-  void SweepNode(Node& node, const Vec4& lin);
-  void Forward();
+  void FactorNode(Node& node, const Lanes4& hdiag);
+  void FactorNodeSquareRoot(Node& node, double p00, double p01, double p02, double p11, double p12,
+                            double p22, double g);
+  void SweepNode(Node& node, const Lanes4& lin);
+  void Forward(Lanes4 NodeBounds::*out);
   double ModelResidual();
   void Refine();
-  StepSums Recover(bool corrector, double alpha_aff, double target_mu);
+  StepSums Recover(bool corrector, double alpha_aff, double target_mu) {
+    return passes.recover(bounds.data(), count, corrector, alpha_aff, target_mu);
+  }
   void Simulate(const MultiFutureQp& qp, std::vector<BranchTrajectory>& out) const;
 };
 
@@ -195,7 +166,10 @@ void TreeIpmQpSolver::Workspace::SetShape(int branches, int steps, int decision,
     n = steps;
     d = decision;
     count = d + m * (n - d);
-    if (static_cast<int>(nodes.size()) < count) nodes.resize(count);
+    if (static_cast<int>(nodes.size()) < count) {
+      nodes.resize(count);
+      bounds.resize(count);
+    }
     for (int k = 1; k <= d; ++k) nodes[k - 1].parent = k - 2;
     for (int i = 0; i < m; ++i) {
       for (int k = d + 1; k <= n; ++k) {
@@ -220,6 +194,7 @@ void TreeIpmQpSolver::Workspace::Load(const MultiFutureQp& qp) {
   active = 0.0;
   for (int i = 0; i < count; ++i) {
     Node& node = nodes[i];
+    NodeBounds& nb = bounds[i];
     // the trunk carries every branch: weight Σp and the intersection of the corridors
     const bool trunk = i < d;
     const int k = trunk ? i + 1 : d + 1 + (i - d) / m;
@@ -235,19 +210,20 @@ void TreeIpmQpSolver::Workspace::Load(const MultiFutureQp& qp) {
       lo = qp.branches[branch].lb[k];
       hi = qp.branches[branch].ub[k];
     }
-    node.cost_diag = Vec4(0.0, 2 * p * wt.w_v, 2 * p * wt.w_a, 2 * p * wt.w_j);
-    node.cost_lin = Vec4(k == n ? -p * wt.w_s : 0.0, -2 * p * wt.w_v * wt.v_ref, 0.0, 0.0);
-    const double bounds[8] = {lo, hi, 0.0, lim.v_max, lim.a_min, lim.a_max, lim.j_min, lim.j_max};
+    nb.cost_diag = Lanes4{0.0, 2 * p * wt.w_v, 2 * p * wt.w_a, 2 * p * wt.w_j};
+    nb.cost_lin = Lanes4{k == n ? -p * wt.w_s : 0.0, -2 * p * wt.w_v * wt.v_ref, 0.0, 0.0};
+    // lanes 0–3 lower bounds of s, v, a, jerk; 4–7 their upper bounds
+    const double limit[8] = {lo, 0.0, lim.a_min, lim.j_min, hi, lim.v_max, lim.a_max, lim.j_max};
     for (int g = 0; g < 8; ++g) {
-      const bool used = std::isfinite(bounds[g]);
-      node.bound(g) = used ? bounds[g] : 0.0;
-      node.mask(g) = used ? 1.0 : 0.0;
-      node.sign(g) = used ? ((g & 1) ? -1.0 : 1.0) : 0.0;
+      const bool used = std::isfinite(limit[g]);
+      nb.bound[g] = used ? limit[g] : 0.0;
+      nb.mask[g] = used ? 1.0 : 0.0;
+      nb.sign[g] = used ? (g < 4 ? 1.0 : -1.0) : 0.0;
+      active += nb.mask[g];
     }
-    active += node.mask.sum();
-    node.schur_sum.setZero();
-    node.p_sum.setZero();
-    node.adj_sum.setZero();
+    std::fill_n(node.schur_sum, 6, 0.0);
+    std::fill_n(node.p_sum, 3, 0.0);
+    std::fill_n(node.adj_sum, 3, 0.0);
   }
 }
 
@@ -256,145 +232,170 @@ void TreeIpmQpSolver::Workspace::Initialize(const MultiFutureQp& qp) {
   const Eigen::Vector3d x0(qp.initial.s, qp.initial.v, qp.initial.a);
   const double mu = kInitialMuPerPenalty * rho;
   for (int i = 0; i < count; ++i) {
-    Node& node = nodes[i];
-    const Eigen::Vector3d xp = node.parent < 0 ? x0 : nodes[node.parent].y.head<3>().eval();
-    node.y << a * xp, 0.0;
-    node.dy.setZero();
-    const Side8 y8 = Expand(node.y);
+    const int parent = nodes[i].parent;
+    NodeBounds& nb = bounds[i];
+    const Eigen::Vector3d xp = parent < 0 ? x0 : Head3(bounds[parent].y);
+    const Eigen::Vector3d x = a * xp;
+    nb.y = Lanes4{x(0), x(1), x(2), 0.0};
+    nb.dy = Lanes4{};
     for (int g = 0; g < 8; ++g) {
-      if (node.mask(g) == 0.0) {
+      if (nb.mask[g] == 0.0) {
         // unused: benign values that the mask keeps out of every sum and step
-        node.w(g) = node.z(g) = node.e(g) = node.f(g) = 1.0;
+        nb.w[g] = nb.z[g] = nb.e[g] = nb.f[g] = 1.0;
         continue;
       }
-      CentredSide(node.sign(g) * (y8(g) - node.bound(g)), mu, rho, node.w(g), node.z(g), node.e(g),
-                  node.f(g));
+      double w, z, e, f;
+      CentredSide(nb.sign[g] * (nb.y[g % 4] - nb.bound[g]), mu, rho, w, z, e, f);
+      nb.w[g] = w;
+      nb.z[g] = z;
+      nb.e[g] = e;
+      nb.f[g] = f;
     }
-    node.dw.setZero();
-    node.dz.setZero();
-    node.de.setZero();
-    node.df.setZero();
+    nb.dw = nb.dz = nb.de = nb.df = Lanes8{};
   }
 }
 
 // Riccati factorization of one node, children first: they have added their Schur
 // complements to schur_sum. Adds this edge's Schur complement to the parent's.
-void TreeIpmQpSolver::Workspace::FactorNode(Node& node) {
-  Eigen::Matrix3d p = node.schur_sum;
-  p.diagonal() += node.hdiag.head<3>();
-  node.schur_sum.setZero();
-  const double g = node.hdiag(3);
-  if (p.diagonal().maxCoeff() <= kPlainRiccatiLimit) {
-    // plain form: AᵀPA − MMᵀ/S loses only ε·|P| to cancellation, negligible while P is small
-    const Eigen::Vector3d pb = p * b;
-    node.s_inv = 1.0 / (g + b.dot(pb));
-    node.m_vec = ai.MulT(pb);
-    node.gain = -node.s_inv * node.m_vec;
-    if (node.parent >= 0) {
-      // gain = −M/S, so M·gainᵀ = −MMᵀ/S
-      nodes[node.parent].schur_sum += ai.Congruence(p) + node.m_vec * node.gain.transpose();
-    }
+void TreeIpmQpSolver::Workspace::FactorNode(Node& node, const Lanes4& hdiag) {
+  const double* sc = node.schur_sum;
+  // P = Σ children + this node's Hessian, symmetric: p00 p01 p02 p11 p12 p22
+  const double p00 = sc[0] + hdiag[0], p01 = sc[1], p02 = sc[2];
+  const double p11 = sc[3] + hdiag[1], p12 = sc[4], p22 = sc[5] + hdiag[2];
+  const double g = hdiag[3];
+  std::fill_n(node.schur_sum, 6, 0.0);
+  if (std::max({p00, p11, p22}) > kPlainRiccatiLimit) {
+    FactorNodeSquareRoot(node, p00, p01, p02, p11, p12, p22, g);
     return;
   }
+  // plain form: AᵀPA − MMᵀ/S loses only ε·|P| to cancellation, negligible while P is small
+  const double h = ai.h, h2 = ai.h2;
+  const double pb0 = p00 * b(0) + p01 * b(1) + p02 * b(2);
+  const double pb1 = p01 * b(0) + p11 * b(1) + p12 * b(2);
+  const double pb2 = p02 * b(0) + p12 * b(1) + p22 * b(2);
+  const double s_inv = 1.0 / (g + (b(0) * pb0 + b(1) * pb1 + b(2) * pb2));
+  // M = AᵀPB
+  const double m0 = pb0, m1 = h * pb0 + pb1, m2 = h2 * pb0 + h * pb1 + pb2;
+  node.s_inv = s_inv;
+  node.m_vec[0] = m0;
+  node.m_vec[1] = m1;
+  node.m_vec[2] = m2;
+  node.gain[0] = -s_inv * m0;
+  node.gain[1] = -s_inv * m1;
+  node.gain[2] = -s_inv * m2;
+  if (node.parent < 0) return;
+  // Q = PA (rows of the symmetric P), then AᵀQ, upper triangle only
+  const double q01 = h * p00 + p01, q02 = h2 * p00 + h * p01 + p02;
+  const double q11 = h * p01 + p11, q12 = h2 * p01 + h * p11 + p12;
+  const double q22 = h2 * p02 + h * p12 + p22;
+  double* out = nodes[node.parent].schur_sum;
+  out[0] += p00 - m0 * m0 * s_inv;
+  out[1] += q01 - m0 * m1 * s_inv;
+  out[2] += q02 - m0 * m2 * s_inv;
+  out[3] += h * q01 + q11 - m1 * m1 * s_inv;
+  out[4] += h * q02 + q12 - m1 * m2 * s_inv;
+  out[5] += h2 * q02 + h * q12 + q22 - m2 * m2 * s_inv;
+}
+
+// The square-root form of FactorNode, for a P whose huge barrier terms the plain form
+// would cancel against each other (rare: a few nodes per solve, late).
+void TreeIpmQpSolver::Workspace::FactorNodeSquareRoot(Node& node, double p00, double p01,
+                                                      double p02, double p11, double p12,
+                                                      double p22, double g) {
+  Eigen::Matrix3d p;
+  p << p00, p01, p02, p01, p11, p12, p02, p12, p22;
   const Eigen::Matrix3d lt = SemidefiniteCholesky(p).transpose();
-  // square-root form: with P = LLᵀ, Z = [√G 0; LᵀB LᵀA] has ZᵀZ = [S Mᵀ; M AᵀPA]; one
-  // Householder reflection of Z's first column leaves W with WᵀW = AᵀPA − MMᵀ/S, so the
-  // Schur complement is formed without cancelling huge barrier terms against each other
+  // with P = LLᵀ, Z = [√G 0; LᵀB LᵀA] has ZᵀZ = [S Mᵀ; M AᵀPA]; one Householder
+  // reflection of Z's first column leaves W with WᵀW = AᵀPA − MMᵀ/S, so the Schur
+  // complement is formed without cancelling huge barrier terms against each other
   const Eigen::Vector3d ltb = lt * b;
   const Eigen::Matrix3d lta = ai.RightMul(lt);
   const double s = g + ltb.squaredNorm();
+  const Eigen::Vector3d m_vec = lta.transpose() * ltb;
   node.s_inv = 1.0 / s;
-  node.m_vec.noalias() = lta.transpose() * ltb;
-  node.gain = -node.s_inv * node.m_vec;
+  for (int c = 0; c < 3; ++c) {
+    node.m_vec[c] = m_vec(c);
+    node.gain[c] = -node.s_inv * m_vec(c);
+  }
   if (node.parent < 0) return;
   // reflector v = [√G; LᵀB] + β e₁ with β = √S, so vᵀv = 2β(β + √G)
   const double beta = std::sqrt(s);
   const double tau = 1.0 / (beta * (std::sqrt(g) + beta));
-  const Eigen::Matrix3d w = lta - (tau * ltb) * node.m_vec.transpose();
-  nodes[node.parent].schur_sum.noalias() += w.transpose() * w;
+  const Eigen::Matrix3d w = lta - (tau * ltb) * m_vec.transpose();
+  const Eigen::Matrix3d wtw = w.transpose() * w;
+  double* out = nodes[node.parent].schur_sum;
+  out[0] += wtw(0, 0);
+  out[1] += wtw(0, 1);
+  out[2] += wtw(0, 2);
+  out[3] += wtw(1, 1);
+  out[4] += wtw(1, 2);
+  out[5] += wtw(2, 2);
 }
 
 // Backward Riccati sweep of one node for the Newton model ½ΔᵀHΔ + linᵀΔ: its feedforward
 // jerk, and its share of the parent's cost-to-go gradient.
-void TreeIpmQpSolver::Workspace::SweepNode(Node& node, const Vec4& lin) {
-  const Eigen::Vector3d p = lin.head<3>() + node.p_sum;
-  node.p_sum.setZero();
-  node.k_ff = -(lin(3) + b.dot(p)) * node.s_inv;
-  if (node.parent >= 0) nodes[node.parent].p_sum += ai.MulT(p) + node.m_vec * node.k_ff;
+void TreeIpmQpSolver::Workspace::SweepNode(Node& node, const Lanes4& lin) {
+  const double p[3] = {lin[0] + node.p_sum[0], lin[1] + node.p_sum[1], lin[2] + node.p_sum[2]};
+  std::fill_n(node.p_sum, 3, 0.0);
+  const double k = -(lin[3] + (b(0) * p[0] + b(1) * p[1] + b(2) * p[2])) * node.s_inv;
+  node.k_ff = k;
+  if (node.parent < 0) return;
+  double* out = nodes[node.parent].p_sum;
+  ai.AddMulT(p, out);
+  out[0] += node.m_vec[0] * k;
+  out[1] += node.m_vec[1] * k;
+  out[2] += node.m_vec[2] * k;
 }
 
-// Forward Riccati sweep: the step dy of every node from the fixed initial state.
-void TreeIpmQpSolver::Workspace::Forward() {
+// Forward Riccati sweep: the step (dy, or ddy for a refinement) of every node from the
+// fixed initial state.
+void TreeIpmQpSolver::Workspace::Forward(Lanes4 NodeBounds::*out) {
+  const double h = ai.h, h2 = ai.h2;
   for (int i = 0; i < count; ++i) {
-    Node& node = nodes[i];
-    Eigen::Vector3d dxp = Eigen::Vector3d::Zero();
-    if (node.parent >= 0) dxp = nodes[node.parent].dy.head<3>();
-    const double du = node.k_ff + node.gain.dot(dxp);
-    node.dy << ai.Mul(dxp) + b * du, du;
+    const Node& node = nodes[i];
+    double x0 = 0.0, x1 = 0.0, x2 = 0.0;
+    if (node.parent >= 0) {
+      const Lanes4& q = bounds[node.parent].*out;
+      x0 = q[0];
+      x1 = q[1];
+      x2 = q[2];
+    }
+    const double du = node.k_ff + (node.gain[0] * x0 + node.gain[1] * x1 + node.gain[2] * x2);
+    bounds[i].*out =
+        Lanes4{x0 + h * x1 + h2 * x2 + b(0) * du, x1 + h * x2 + b(1) * du, x2 + b(2) * du, du};
   }
 }
 
-// Sweep 1 (backward): takes the pending step alpha·d, measures residuals, the adjoint
-// (reduced gradient), factors the Newton matrix and runs the predictor's backward sweep.
+// Sweep 1: takes the pending step alpha·d and measures residuals (the pass over the
+// bounds), then, backward over the tree, the adjoint (reduced gradient), the Riccati
+// factorization of the Newton matrix and the predictor's backward sweep.
 Measures TreeIpmQpSolver::Workspace::ResidualsAndPredictor(double alpha) {
+  const BoundSums sums = passes.residual(bounds.data(), count, alpha, rho);
   Measures out;
-  double comp = 0.0, dual = 0.0;
+  out.primal = sums.primal;
+  out.scale = std::max(1.0, sums.scale);
+  double dual = 0.0;
   for (int i = count - 1; i >= 0; --i) {
     Node& node = nodes[i];
-    if (alpha > 0.0) {
-      node.y += alpha * node.dy;
-      node.w += alpha * node.dw;
-      node.z += alpha * node.dz;
-      node.e += alpha * node.de;
-      node.f += alpha * node.df;
-    }
-    const Side8 y8 = Expand(node.y);
-    node.rc = node.sign * (y8 - node.bound) + node.mask * (node.e - node.w);
-    node.rf = node.mask * (rho - node.z - node.f);
-    const Vec4 net = Collapse(node.sign * node.z);
-    node.grad = node.cost_diag.cwiseProduct(node.y) + node.cost_lin - net;
-    comp += (node.mask * (node.w * node.z + node.e * node.f)).sum();
-    out.primal = std::max({out.primal, node.rc.abs().maxCoeff(), node.rf.abs().maxCoeff() / rho});
-    out.scale = std::max(out.scale, net.cwiseAbs().maxCoeff());
+    const NodeBounds& nb = bounds[i];
     // adjoint: the total derivative through the subtree, the dynamics eliminated
-    const Eigen::Vector3d adj = node.grad.head<3>() + node.adj_sum;
-    node.adj_sum.setZero();
-    dual = std::max(dual, std::abs(node.grad(3) + b.dot(adj)));
-    if (node.parent >= 0) nodes[node.parent].adj_sum += ai.MulT(adj);
-    // Newton matrix: the bounds eliminated per scalar, then the Riccati factor
-    // three divisions per bound instead of five: 1/w and 1/z from 1/(wz), 1/e and 1/f
-    // from 1/(ef)
-    const Side8 inv_wz = (node.w * node.z).inverse();
-    const Side8 inv_ef = (node.e * node.f).inverse();
-    node.inv_w = node.z * inv_wz;
-    node.inv_z = node.w * inv_wz;
-    node.inv_e = node.f * inv_ef;
-    node.inv_f = node.e * inv_ef;
-    // the eliminated pair (w, e) acts on Y like two springs in series
-    node.cond = node.mask / (node.e * node.inv_f + node.w * node.inv_z);
-    node.hdiag = node.cost_diag + Collapse(node.cond);
-    FactorNode(node);
-    // predictor (complementarity target 0): rhs = −rc + (ef + e·rf)/f − wz/z
-    node.rhs = node.e * (1.0 + node.rf * node.inv_f) - node.w - node.rc;
-    node.lin = node.grad - Collapse(node.sign * node.cond * node.rhs);
-    SweepNode(node, node.lin);
+    const double adj[3] = {nb.grad[0] + node.adj_sum[0], nb.grad[1] + node.adj_sum[1],
+                           nb.grad[2] + node.adj_sum[2]};
+    std::fill_n(node.adj_sum, 3, 0.0);
+    dual = std::max(dual, std::abs(nb.grad[3] + (b(0) * adj[0] + b(1) * adj[1] + b(2) * adj[2])));
+    if (node.parent >= 0) ai.AddMulT(adj, nodes[node.parent].adj_sum);
+    FactorNode(node, nb.hdiag);
+    SweepNode(node, nb.lin);
   }
-  out.mu = active > 0.0 ? comp / (2 * active) : 0.0;
+  out.mu = active > 0.0 ? sums.comp / (2 * active) : 0.0;
   out.dual = dual / out.scale;
   return out;
 }
 
-// Sweep 3 (backward): the corrector's right-hand side (centring target_mu, the affine
-// cross products scaled by the affine step) and its backward Riccati sweep.
+// Sweep 3 (backward): the corrector's right-hand side and its backward Riccati sweep.
 void TreeIpmQpSolver::Workspace::Corrector(double alpha_aff, double target_mu) {
-  for (int i = count - 1; i >= 0; --i) {
-    Node& node = nodes[i];
-    const Side8 rwz = node.w * node.z + alpha_aff * node.cwz - target_mu;
-    const Side8 ref = node.e * node.f + alpha_aff * node.cef - target_mu;
-    node.rhs = (ref + node.e * node.rf) * node.inv_f - rwz * node.inv_z - node.rc;
-    node.lin = node.grad - Collapse(node.sign * node.cond * node.rhs);
-    SweepNode(node, node.lin);
-  }
+  passes.corrector(bounds.data(), count, alpha_aff, target_mu);
+  for (int i = count - 1; i >= 0; --i) SweepNode(nodes[i], bounds[i].lin);
 }
 
 // Reduced gradient (max norm) of the Newton model ½ΔᵀHΔ + linᵀΔ at the current step:
@@ -403,11 +404,12 @@ double TreeIpmQpSolver::Workspace::ModelResidual() {
   double worst = 0.0;
   for (int i = count - 1; i >= 0; --i) {
     Node& node = nodes[i];
-    const Vec4 g = node.hdiag.cwiseProduct(node.dy) + node.lin;
-    const Eigen::Vector3d adj = g.head<3>() + node.adj_sum;
-    node.adj_sum.setZero();
-    worst = std::max(worst, std::abs(g(3) + b.dot(adj)));
-    if (node.parent >= 0) nodes[node.parent].adj_sum += ai.MulT(adj);
+    const NodeBounds& nb = bounds[i];
+    const Lanes4 g = nb.hdiag * nb.dy + nb.lin;
+    const double adj[3] = {g[0] + node.adj_sum[0], g[1] + node.adj_sum[1], g[2] + node.adj_sum[2]};
+    std::fill_n(node.adj_sum, 3, 0.0);
+    worst = std::max(worst, std::abs(g[3] + (b(0) * adj[0] + b(1) * adj[1] + b(2) * adj[2])));
+    if (node.parent >= 0) ai.AddMulT(adj, nodes[node.parent].adj_sum);
   }
   return worst;
 }
@@ -416,46 +418,11 @@ double TreeIpmQpSolver::Workspace::ModelResidual() {
 // the linear term and adds the correction.
 void TreeIpmQpSolver::Workspace::Refine() {
   for (int i = count - 1; i >= 0; --i) {
-    Node& node = nodes[i];
-    SweepNode(node, node.hdiag.cwiseProduct(node.dy) + node.lin);
+    const NodeBounds& nb = bounds[i];
+    SweepNode(nodes[i], nb.hdiag * nb.dy + nb.lin);
   }
-  for (int i = 0; i < count; ++i) {
-    Node& node = nodes[i];
-    Eigen::Vector3d dxp = Eigen::Vector3d::Zero();
-    if (node.parent >= 0) dxp = nodes[node.parent].ddy.head<3>();
-    const double du = node.k_ff + node.gain.dot(dxp);
-    node.ddy << ai.Mul(dxp) + b * du, du;
-  }
-  for (int i = 0; i < count; ++i) nodes[i].dy += nodes[i].ddy;
-}
-
-// Recovers the eliminated bound variables from dy and measures the step: the largest
-// ratio for the fraction to boundary and the complementarity polynomial. The predictor
-// also keeps its cross products for the corrector.
-StepSums TreeIpmQpSolver::Workspace::Recover(bool corrector, double alpha_aff, double target_mu) {
-  StepSums out;
-  for (int i = 0; i < count; ++i) {
-    Node& node = nodes[i];
-    const Side8 dy8 = Expand(node.dy);
-    const Side8 rwz = corrector ? (node.w * node.z + alpha_aff * node.cwz - target_mu).eval()
-                                : (node.w * node.z).eval();
-    const Side8 ref = corrector ? (node.e * node.f + alpha_aff * node.cef - target_mu).eval()
-                                : (node.e * node.f).eval();
-    node.dz = node.cond * (node.rhs - node.sign * dy8);
-    node.df = node.rf - node.dz;
-    node.dw = -node.mask * (rwz + node.w * node.dz) * node.inv_z;
-    node.de = -node.mask * (ref + node.e * node.df) * node.inv_f;
-    out.ratio = std::max(out.ratio, ((-node.dw * node.inv_w).max(-node.dz * node.inv_z))
-                                        .max((-node.de * node.inv_e).max(-node.df * node.inv_f))
-                                        .maxCoeff());
-    if (!corrector) {
-      // the affine step solves z·dw + w·dz = −wz exactly, so only the α² term is needed
-      node.cwz = node.dw * node.dz;
-      node.cef = node.de * node.df;
-      out.c2 += (node.cwz + node.cef).sum();
-    }
-  }
-  return out;
+  Forward(&NodeBounds::ddy);
+  for (int i = 0; i < count; ++i) bounds[i].dy += bounds[i].ddy;
 }
 
 void TreeIpmQpSolver::Workspace::Simulate(const MultiFutureQp& qp,
@@ -467,7 +434,7 @@ void TreeIpmQpSolver::Workspace::Simulate(const MultiFutureQp& qp,
     br = BranchTrajectory::Starting(qp.initial, n);
     // exact dynamics from the jerks (clipped to their limits), so only bounds can be off
     for (int k = 0; k < n; ++k) {
-      const double j = std::min(std::max(nodes[Index(i, k + 1)].y(3), lim.j_min), lim.j_max);
+      const double j = std::min(std::max(bounds[Index(i, k + 1)].y[3], lim.j_min), lim.j_max);
       br.j[k] = j;
       br.s[k + 1] = br.s[k] + br.v[k] * dt + br.a[k] * dt * dt / 2 + j * dt * dt * dt / 6;
       br.v[k + 1] = br.v[k] + br.a[k] * dt + j * dt * dt / 2;
@@ -477,7 +444,11 @@ void TreeIpmQpSolver::Workspace::Simulate(const MultiFutureQp& qp,
 }
 
 TreeIpmQpSolver::TreeIpmQpSolver(const TreeIpmOptions& options)
-    : options_(options), ws_(std::make_unique<Workspace>()) {}
+    : options_(options), ws_(std::make_unique<Workspace>()) {
+  ws_->passes = tree_ipm::SelectBoundPasses(options_.max_vector_lanes);
+}
+
+std::string TreeIpmQpSolver::bound_passes() const { return ws_->passes.name; }
 
 TreeIpmQpSolver::~TreeIpmQpSolver() = default;
 
@@ -517,7 +488,7 @@ QpSolution TreeIpmQpSolver::Solve(const MultiFutureQp& problem) {
     }
     if (iter >= options_.max_iterations) break;
     // Mehrotra predictor: the affine-scaling step and the complementarity it would reach
-    ws.Forward();
+    ws.Forward(&NodeBounds::dy);
     const StepSums aff = ws.Recover(false, 0.0, 0.0);
     // fraction to boundary, nearer 1 as μ falls (relative to the multipliers) for a fast
     // endgame
@@ -530,7 +501,7 @@ QpSolution TreeIpmQpSolver::Solve(const MultiFutureQp& problem) {
     // affine step (at full size it overshoots, and can cycle, when that step is short)
     const double target_mu = std::max(ratio * ratio * ratio * at.mu, kTargetFloor * mu_target);
     ws.Corrector(alpha_aff, target_mu);
-    ws.Forward();
+    ws.Forward(&NodeBounds::dy);
     // one step of iterative refinement where roundoff (barrier terms far beyond the
     // cost's scale) left the step short of solving its own model
     if (at.mu < kRefineBelowMu * at.scale && ws.ModelResidual() > kRefineTolerance * at.scale) {

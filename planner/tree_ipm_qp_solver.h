@@ -27,6 +27,10 @@ struct TreeIpmOptions {
   double dual_tolerance = 1e-8;
   /// Iterations before the solver gives up with kIterationLimit.
   int max_iterations = 100;
+  /// Widest vectors (in doubles) the per-bound passes may use: 8 takes AVX-512F where the
+  /// CPU has it, 2 forces the baseline (tree_ipm_bounds.h). Both give bit-identical
+  /// results, so this only changes speed.
+  int max_vector_lanes = 8;
 };
 
 /// Interior-point QP backend over the scenario tree (name "tree_ipm", the default).
@@ -43,6 +47,9 @@ class TreeIpmQpSolver final : public QpSolver {
 
   /// "tree_ipm".
   std::string name() const override { return "tree_ipm"; }
+
+  /// The variant of the per-bound passes in use: "avx512f" or "baseline".
+  std::string bound_passes() const;
 
   /// Solves the QP; throws std::invalid_argument (naming the field) on a malformed problem.
   QpSolution Solve(const MultiFutureQp& problem) override;

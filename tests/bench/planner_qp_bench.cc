@@ -15,6 +15,7 @@
 
 #include "planner/multi_future_qp.h"
 #include "planner/qp_solver.h"
+#include "planner/tree_ipm_qp_solver.h"
 
 namespace ddp::planner {
 namespace {
@@ -50,6 +51,10 @@ MultiFutureQp CrossingProblem(int m, int n) {
 void BM_Qp(benchmark::State& state, const std::string& backend, int m, int n) {
   const MultiFutureQp qp = CrossingProblem(m, n);
   std::unique_ptr<QpSolver> solver = MakeQpSolver(backend);
+  // which per-bound variant the tree IPM runs on this CPU (tree_ipm_bounds.h)
+  if (const auto* tree = dynamic_cast<const TreeIpmQpSolver*>(solver.get())) {
+    state.SetLabel("bound passes: " + tree->bound_passes());
+  }
   if (solver->Solve(qp).status != QpStatus::kOptimal) {
     state.SkipWithError("benchmark problem not solved to optimality");
     return;
