@@ -116,15 +116,13 @@ template <IsPack P>
       a, a);
 }
 
+/// Lane l (0–7) of an eight-lane pack: P8x1 or P2x4.
 template <class P>
 [[gnu::always_inline]] inline double Lane(const P& a, int l) {
-  constexpr int kLanes = sizeof(typename P::V) / sizeof(double);
-  const int k = l / kLanes, j = l % kLanes;
   if constexpr (P::kCount == 1) {
-    return a.q0[j];
-  } else if constexpr (P::kCount == 2) {
-    return k == 0 ? a.q0[j] : a.q1[j];
+    return a.q0[l];
   } else {
+    const int k = l / 2, j = l % 2;
     return k == 0 ? a.q0[j] : k == 1 ? a.q1[j] : k == 2 ? a.q2[j] : a.q3[j];
   }
 }
