@@ -26,6 +26,7 @@ void Validate(const AckermannCalibration& c) {
   RequireFinite(c.erpm_min, "erpm_min");
   RequireFinite(c.erpm_max, "erpm_max");
   RequireFinite(c.wheelbase, "wheelbase");
+  RequireFinite(c.max_steering_angle, "max_steering_angle");
   // a zero gain makes the inverse map (odometry) undefined
   if (c.speed_to_erpm_gain == 0.0) {
     throw std::invalid_argument("calibration speed_to_erpm_gain must not be zero");

@@ -19,6 +19,7 @@ struct AckermannCalibration {
   double erpm_min = -23250.0;                      ///< lowest ERPM sent (≈ −5 m/s)
   double erpm_max = 23250.0;                       ///< highest ERPM sent (≈ 5 m/s)
   double wheelbase = 0.3302;                       ///< m, front to rear axle (F1TENTH)
+  double max_steering_angle = 0.4189;              ///< rad, the most the tracker asks for
 };
 
 /// What the motor controller is asked to do: electrical RPM and servo position in [0, 1].

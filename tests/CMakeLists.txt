@@ -1,10 +1,14 @@
-# One GoogleTest binary per layer; each concept's test file is named after it.
+# One GoogleTest binary per layer; tests/<layer>/ mirrors the source tree, and each concept's
+# test file is named after it (planner/cells/basins.cc → tests/planner/cells/basins_test.cc).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(ddplan_layer_tests name)
-  cmake_parse_arguments(ARG "" "DIR" "LIBS" ${ARGN})
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DIR}/*.cc)
+  cmake_parse_arguments(ARG "" "DIR" "LIBS;EXCLUDE" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DIR}/*.cc)
+  foreach(pattern IN LISTS ARG_EXCLUDE)
+    list(FILTER srcs EXCLUDE REGEX "${pattern}")
+  endforeach()
   if(NOT srcs)
     return()
   endif()
@@ -13,14 +17,23 @@ function(ddplan_layer_tests name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
                         ddplan_warnings)
   target_compile_definitions(${name} PRIVATE
-    DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DDPLAN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DDPLAN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    DDPLAN_WITH_IPOPT=$<BOOL:${DDPLAN_WITH_IPOPT}>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-ddplan_layer_tests(planner_tests DIR planner LIBS ddplan_planner)
+if(DDPLAN_WITH_IPOPT)
+  ddplan_layer_tests(planner_tests DIR planner LIBS ddplan_planner ddplan_qp_ipopt)
+else()
+  ddplan_layer_tests(planner_tests DIR planner LIBS ddplan_planner EXCLUDE "/qp/ipopt/")
+endif()
 ddplan_layer_tests(bridge_tests DIR bridge LIBS ddplan_bridge)
 if(TARGET ddplan_twin)
-  ddplan_layer_tests(twin_tests DIR twin LIBS ddplan_twin)
+  set(twin_test_libs ddplan_twin)
+  if(DDPLAN_WITH_IPOPT)
+    list(APPEND twin_test_libs ddplan_qp_ipopt)
+  endif()
+  ddplan_layer_tests(twin_tests DIR twin LIBS ${twin_test_libs})
 endif()
 
 if(DDPLAN_BUILD_BENCHMARKS)

@@ -42,7 +42,9 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   if (!(0.0 <= k.servo_min && k.servo_min < k.servo_max && k.servo_max <= 1.0)) {
     cal.Get("servo_max").Fail("need 0 <= servo_min < servo_max <= 1");
   }
-  k.erpm_limit = Positive(cal.Get("erpm_limit"));
+  const double erpm_limit = Positive(cal.Get("erpm_limit"));
+  k.erpm_min = -erpm_limit;
+  k.erpm_max = erpm_limit;
   k.wheelbase = Positive(cal.Get("wheelbase"));
   k.max_steering_angle = Positive(cal.Get("max_steering_angle"));
 

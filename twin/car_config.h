@@ -7,20 +7,13 @@
 
 #include <filesystem>
 
+#include "bridge/ackermann_calibration.h"
+
 namespace ddp::twin {
 
-/// vesc_ackermann calibration: erpm = gain · v + offset; servo = gain · δ + offset, clamped.
-struct CarCalibration {
-  double speed_to_erpm_gain = 0.0;              ///< ERPM per m/s (≠ 0)
-  double speed_to_erpm_offset = 0.0;            ///< ERPM
-  double steering_angle_to_servo_gain = 0.0;    ///< servo units per rad (≠ 0)
-  double steering_angle_to_servo_offset = 0.0;  ///< servo units
-  double servo_min = 0.0;                       ///< 0 ≤ servo_min < servo_max ≤ 1
-  double servo_max = 1.0;
-  double erpm_limit = 0.0;          ///< > 0
-  double wheelbase = 0.0;           ///< m, > 0
-  double max_steering_angle = 0.0;  ///< rad, > 0
-};
+/// vesc_ackermann calibration, as the bridge takes it (the file's `erpm_limit` L becomes
+/// erpm_min = −L, erpm_max = L).
+using CarCalibration = bridge::AckermannCalibration;
 
 /// What the car does with a command: the motor, drive train and steering linkage.
 struct CarHardware {

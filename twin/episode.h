@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "planner/planning_problem.h"
+#include "planner/core/planning_problem.h"
 #include "twin/run_metrics.h"
 #include "twin/scenario.h"
 #include "twin/world.h"

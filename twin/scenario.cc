@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "planner/core/planning_problem.h"
 #include "twin/model_paths.h"
 #include "twin/yaml_fields.h"
 
@@ -190,7 +191,7 @@ Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& a
   Expectation e;
   if (auto p = f.Find("planner")) {
     const std::string name = p->String();
-    if (name != "any" && name != "multi" && name != "most_likely" && name != "conservative") {
+    if (name != "any" && !planner::PlannerKindFromString(name)) {
       p->Fail("must be multi, most_likely, conservative or any, got '" + name + "'");
     }
     if (name != "any") e.planner = name;

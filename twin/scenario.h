@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "planner/agent_motion.h"
-#include "planner/limits.h"
-#include "planner/path.h"
-#include "planner/speed_profile.h"
+#include "planner/core/limits.h"
+#include "planner/geometry/agent_motion.h"
+#include "planner/geometry/path.h"
+#include "planner/geometry/speed_profile.h"
 #include "twin/agent_body.h"
 
 namespace ddp::twin {

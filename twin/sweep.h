@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/planning_problem.h"
+#include "planner/core/planning_problem.h"
 #include "twin/episode.h"
 #include "twin/run_metrics.h"
 #include "twin/scenario.h"

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/qp_solver.h"
+#include "planner/qp/qp_registry.h"
 #include "twin/episode.h"
 #include "twin/model_paths.h"
 #include "twin/mujoco_errors.h"
@@ -36,10 +36,8 @@ struct BadInput : std::runtime_error {
 };
 
 planner::PlannerKind ParsePlanner(const std::string& s) {
-  if (s == "multi") return planner::PlannerKind::kMulti;
-  if (s == "most_likely") return planner::PlannerKind::kMostLikely;
-  if (s == "conservative") return planner::PlannerKind::kConservative;
-  throw BadInput("--planner " + s + ": must be multi, most_likely or conservative");
+  if (const auto kind = planner::PlannerKindFromString(s)) return *kind;
+  throw BadInput("--planner " + s + ": must be " + planner::kPlannerKindChoices);
 }
 
 // Writes the whole text to path.tmp and renames it over path: never a half-written file.

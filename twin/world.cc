@@ -275,12 +275,12 @@ StepReport World::Step(int steps) {
   return report;
 }
 
-EgoState World::Ego() const {
+EgoTruth World::Ego() const {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   const int qadr = m->jnt_qposadr[m->body_jntadr[car_body_]];
   const int vadr = m->jnt_dofadr[m->body_jntadr[car_body_]];
-  EgoState s;
+  EgoTruth s;
   s.pose = {d->qpos[qadr], d->qpos[qadr + 1], YawOf(d->qpos + qadr + 3)};
   const double c = std::cos(s.pose.heading), sn = std::sin(s.pose.heading);
   // the body origin is the rear-axle centre; free-joint linear velocity is in world frame
@@ -300,12 +300,12 @@ planner::Pose2 World::AgentPose(int agent) const {
   return agent_poses_[agent];
 }
 
-Footprint World::EgoFootprint() const {
+OrientedBox World::EgoFootprint() const {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   const mjtNum* p = d->geom_xpos + 3 * chassis_geom_;
   const mjtNum* r = d->geom_xmat + 9 * chassis_geom_;  // row-major: column 0 = box x axis
-  Footprint f;
+  OrientedBox f;
   f.centre = {p[0], p[1]};
   f.heading = std::atan2(r[3], r[0]);
   f.length = 2.0 * m->geom_size[3 * chassis_geom_];
@@ -313,7 +313,7 @@ Footprint World::EgoFootprint() const {
   return f;
 }
 
-Footprint World::AgentFootprint(int agent) const {
+OrientedBox World::AgentFootprint(int agent) const {
   CheckAgent(agent);
   const planner::Pose2& p = agent_poses_[agent];
   return {{p.x, p.y}, p.heading, agents_[agent].length, agents_[agent].width};

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/agent_motion.h"
+#include "planner/geometry/agent_motion.h"
 #include "twin/agent_body.h"
-#include "twin/footprint.h"
+#include "twin/oriented_box.h"
 
 namespace ddp::twin {
 
@@ -26,7 +26,7 @@ struct WorldOptions {
 };
 
 /// The ego car's true state, read from the physics.
-struct EgoState {
+struct EgoTruth {
   planner::Pose2 pose;         ///< rear-axle centre (m) and yaw (rad) in the world plane
   double speed = 0.0;          ///< rear-axle velocity along the heading (m/s)
   double lateral_speed = 0.0;  ///< rear-axle velocity to the left of the heading (m/s)
@@ -80,13 +80,13 @@ class World final {
   StepReport Step(int steps);
 
   /// The ego's state after the last step.
-  EgoState Ego() const;
+  EgoTruth Ego() const;
   /// Agent i's pose (footprint centre, heading) as last set.
   planner::Pose2 AgentPose(int agent) const;
   /// The ego footprint: the chassis box's plan (it contains every ego collision geom).
-  Footprint EgoFootprint() const;
+  OrientedBox EgoFootprint() const;
   /// Agent i's footprint.
-  Footprint AgentFootprint(int agent) const;
+  OrientedBox AgentFootprint(int agent) const;
   /// Distance (m) between the ego and agent footprints: 0 when they touch.
   double Clearance(int agent) const;
   /// Agents whose geoms are in contact with an ego geom in MuJoCo's current contact list.

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <random>
 
-#include "planner/approx_profile.h"
+#include "planner/cells/approx_profile.h"
 
 namespace ddp::planner {
 namespace {

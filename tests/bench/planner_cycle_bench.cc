@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/speed_planner.h"
+#include "planner/decide/speed_planner.h"
 
 namespace ddp::planner {
 namespace {

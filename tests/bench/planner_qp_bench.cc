@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/multi_future_qp.h"
-#include "planner/qp_solver.h"
-#include "planner/tree_ipm_qp_solver.h"
+#include "planner/qp/multi_future_qp.h"
+#include "planner/qp/qp_registry.h"
+#include "planner/qp/tree_ipm/tree_ipm_qp_solver.h"
 
 namespace ddp::planner {
 namespace {
@@ -78,7 +78,12 @@ void BM_Qp(benchmark::State& state, const std::string& backend, int m, int n) {
 
 // Registered by hand so the names are exactly qp/<backend>/m<M>/N<N>.
 const bool kRegistered = [] {
-  for (const char* backend : {"tree_ipm", "ipopt"}) {
+#if DDPLAN_WITH_IPOPT
+  const std::vector<const char*> backends = {"tree_ipm", "ipopt"};
+#else
+  const std::vector<const char*> backends = {"tree_ipm"};
+#endif
+  for (const char* backend : backends) {
     for (int n : {50, 100}) {
       for (int m : {1, 2, 4, 8}) {
         const std::string name =

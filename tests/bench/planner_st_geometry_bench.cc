@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/speed_profile.h"
-#include "planner/st_geometry.h"
+#include "planner/geometry/speed_profile.h"
+#include "planner/predict/st_geometry.h"
 
 namespace ddp::planner {
 namespace {

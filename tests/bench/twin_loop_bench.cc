@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "planner/planning_problem.h"
+#include "planner/core/planning_problem.h"
 #include "twin/episode.h"
 #include "twin/model_paths.h"
 #include "twin/scenario.h"

@@ -1,4 +1,4 @@
-#include "plan_checker.h"
+#include "tests/planner/plan_checker.h"
 
 #include <algorithm>
 #include <cmath>

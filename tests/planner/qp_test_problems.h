@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "planner/multi_future_qp.h"
+#include "planner/qp/multi_future_qp.h"
 
 namespace ddp::planner::testing {
 

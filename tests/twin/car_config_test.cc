@@ -48,7 +48,8 @@ TEST_F(CarConfigTest, CalibrationInvertsTheHardware) {
   // the servo range reaches full lock both ways
   EXPECT_NEAR(SteeringForServo(c.hardware, k.servo_min), k.max_steering_angle, 1e-4);
   EXPECT_NEAR(SteeringForServo(c.hardware, k.servo_max), -k.max_steering_angle, 1e-4);
-  EXPECT_DOUBLE_EQ(k.erpm_limit, c.hardware.erpm_limit);
+  EXPECT_DOUBLE_EQ(k.erpm_max, c.hardware.erpm_limit);
+  EXPECT_DOUBLE_EQ(k.erpm_min, -c.hardware.erpm_limit);
 }
 
 TEST_F(CarConfigTest, HardwareLimitsClamp) {
@@ -85,7 +86,7 @@ TEST_F(CarConfigTest, MatchesTheMujocoModel) {
   const int joint = id(mjOBJ_JOINT, "steering");
   EXPECT_NEAR(m.actuator_forcerange[2 * steer + 1] / m.dof_damping[m.jnt_dofadr[joint]],
               c.hardware.steering_rate, 1e-9);
-  const Footprint f = w.EgoFootprint();
+  const OrientedBox f = w.EgoFootprint();
   EXPECT_NEAR(f.length, c.geometry.footprint_length, 1e-9);
   EXPECT_NEAR(f.width, c.geometry.footprint_width, 1e-9);
   const int chassis = id(mjOBJ_GEOM, "chassis");

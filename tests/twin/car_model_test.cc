@@ -63,7 +63,7 @@ TEST_F(CarModelTest, TopSpeedIsTheErpmLimitLessTheRollingRadiusLoss) {
   w.Reset({-20.0, -0.3, 0.0}, 0.0);
   w.SetTargets(100.0, 0.0);  // clamped to the ERPM limit's surface speed
   w.Step(Steps(w, 2.5));
-  const EgoState e = w.Ego();
+  const EgoTruth e = w.Ego();
   // the loop holds ω·r at the limit; the car moves at ω·r_eff (tyre compression)
   const double expected = kTopSurfaceSpeed * w.rolling_radius() / kRadius;
   std::printf("top speed: %.4f m/s (model %.4f, surface %.4f)\n", e.speed, expected, e.wheel_speed);
@@ -113,7 +113,7 @@ TEST_F(CarModelTest, TurningRadiusAtFullLockIsKinematic) {
   w.Reset({0.0, -0.3, 0.0}, 0.0);
   w.SetTargets(1.0, 1.0);  // clamped to the servo range 0.4189
   w.Step(Steps(w, 3.0));
-  const EgoState e = w.Ego();
+  const EgoTruth e = w.Ego();
   const double radius = e.speed / e.yaw_rate;
   const double expected = kWheelbase / std::tan(kMaxSteer);
   std::printf("turning radius at full lock, 1 m/s: %.4f m (kinematic %.4f)\n", radius, expected);
@@ -127,7 +127,7 @@ TEST_F(CarModelTest, TurnsRightAsMirrorOfLeft) {
   w.Reset({0.0, 0.0, 0.0}, 1.0);
   w.SetTargets(1.0, -0.2);
   w.Step(Steps(w, 2.0));
-  const EgoState e = w.Ego();
+  const EgoTruth e = w.Ego();
   EXPECT_LT(e.yaw_rate, 0.0);
   EXPECT_NEAR(e.speed / e.yaw_rate, -kWheelbase / std::tan(0.2), 0.02 * kWheelbase / 0.2);
 }
@@ -158,7 +158,7 @@ TEST_F(CarModelTest, HardManoeuvresRaiseNoWarnings) {
   w.Step(Steps(w, 1.0));
   w.SetTargets(0.0, -kMaxSteer);
   w.Step(Steps(w, 1.0));
-  const EgoState e = w.Ego();
+  const EgoTruth e = w.Ego();
   EXPECT_TRUE(std::isfinite(e.pose.x) && std::isfinite(e.speed));
   EXPECT_LT(std::abs(e.speed), 1.0);
 }

@@ -47,7 +47,7 @@ TEST_F(WorldTest, LoadsBothScenesWithAgents) {
 TEST_F(WorldTest, ResetPlacesTheRearAxleAtThePose) {
   World w(Models(), Scene("street"), {});
   w.Reset({2.0, -0.3, 0.5}, 1.5);
-  const EgoState e = w.Ego();
+  const EgoTruth e = w.Ego();
   EXPECT_NEAR(e.pose.x, 2.0, 1e-9);
   EXPECT_NEAR(e.pose.y, -0.3, 1e-9);
   EXPECT_NEAR(e.pose.heading, 0.5, 1e-6);
@@ -57,7 +57,7 @@ TEST_F(WorldTest, ResetPlacesTheRearAxleAtThePose) {
   // resting on compressed tyres: rear axle just below the wheel radius
   EXPECT_LT(w.rest_height(), 0.05);
   EXPECT_GT(w.rest_height(), 0.049);
-  const Footprint f = w.EgoFootprint();
+  const OrientedBox f = w.EgoFootprint();
   EXPECT_NEAR(f.length, 0.58, 1e-9);
   EXPECT_NEAR(f.width, 0.31, 1e-9);
   EXPECT_NEAR(f.heading, 0.5, 1e-6);
@@ -70,7 +70,7 @@ TEST_F(WorldTest, RollsOnAtTheInitialSpeedWithoutATransient) {
   World w(Models(), Scene("street"), {});
   w.Reset({0.0, -0.3, 0.0}, 1.5);
   w.Step(Steps(w, 1.0));
-  const EgoState e = w.Ego();
+  const EgoTruth e = w.Ego();
   EXPECT_NEAR(e.speed, 1.5 * w.rolling_radius() / 0.05, 0.01);
   EXPECT_NEAR(e.pose.x, 1.5, 0.02);
   EXPECT_NEAR(e.pose.y, -0.3, 1e-3);
@@ -80,7 +80,7 @@ TEST_F(WorldTest, RollsOnAtTheInitialSpeedWithoutATransient) {
 TEST_F(WorldTest, ResetWithSteeringStartsOnTheArc) {
   World w(Models(), Scene("street"), {});
   w.Reset({0.0, 0.0, 0.0}, 1.0, 0.3);
-  const EgoState e = w.Ego();
+  const EgoTruth e = w.Ego();
   EXPECT_NEAR(e.steering, 0.3, 1e-9);
   EXPECT_NEAR(e.yaw_rate, std::tan(0.3) / 0.3302, 1e-9);
   w.Step(Steps(w, 0.5));

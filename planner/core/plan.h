@@ -1,0 +1,67 @@
+#pragma once
+
+/// @file
+/// The planner's answer (interfaces.md §2): a trunk shared up to decision_step, then one
+/// branch per future, each with the side it takes of every obstacle of its future.
+
+#include <string>
+#include <vector>
+
+#include "planner/core/planning_problem.h"
+#include "planner/core/trajectory.h"
+
+namespace ddp::planner {
+
+/// The side of an obstacle a branch takes.
+enum class Side {
+  kBefore,  ///< the ego passes first: s_k ≥ s_hi at every constrained step
+  kAfter,   ///< the ego yields: s_k ≤ s_lo at every constrained step
+  kNone,    ///< neither holds: only in fallback, emergency and dropped branches, which are
+            ///< classified after the fact rather than planned to a side
+};
+
+/// "before", "after", "none".
+const char* ToString(Side side);
+
+enum class PlanStatus {
+  kOk,         ///< a solved plan
+  kFallback,   ///< the previous plan's most probable branch, shifted one step
+  kEmergency,  ///< a jerk-limited stop at a_min: nothing feasible was found
+};
+
+/// "ok", "fallback", "emergency".
+const char* ToString(PlanStatus status);
+
+struct PlanBranch {
+  std::string future;
+  double probability = 1.0;        ///< as weighted in the cost (renormalised after the floor)
+  double input_probability = 1.0;  ///< as given in the problem
+  bool dropped = false;            ///< below the probability floor: not planned for
+  std::vector<Side> decisions;     ///< one per obstacle of that future, in input order
+  BranchTrajectory trajectory;
+};
+
+/// How the plan was found; written under "stats" in the plan JSON.
+struct PlanStats {
+  std::vector<int> basins;                   ///< basins found per (kept) future
+  std::vector<int> basins_cut;               ///< partial assignments the enumeration cap left out
+  int problems = 0;                          ///< multi-future problems (basin pairings) formed
+  int problems_solved = 0;                   ///< of those, how many reached the QP solver
+  int qp_solves = 0;                         ///< QPs solved, decision-time search included
+  double solve_ms = 0.0;                     ///< wall time of the whole planning call
+  std::vector<std::string> dropped_futures;  ///< below the probability floor
+  std::string solver;                        ///< QP backend used
+  int reveal_step = 0;                       ///< the step nearest the reveal time (search mode)
+};
+
+struct Plan {
+  PlanStatus status = PlanStatus::kEmergency;
+  PlannerKind planner = PlannerKind::kMulti;
+  Horizon horizon;
+  int decision_step = 0;
+  double cost = 0.0;
+  PlanStats stats;
+  std::vector<PlanBranch> branches;
+};
+
+}  // namespace ddp::planner

@@ -1,0 +1,82 @@
+#include "planner/decide/fallback_plans.h"
+
+#include <algorithm>
+
+namespace ddp::planner {
+
+namespace {
+
+void Step(double dt, double j, double* s, double* v, double* a) {
+  *s += *v * dt + *a * dt * dt / 2 + j * dt * dt * dt / 6;
+  *v += *a * dt + j * dt * dt / 2;
+  *a += j * dt;
+}
+
+}  // namespace
+
+BranchTrajectory ShiftOneStep(const BranchTrajectory& branch, const Horizon& horizon,
+                              const Limits& limits) {
+  const int n = horizon.steps;
+  const double dt = horizon.dt;
+  // every entry is overwritten below
+  BranchTrajectory out = BranchTrajectory::Starting(EgoState{}, n);
+  out.s.head(n) = branch.s.tail(n);
+  out.v.head(n) = branch.v.tail(n);
+  out.a.head(n) = branch.a.tail(n);
+  out.j.head(n - 1) = branch.j.tail(n - 1);
+  double s = out.s[n - 1], v = out.v[n - 1], a = out.a[n - 1];
+  double j = std::clamp(-a / dt, limits.j_min, limits.j_max);
+  // never let the appended step reverse: if the speed would go negative, brake less
+  if (v + a * dt + j * dt * dt / 2 < 0) j = std::min(limits.j_max, -2 * (v + a * dt) / (dt * dt));
+  Step(dt, j, &s, &v, &a);
+  out.j[n - 1] = j;
+  out.s[n] = s;
+  out.v[n] = std::max(v, 0.0);
+  out.a[n] = a;
+  return out;
+}
+
+BranchTrajectory EmergencyStop(const EgoState& x0, const Horizon& horizon, const Limits& limits) {
+  const int n = horizon.steps;
+  const double dt = horizon.dt;
+  BranchTrajectory out = BranchTrajectory::Starting(x0, n);
+  double s = x0.s, v = std::max(x0.v, 0.0), a = x0.a;
+  bool stopped = v <= 0.0 && a <= 0.0;
+  for (int k = 0; k < n; ++k) {
+    double j = 0.0;
+    if (stopped) {
+      // at rest: drive a to zero and stay
+      j = std::clamp(-a / dt, limits.j_min, limits.j_max);
+      a += j * dt;
+      if (std::abs(a) < 1e-12) a = 0.0;
+      v = 0.0;
+    } else {
+      // ease off when the speed left is what ramping a back to 0 at j_max consumes
+      const double ease = a < 0 ? a * a / (2 * limits.j_max) : 0.0;
+      const double a_target = (v <= ease) ? 0.0 : limits.a_min;
+      j = std::clamp((a_target - a) / dt, limits.j_min, limits.j_max);
+      double s2 = s, v2 = v, a2 = a;
+      Step(dt, j, &s2, &v2, &a2);
+      if (v2 <= 0.0) {
+        // comes to rest inside this step: stop exactly at v = 0 (documented exception)
+        const double t_stop = (a < 0) ? std::min(dt, -v / a) : dt;
+        s += v * t_stop / 2;
+        v = 0.0;
+        a = 0.0;
+        j = 0.0;
+        stopped = true;
+      } else {
+        s = s2;
+        v = v2;
+        a = a2;
+      }
+    }
+    out.j[k] = j;
+    out.s[k + 1] = s;
+    out.v[k + 1] = v;
+    out.a[k + 1] = a;
+  }
+  return out;
+}
+
+}  // namespace ddp::planner

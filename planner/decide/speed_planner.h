@@ -1,0 +1,76 @@
+#pragma once
+
+/// @file
+/// The delayed-decision speed planner end to end (paper §IV): per future the basins of the ST
+/// cell planner, their approximate profiles (Algorithms 1–3) to filter and pair them across
+/// futures, one multi-future QP per pairing with the decision step found by search, the best
+/// plan, and the fallbacks when nothing is feasible. The baselines run through the same code.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "planner/cells/basins.h"
+#include "planner/core/plan.h"
+#include "planner/core/planning_problem.h"
+#include "planner/qp/qp_solver.h"
+
+namespace ddp::planner {
+
+struct PlannerOptions {
+  /// QP backend by name (see QpSolverNames()); empty: the default backend. After
+  /// construction, SpeedPlanner::options().solver names the backend in use.
+  std::string solver;
+  /// Futures less probable than this are dropped and the rest renormalised (stats say so).
+  double probability_floor = 1e-3;
+  BasinOptions basins;
+  enum class Pairing {
+    kClosest,     ///< pair each basin with the closest basin of every other future (c̄ problems)
+    kExhaustive,  ///< every combination of basins (c̄^m problems), up to exhaustive_cap
+  };
+  Pairing pairing = Pairing::kClosest;
+  size_t exhaustive_cap = 4096;
+  /// Problems handed to the QP, best approximate cost first; the rest are filtered out.
+  int max_problems = 16;
+  /// After this many fallbacks in a row the planner brakes (the shifted plan runs out).
+  int max_consecutive_fallbacks = 10;
+};
+
+/// Stateful only in what the world makes stateful: the previous plan (for the fallback) and
+/// the count of fallbacks in a row; the backend keeps only its workspace (no warm start:
+/// it was measured and dropped, README "Numbers"). One instance per planning loop.
+class SpeedPlanner final {
+ public:
+  explicit SpeedPlanner(PlannerOptions options = {});
+  /// With a given backend (options.solver is then ignored): tests and instrumentation.
+  SpeedPlanner(PlannerOptions options, std::unique_ptr<QpSolver> solver);
+  SpeedPlanner(const SpeedPlanner&) = delete;
+  SpeedPlanner& operator=(const SpeedPlanner&) = delete;
+  SpeedPlanner(SpeedPlanner&&) = default;
+  SpeedPlanner& operator=(SpeedPlanner&&) = default;
+
+  /// Plans one cycle. Never throws for a valid problem: infeasibility gives a fallback or an
+  /// emergency plan.
+  planner::Plan MakePlan(const PlanningProblem& problem);
+
+  /// Forgets the previous plan (a new episode).
+  void Reset();
+
+  const PlannerOptions& options() const { return options_; }
+
+ private:
+  // The trajectory when no QP is feasible; sets *status to kFallback or kEmergency.
+  BranchTrajectory FallbackTrajectory(const PlanningProblem& problem, PlanStatus* status);
+
+  PlannerOptions options_;
+  std::unique_ptr<QpSolver> solver_;
+  std::optional<planner::Plan> previous_;
+  int consecutive_fallbacks_ = 0;
+};
+
+/// After-the-fact side of every obstacle of `future` for a trajectory (kNone where it meets
+/// the obstacle): used for branches that were not planned to a side.
+std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
+                                const Horizon& horizon);
+
+}  // namespace ddp::planner

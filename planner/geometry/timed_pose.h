@@ -1,0 +1,16 @@
+#pragma once
+
+/// @file
+/// A pose at a time: one sample of a predicted agent trajectory (time relative to "now").
+
+#include "planner/geometry/agent_motion.h"
+
+namespace ddp::planner {
+
+/// An agent's pose at time t (s from the planning instant; interfaces.md §1 convention).
+struct TimedPose {
+  double t = 0;
+  Pose2 pose;
+};
+
+}  // namespace ddp::planner

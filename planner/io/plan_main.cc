@@ -1,0 +1,93 @@
+// plan PROBLEM.json — prints the plan (interfaces.md §2) for a planning problem (§1).
+// Exit status: 0 plan printed; 2 bad input or usage (one line on stderr naming the field);
+// 1 an internal error. Nothing is printed on stdout unless the whole plan is ready.
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "planner/decide/speed_planner.h"
+#include "planner/io/plan_json.h"
+#include "planner/io/problem_json.h"
+#include "planner/qp/qp_registry.h"
+
+namespace {
+
+constexpr int kBadInput = 2;
+
+std::string JoinNames() {
+  std::string s;
+  for (const std::string& n : ddp::planner::QpSolverNames()) s += (s.empty() ? "" : "|") + n;
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ddp::planner;
+  CLI::App app{
+      "Delayed-decision multi-future speed planner: reads a planning problem (JSON), "
+      "prints the plan (JSON) on stdout."};
+  std::string path;
+  PlannerOptions options;
+  std::string pairing = "closest";
+  bool compact = false;
+  app.add_option("PROBLEM", path, "planning problem JSON file (interfaces.md §1)")->required();
+  app.add_option("--solver", options.solver, "QP backend: " + JoinNames() + " (default: first)");
+  app.add_option("--pairing", pairing, "basin pairing across futures: closest|exhaustive")
+      ->check(CLI::IsMember({"closest", "exhaustive"}));
+  app.add_option("--probability-floor", options.probability_floor,
+                 "drop futures less probable than this")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--basin-cap", options.basins.cap, "at most this many basins per future")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-problems", options.max_problems,
+                 "pairings handed to the QP, best approximate cost first")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--compact", compact, "print the plan on one line");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  options.pairing = pairing == "exhaustive" ? PlannerOptions::Pairing::kExhaustive
+                                            : PlannerOptions::Pairing::kClosest;
+
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "plan: " << path << ": cannot open file\n";
+    return kBadInput;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  PlanningProblem problem;
+  try {
+    problem = ParseProblem(text.str());
+  } catch (const ProblemError& e) {
+    std::cerr << "plan: " << path << ": " << e.what() << "\n";
+    return kBadInput;
+  }
+  try {
+    SpeedPlanner planner(options);
+    const Plan plan = planner.MakePlan(problem);
+    if (!std::isfinite(plan.cost)) throw std::runtime_error("the plan's cost is not finite");
+    const std::string out = PlanToJson(plan).dump(compact ? -1 : 2);
+    std::cout << out << "\n";
+    std::cout.flush();
+    return std::cout ? 0 : 1;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "plan: " << e.what() << "\n";  // e.g. an unknown --solver
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "plan: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,281 @@
+#include "planner/predict/st_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace ddp::planner {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// widening of every projected half extent, so rounding never drops a touching placement
+constexpr double kSlack = 1e-9;
+
+// One straight piece of the ego path: reference point p + (s − c)·u for s in [s_min, s_max]
+// (the first and last pieces extend to ∓∞: the path continues straight beyond its ends).
+struct Piece {
+  Eigen::Vector2d p;
+  Eigen::Vector2d u;
+  double c;
+  double s_min;
+  double s_max;
+};
+
+// The ego rectangle relative to its reference point, and its farthest corner's distance.
+struct EgoShape {
+  double half_length;
+  double half_width;
+  double offset;
+  double reach;
+};
+
+// The inflated agent rectangle at one pose.
+struct AgentBox {
+  Eigen::Vector2d center;
+  Eigen::Vector2d v;  // heading
+  Eigen::Vector2d w;  // left of the heading
+  double half_length;
+  double half_width;
+};
+
+EgoShape MakeEgoShape(const Footprint& ego) {
+  const double hl = 0.5 * ego.length, hw = 0.5 * ego.width;
+  return {hl, hw, ego.center_offset, std::hypot(std::abs(ego.center_offset) + hl, hw)};
+}
+
+int PieceCount(const Path& path) { return static_cast<int>(path.points().size()) - 1; }
+
+Piece MakePiece(const Path& path, int i) {
+  const auto& pts = path.points();
+  const int last = PieceCount(path) - 1;
+  const double c0 = path.SegmentStart(i), c1 = path.SegmentStart(i + 1);
+  return {pts[i], (pts[i + 1] - pts[i]) / (c1 - c0), c0, i == 0 ? -kInf : c0,
+          i == last ? kInf : c1};
+}
+
+// Coordinate range of piece i, infinite along the directions in which it extends forever.
+void PieceBox(const Path& path, int i, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
+  const auto& pts = path.points();
+  const int last = PieceCount(path) - 1;
+  const Eigen::Vector2d a = pts[i], b = pts[i + 1];
+  *lo = a.cwiseMin(b);
+  *hi = a.cwiseMax(b);
+  for (int d = 0; d < 2; ++d) {
+    const double dir = b[d] - a[d];
+    if (i == last && dir > 0) (*hi)[d] = kInf;
+    if (i == last && dir < 0) (*lo)[d] = -kInf;
+    if (i == 0 && dir > 0) (*lo)[d] = -kInf;
+    if (i == 0 && dir < 0) (*hi)[d] = kInf;
+  }
+}
+
+// |alpha + beta·σ| ≤ r as an interval of σ intersected into [lo, hi]; false when empty.
+bool Narrow(double alpha, double beta, double r, double* lo, double* hi) {
+  if (beta == 0.0) return std::abs(alpha) <= r;
+  double a = (-r - alpha) / beta, b = (r - alpha) / beta;
+  if (a > b) std::swap(a, b);
+  *lo = std::max(*lo, a);
+  *hi = std::min(*hi, b);
+  return *lo <= *hi;
+}
+
+// Exact arc-length interval on one piece where the two rectangles overlap or touch: the
+// separating-axis test on the axes u, n (ego) and v, w (agent), each linear in s because the
+// ego only translates along u on a straight piece. False when the interval is empty.
+bool PieceInterval(const Piece& piece, const EgoShape& e, const AgentBox& a, double* s_lo,
+                   double* s_hi) {
+  const Eigen::Vector2d n(-piece.u.y(), piece.u.x());
+  // ego centre − agent centre = d0 + σ·u with σ = s − c + offset
+  const Eigen::Vector2d d0 = piece.p - a.center;
+  const double uv = piece.u.dot(a.v), uw = piece.u.dot(a.w);
+  const double nv = n.dot(a.v), nw = n.dot(a.w);
+  const double ru = e.half_length + a.half_length * std::abs(uv) + a.half_width * std::abs(uw);
+  const double rn = e.half_width + a.half_length * std::abs(nv) + a.half_width * std::abs(nw);
+  const double rv = a.half_length + e.half_length * std::abs(uv) + e.half_width * std::abs(nv);
+  const double rw = a.half_width + e.half_length * std::abs(uw) + e.half_width * std::abs(nw);
+  double lo = -kInf, hi = kInf;
+  if (!Narrow(d0.dot(n), 0.0, rn + kSlack, &lo, &hi)) return false;
+  if (!Narrow(d0.dot(piece.u), 1.0, ru + kSlack, &lo, &hi)) return false;
+  if (!Narrow(d0.dot(a.v), uv, rv + kSlack, &lo, &hi)) return false;
+  if (!Narrow(d0.dot(a.w), uw, rw + kSlack, &lo, &hi)) return false;
+  const double shift = piece.c - e.offset;  // s = σ + c − offset
+  *s_lo = std::max(lo + shift, piece.s_min);
+  *s_hi = std::min(hi + shift, piece.s_max);
+  return *s_lo <= *s_hi;
+}
+
+// Per-pose work shared by BlockedInterval and ObstaclesFromTrajectory over a set of pieces.
+class PoseTester {
+ public:
+  PoseTester(const Footprint& ego, const Footprint& agent, double margin)
+      : ego_(MakeEgoShape(ego)),
+        agent_half_length_(0.5 * agent.length + margin),
+        agent_half_width_(0.5 * agent.width + margin),
+        agent_offset_(agent.center_offset),
+        reach_(ego_.reach + std::hypot(agent_half_length_, agent_half_width_) +
+               std::abs(agent_offset_) + 4 * kSlack) {}
+
+  // Largest distance between the ego's reference point and the agent's pose at any contact.
+  double reach() const { return reach_; }
+
+  std::optional<SInterval> Blocked(const std::vector<Piece>& pieces, const Pose2& pose) const {
+    const Eigen::Vector2d q(pose.x, pose.y);
+    bool have_box = false;
+    AgentBox box;
+    double lo = kInf, hi = -kInf;
+    for (const Piece& piece : pieces) {
+      // bounding-circle rejection: closest reference point of the piece to the pose
+      const double s = std::clamp(piece.c + (q - piece.p).dot(piece.u), piece.s_min, piece.s_max);
+      if ((piece.p + (s - piece.c) * piece.u - q).squaredNorm() > reach_ * reach_) continue;
+      if (!have_box) {
+        box.v = Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading));
+        box.w = Eigen::Vector2d(-box.v.y(), box.v.x());
+        box.center = q + agent_offset_ * box.v;
+        box.half_length = agent_half_length_;
+        box.half_width = agent_half_width_;
+        have_box = true;
+      }
+      double a, b;
+      if (PieceInterval(piece, ego_, box, &a, &b)) {
+        lo = std::min(lo, a);  // hull of the pieces' intervals
+        hi = std::max(hi, b);
+      }
+    }
+    if (lo > hi) return std::nullopt;
+    return SInterval{lo, hi};
+  }
+
+ private:
+  EgoShape ego_;
+  double agent_half_length_;
+  double agent_half_width_;
+  double agent_offset_;
+  double reach_;
+};
+
+void RequireFootprint(const Footprint& f, const std::string& name) {
+  if (!(std::isfinite(f.length) && f.length > 0)) {
+    throw std::invalid_argument(name + ".length must be positive and finite");
+  }
+  if (!(std::isfinite(f.width) && f.width > 0)) {
+    throw std::invalid_argument(name + ".width must be positive and finite");
+  }
+  if (!std::isfinite(f.center_offset)) {
+    throw std::invalid_argument(name + ".center_offset is not finite");
+  }
+}
+
+void RequireCommon(const Footprint& ego, const Footprint& agent, double margin) {
+  RequireFootprint(ego, "ego");
+  RequireFootprint(agent, "agent_footprint");
+  if (!(std::isfinite(margin) && margin >= 0)) {
+    throw std::invalid_argument("margin must be non-negative and finite");
+  }
+}
+
+bool PoseFinite(const Pose2& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.heading);
+}
+
+}  // namespace
+
+std::optional<SInterval> BlockedInterval(const Path& ego_path, const Footprint& ego,
+                                         const Pose2& agent, const Footprint& agent_footprint,
+                                         double margin) {
+  RequireCommon(ego, agent_footprint, margin);
+  if (!PoseFinite(agent)) throw std::invalid_argument("agent pose is not finite");
+  const PoseTester tester(ego, agent_footprint, margin);
+  std::vector<Piece> pieces;
+  pieces.reserve(PieceCount(ego_path));
+  for (int i = 0; i < PieceCount(ego_path); ++i) pieces.push_back(MakePiece(ego_path, i));
+  return tester.Blocked(pieces, agent);
+}
+
+std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Footprint& ego,
+                                                const std::vector<TimedPose>& agent,
+                                                const Footprint& agent_footprint, double margin,
+                                                const std::string& agent_name) {
+  RequireCommon(ego, agent_footprint, margin);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf), hi = Eigen::Vector2d::Constant(-kInf);
+  for (size_t j = 0; j < agent.size(); ++j) {
+    const TimedPose& tp = agent[j];
+    const auto fail = [j](const char* what) {
+      throw std::invalid_argument("agent[" + std::to_string(j) + "]" + what);
+    };
+    if (!std::isfinite(tp.t)) fail(".t is not finite");
+    if (j > 0 && !(tp.t > agent[j - 1].t)) fail(".t is not after the previous sample");
+    if (!PoseFinite(tp.pose)) fail(".pose is not finite");
+    lo = lo.cwiseMin(Eigen::Vector2d(tp.pose.x, tp.pose.y));
+    hi = hi.cwiseMax(Eigen::Vector2d(tp.pose.x, tp.pose.y));
+  }
+  std::vector<StObstacle> out;
+  if (agent.empty()) return out;
+
+  // keep only the pieces of the path that come within reach of the trajectory's bounding box,
+  // then, per run of kChunk samples, those within reach of that run's box
+  const PoseTester tester(ego, agent_footprint, margin);
+  const double reach = tester.reach();
+  struct Near {
+    Piece piece;
+    Eigen::Vector2d lo, hi;
+  };
+  std::vector<Near> near;
+  for (int i = 0; i < PieceCount(ego_path); ++i) {
+    Eigen::Vector2d plo, phi;
+    PieceBox(ego_path, i, &plo, &phi);
+    if ((plo.array() <= hi.array() + reach).all() && (phi.array() >= lo.array() - reach).all()) {
+      near.push_back({MakePiece(ego_path, i), plo, phi});
+    }
+  }
+  if (near.empty()) return out;
+
+  constexpr size_t kChunk = 8;
+  std::vector<Piece> pieces;
+  pieces.reserve(near.size());
+  bool open = false;  // the last sample was blocked: extend its obstacle
+  for (size_t start = 0; start < agent.size(); start += kChunk) {
+    const size_t end = std::min(agent.size(), start + kChunk);
+    Eigen::Vector2d clo = Eigen::Vector2d::Constant(kInf), chi = Eigen::Vector2d::Constant(-kInf);
+    for (size_t j = start; j < end; ++j) {
+      clo = clo.cwiseMin(Eigen::Vector2d(agent[j].pose.x, agent[j].pose.y));
+      chi = chi.cwiseMax(Eigen::Vector2d(agent[j].pose.x, agent[j].pose.y));
+    }
+    pieces.clear();
+    for (const Near& c : near) {
+      if ((c.lo.array() <= chi.array() + reach).all() &&
+          (c.hi.array() >= clo.array() - reach).all()) {
+        pieces.push_back(c.piece);
+      }
+    }
+    for (size_t j = start; j < end; ++j) {
+      const std::optional<SInterval> blocked =
+          pieces.empty() ? std::nullopt : tester.Blocked(pieces, agent[j].pose);
+      if (!blocked) {
+        open = false;
+        continue;
+      }
+      if (!open) {
+        out.push_back(StObstacle{agent_name, {}});
+        open = true;
+      }
+      out.back().samples.push_back({agent[j].t, blocked->lo, blocked->hi});
+    }
+  }
+  return out;
+}
+
+std::vector<TimedPose> SampleTrajectory(const AgentMotion& m, double t_now, double dt, int steps) {
+  if (!(std::isfinite(dt) && dt > 0)) throw std::invalid_argument("dt must be positive");
+  if (steps < 0) throw std::invalid_argument("steps must be non-negative");
+  if (!std::isfinite(t_now)) throw std::invalid_argument("t_now is not finite");
+  std::vector<TimedPose> out;
+  out.reserve(steps + 1);
+  for (int k = 0; k <= steps; ++k) out.push_back({k * dt, m.PoseAt(t_now + k * dt)});
+  return out;
+}
+
+}  // namespace ddp::planner

@@ -1,0 +1,64 @@
+#pragma once
+
+/// @file
+/// ST obstacles from geometry (ARCHITECTURE.md, "From agent trajectories to ST obstacles"):
+/// for each sample of an agent's trajectory, the ego arc lengths s at which the ego footprint,
+/// placed on its path at s, would overlap the agent's footprint inflated by a margin.
+///
+/// Exactness. On each straight segment of the ego path (and on the straight extensions beyond
+/// its ends) the ego rectangle only translates, so the separating-axis test of two rectangles
+/// becomes four linear inequalities in s; their solution is the exact interval of overlap.
+/// There is no disc cover and so no lateral over-approximation: a band computed with margin 0
+/// is the exact set of overlapping (or touching) placements, widened by 1e-9 m for rounding.
+/// The over-approximations left are: (1) the margin inflates the agent rectangle on every side
+/// (a (length + 2·margin) × (width + 2·margin) rectangle), which exceeds the set of points
+/// within `margin` of it only near its corners, by at most (√2 − 1)·margin; (2) the blocked
+/// set at one instant is reported as its hull [min, max] (it is one interval unless the path
+/// comes back near the agent); (3) between samples the band is linear (StObstacle).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/core/st_obstacle.h"
+#include "planner/geometry/agent_motion.h"
+#include "planner/geometry/path.h"
+#include "planner/geometry/timed_pose.h"
+
+namespace ddp::planner {
+
+/// A rectangular footprint around a reference point.
+struct Footprint {
+  double length = 0.0;  ///< extent along the heading (m), > 0
+  double width = 0.0;   ///< extent across the heading (m), > 0
+  /// Distance from the reference point forward along the heading to the rectangle's centre:
+  /// positive for the ego, whose reference point is its rear axle; 0 for an agent whose pose
+  /// is its centre.
+  double center_offset = 0.0;
+};
+
+/// The arc lengths s at which the ego footprint on ego_path at s (reference point at
+/// PointAt(s), oriented along HeadingAt(s)) overlaps or touches `agent` inflated by `margin`
+/// on every side, as their hull; nothing when no s does. Throws std::invalid_argument as
+/// ObstaclesFromTrajectory does for the footprints, the margin and the pose.
+std::optional<SInterval> BlockedInterval(const Path& ego_path, const Footprint& ego,
+                                         const Pose2& agent, const Footprint& agent_footprint,
+                                         double margin);
+
+/// The agent's obstacles on the ego path: one band sample per trajectory sample that blocks
+/// some s (BlockedInterval at that pose); consecutive blocked samples form one StObstacle, and
+/// an unblocked sample in between (the agent leaves the path and comes back) starts another.
+/// Throws std::invalid_argument naming the field when a footprint dimension is not positive
+/// and finite, an offset or pose is not finite, margin is negative or not finite, or the
+/// sample times are not finite and strictly increasing.
+std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Footprint& ego,
+                                                const std::vector<TimedPose>& agent,
+                                                const Footprint& agent_footprint, double margin,
+                                                const std::string& agent_name);
+
+/// Samples a scripted motion at steps k = 0..steps: t = k·dt on the planning clock, pose
+/// m.PoseAt(t_now + k·dt). Throws std::invalid_argument if dt ≤ 0, steps < 0 or t_now is not
+/// finite.
+std::vector<TimedPose> SampleTrajectory(const AgentMotion& m, double t_now, double dt, int steps);
+
+}  // namespace ddp::planner

@@ -1,0 +1,128 @@
+#pragma once
+
+/// @file
+/// What runs on the car, one tracking tick at a time (ARCHITECTURE.md, "One tick of the
+/// loop"): the ego estimate from localisation and odometry; at the planning rate, belief
+/// updates from the agents' observations, ST obstacles per hypothesis, joint futures and the
+/// reveal time, and the delayed-decision plan; at every tick, pure pursuit along the path and
+/// the plan's speed (trunk, then the most probable branch) as a bridge::DriveCommand.
+///
+/// The stack never reads the world: the twin and the real car feed it the same typed inputs,
+/// and whoever owns the ActuatorBridge sends the command. What a logger or renderer needs
+/// (the problem, its obstacles per hypothesis, the plan, the command) is readable after each
+/// tick through watch().
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bridge/drive_command.h"
+#include "planner/control/tracking_controller.h"
+#include "planner/core/plan.h"
+#include "planner/core/planning_problem.h"
+#include "planner/decide/speed_planner.h"
+#include "planner/geometry/path.h"
+#include "planner/predict/prediction.h"
+#include "planner/predict/st_geometry.h"
+#include "planner/stack/ego_estimator.h"
+#include "planner/stack/problem_assembly.h"
+
+namespace ddp::planner {
+
+/// An agent as the stack knows it before the run: its name, the hypotheses a prediction
+/// module offers for it (with priors), and its footprint around its observed pose.
+struct AgentModel {
+  std::string name;
+  std::vector<Hypothesis> hypotheses;
+  Footprint footprint;
+};
+
+/// Everything fixed for a run.
+struct StackConfig {
+  explicit StackConfig(Path reference) : path(std::move(reference)) {}
+
+  Path path;                ///< the ego's reference path (map frame)
+  Footprint ego_footprint;  ///< around the rear axle
+  std::vector<AgentModel> agents;
+  Limits limits;
+  Weights weights;
+  PlannerKind planner = PlannerKind::kMulti;
+  PlannerOptions planner_options;
+  PredictionParams prediction;
+  TrackingParams tracking;
+  double plan_rate_hz = 10.0;      ///< planning cycles per second
+  double track_rate_hz = 50.0;     ///< ticks per second (one Tick call each)
+  double horizon_s = 5.0;          ///< planning horizon (s)
+  double planning_margin_m = 0.1;  ///< safety margin around agent footprints (ST obstacles)
+  EgoEstimate start;               ///< the ego's known start pose and speed
+};
+
+/// The inputs of one tick: what the car can know at `now`.
+struct TickInput {
+  double now = 0.0;                             ///< s, run time
+  std::optional<LocalisationFix> localisation;  ///< a fix, when one arrived this tick
+  std::optional<bridge::Odometry> odometry;     ///< the bridge's latest odometry, if new
+  /// Per agent (StackConfig::agents order), its observation this tick, if any. The belief
+  /// update happens at planning ticks; give observations at those (PlansThisTick()).
+  std::vector<std::optional<AgentObservation>> observations;
+};
+
+/// What a watcher can read after a tick.
+struct StackWatch {
+  EgoEstimate ego;                ///< the estimate this tick used
+  double ego_s = 0.0;             ///< its arc length on the path
+  bool planned = false;           ///< whether this tick ran a planning cycle
+  int cycles = 0;                 ///< planning cycles so far
+  double plan_stamp = 0.0;        ///< run time of the current plan's step 0
+  PlanningProblem problem;        ///< the current plan's problem
+  HypothesisObstacles obstacles;  ///< its ST obstacles per agent and hypothesis
+  Plan plan;                      ///< the current plan
+  int followed_branch = 0;        ///< index into plan.branches that tracking follows
+  bridge::DriveCommand command;   ///< this tick's command
+};
+
+/// The branch the car follows: the trunk is every branch's, and after the decision step the
+/// car drives the branch of the currently most probable future (the first among equals).
+int BranchToFollow(const Plan& plan);
+
+class AutonomyStack final {
+ public:
+  /// Throws std::invalid_argument naming the field for a bad configuration (rates that do
+  /// not divide, bad tracking or prediction parameters, an unknown QP backend).
+  explicit AutonomyStack(StackConfig config);
+  AutonomyStack(const AutonomyStack&) = delete;
+  AutonomyStack& operator=(const AutonomyStack&) = delete;
+
+  /// Whether the next Tick runs a planning cycle (so its caller gathers observations).
+  bool PlansThisTick() const { return tick_ % ticks_per_plan_ == 0; }
+
+  /// One tracking tick; returns the command to send.
+  bridge::DriveCommand Tick(const TickInput& input);
+
+  /// The state after the last Tick (valid until the next).
+  const StackWatch& watch() const { return watch_; }
+  const StackConfig& config() const { return config_; }
+  const Horizon& horizon() const { return horizon_; }
+  /// The QP backend in use.
+  const std::string& solver() const { return planner_.options().solver; }
+  const std::vector<AgentBelief>& beliefs() const { return beliefs_; }
+
+ private:
+  void PlanCycle(const TickInput& input);
+
+  StackConfig config_;
+  Horizon horizon_;
+  int ticks_per_plan_ = 5;
+  long tick_ = 0;
+  EgoEstimator estimator_;
+  std::vector<AgentBelief> beliefs_;
+  std::vector<Footprint> agent_footprints_;
+  SpeedPlanner planner_;
+  TrackingController tracker_;
+  SpeedPlan speed_plan_;
+  double planned_a_next_ = 0.0;  // the last plan's acceleration one step ahead
+  StackWatch watch_;
+};
+
+}  // namespace ddp::planner

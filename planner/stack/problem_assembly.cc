@@ -1,0 +1,47 @@
+#include "planner/stack/problem_assembly.h"
+
+#include <utility>
+
+namespace ddp::planner {
+
+HypothesisObstacles PredictObstacles(const std::vector<AgentBelief>& beliefs,
+                                     const std::vector<Footprint>& agent_footprints,
+                                     const Path& ego_path, const Footprint& ego_footprint,
+                                     double margin, double now, const Horizon& horizon) {
+  HypothesisObstacles obs(beliefs.size());
+  for (size_t i = 0; i < beliefs.size(); ++i) {
+    for (int h = 0; h < static_cast<int>(beliefs[i].hypotheses().size()); ++h) {
+      obs[i].push_back(ObstaclesFromTrajectory(ego_path, ego_footprint,
+                                               beliefs[i].Predict(h, now, horizon),
+                                               agent_footprints[i], margin, beliefs[i].agent()));
+    }
+  }
+  return obs;
+}
+
+PlanningProblem AssembleProblem(const ProblemFrame& frame, const std::vector<AgentBelief>& beliefs,
+                                const HypothesisObstacles& obstacles, double now) {
+  PlanningProblem problem;
+  problem.horizon = frame.horizon;
+  problem.ego = frame.ego;
+  problem.limits = frame.limits;
+  problem.weights = frame.weights;
+  problem.planner = frame.planner;
+  problem.decision.mode = DecisionConfig::Mode::kSearch;
+  problem.decision.reveal_time = JointRevealTime(beliefs, now, frame.horizon);
+  for (const JointFuture& jf : JointFutures(beliefs)) {
+    Future f{jf.name, jf.probability, {}};
+    for (size_t i = 0; i < beliefs.size(); ++i) {
+      const std::vector<StObstacle>& o = obstacles[i][jf.hypotheses[i]];
+      f.obstacles.insert(f.obstacles.end(), o.begin(), o.end());
+    }
+    problem.futures.push_back(std::move(f));
+  }
+  // probabilities are products of posteriors: renormalise against rounding
+  double total = 0.0;
+  for (const Future& f : problem.futures) total += f.probability;
+  for (Future& f : problem.futures) f.probability /= total;
+  return problem;
+}
+
+}  // namespace ddp::planner

@@ -1,0 +1,44 @@
+#pragma once
+
+/// @file
+/// From beliefs to one planning problem (paper §III): each agent's hypotheses become ST
+/// obstacles on the ego path, the agents' hypotheses multiply into joint futures (each with
+/// the union of its agents' obstacles), and the reveal time bounds the decision search.
+
+#include <string>
+#include <vector>
+
+#include "planner/core/planning_problem.h"
+#include "planner/geometry/path.h"
+#include "planner/predict/prediction.h"
+#include "planner/predict/st_geometry.h"
+
+namespace ddp::planner {
+
+/// ST obstacles of every agent under every hypothesis: [agent][hypothesis] → obstacles.
+using HypothesisObstacles = std::vector<std::vector<std::vector<StObstacle>>>;
+
+/// Predicts every hypothesis of every agent from its last observation and turns each
+/// prediction into obstacles on `ego_path` (ObstaclesFromTrajectory with `margin`).
+/// `agent_footprints` is in belief order.
+HypothesisObstacles PredictObstacles(const std::vector<AgentBelief>& beliefs,
+                                     const std::vector<Footprint>& agent_footprints,
+                                     const Path& ego_path, const Footprint& ego_footprint,
+                                     double margin, double now, const Horizon& horizon);
+
+/// What the problem is made of besides the futures.
+struct ProblemFrame {
+  Horizon horizon;
+  EgoState ego;
+  Limits limits;
+  Weights weights;
+  PlannerKind planner = PlannerKind::kMulti;
+};
+
+/// The planning problem for this cycle: one Future per joint future (in JointFutures order,
+/// obstacles in agent order), probabilities renormalised against the rounding of their
+/// products, and search-mode decision with the joint reveal time.
+PlanningProblem AssembleProblem(const ProblemFrame& frame, const std::vector<AgentBelief>& beliefs,
+                                const HypothesisObstacles& obstacles, double now);
+
+}  // namespace ddp::planner

@@ -1,0 +1,259 @@
+#include "planner/predict/prediction.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ddp::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// interfaces.md §3: the pedestrian walks along the kerb and may turn to cross at x = 4.5.
+AgentMotion WalksOn() {
+  return AgentMotion(Path({{0.0, 1.2}, {6.0, 1.2}, {12.0, 1.2}}), SpeedProfile::Constant(0.7));
+}
+AgentMotion Crosses() {
+  return AgentMotion(Path({{0.0, 1.2}, {4.5, 1.2}, {5.0, 0.7}, {5.0, -2.0}}),
+                     SpeedProfile::Constant(0.7));
+}
+AgentBelief Pedestrian(PredictionParams params) {
+  return AgentBelief("ped", {{"walks_on", 0.8, WalksOn()}, {"crosses", 0.2, Crosses()}}, params);
+}
+// the paths share the kerb up to arc 4.5, i.e. until t = 4.5 / 0.7
+constexpr double kDivergence = 4.5 / 0.7;
+
+AgentObservation Observe(const AgentMotion& truth, double t, std::mt19937* rng = nullptr,
+                         double noise = 0.0) {
+  const Pose2 p = truth.PoseAt(t);
+  AgentObservation o{t, p.x, p.y, truth.SpeedAt(t)};
+  if (rng != nullptr) {
+    std::normal_distribution<double> n(0.0, noise);
+    o.x += n(*rng);
+    o.y += n(*rng);
+  }
+  return o;
+}
+
+PredictionParams Noisy() {
+  PredictionParams p;
+  p.observation_noise = 0.1;
+  return p;
+}
+
+TEST(PredictionTest, BeliefStaysPutWhileTheHypothesesCoincide) {
+  AgentBelief belief = Pedestrian(Noisy());
+  std::mt19937 rng(7);
+  for (int k = 0; k * 0.1 < kDivergence; ++k) {
+    belief.Update(Observe(Crosses(), k * 0.1, &rng, 0.1));
+    ASSERT_NEAR(belief.probabilities()[0], 0.8, 1e-12) << "t = " << k * 0.1;
+    ASSERT_NEAR(belief.probabilities()[1], 0.2, 1e-12) << "t = " << k * 0.1;
+  }
+}
+
+// First observation time at which the truth's posterior exceeds 0.99 and stays above it.
+double ConvergenceTime(const AgentMotion& truth, int truth_index, int seed, double noise) {
+  PredictionParams params;
+  params.observation_noise = noise;
+  AgentBelief belief = Pedestrian(params);
+  std::mt19937 rng(seed);
+  double converged = kInf;
+  for (int k = 0; k <= 120; ++k) {
+    const double t = k * 0.1;
+    belief.Update(noise > 0 ? Observe(truth, t, &rng, noise) : Observe(truth, t));
+    if (belief.probabilities()[truth_index] > 0.99) {
+      if (converged == kInf) converged = t;
+    } else {
+      converged = kInf;
+    }
+  }
+  return converged;
+}
+
+TEST(PredictionTest, ConvergesToTheTruthSoonAfterDivergence) {
+  // noise-free: σ = model_error = 0.05, the gap grows at 0.54 m/s
+  const double crosses = ConvergenceTime(Crosses(), 1, 0, 0.0);
+  EXPECT_GT(crosses, kDivergence);
+  EXPECT_LT(crosses, kDivergence + 0.35);
+  const double walks_on = ConvergenceTime(WalksOn(), 0, 0, 0.0);
+  EXPECT_GT(walks_on, kDivergence);
+  EXPECT_LT(walks_on, kDivergence + 0.35);
+}
+
+TEST(PredictionTest, ConvergesUnderSeededObservationNoise) {
+  for (int seed = 1; seed <= 20; ++seed) {
+    const double t = ConvergenceTime(Crosses(), 1, seed, 0.1);
+    EXPECT_GT(t, kDivergence) << "seed " << seed;
+    EXPECT_LT(t, kDivergence + 1.0) << "seed " << seed;  // within ten 10 Hz observations
+    EXPECT_LT(ConvergenceTime(WalksOn(), 0, seed, 0.1), kDivergence + 1.0) << "seed " << seed;
+  }
+}
+
+TEST(PredictionTest, FarOffObservationsDoNotUnderflow) {
+  AgentBelief belief = Pedestrian(PredictionParams{});
+  belief.Update({8.0, 500.0, 500.0, 0.0});  // every linear-space likelihood is exp(-1e8)
+  const std::vector<double>& p = belief.probabilities();
+  EXPECT_TRUE(std::isfinite(p[0]) && std::isfinite(p[1]));
+  EXPECT_NEAR(p[0] + p[1], 1.0, 1e-12);
+  EXPECT_GE(std::min(p[0], p[1]), 0.5e-9);
+}
+
+TEST(PredictionTest, FlooredHypothesisCanComeBack) {
+  const SpeedProfile still = SpeedProfile::Constant(0.0);
+  AgentBelief belief("box", {{"here", 0.5, AgentMotion(Path({{0, 0}, {1, 0}}), still)},
+                             {"there", 0.5, AgentMotion(Path({{3, 0}, {4, 0}}), still)}});
+  for (int k = 0; k < 50; ++k) belief.Update({0.1 * k, 3.0, 0.0, 0.0});
+  EXPECT_LT(belief.probabilities()[0], 1.1e-9);
+  EXPECT_GT(belief.probabilities()[0], 0.9e-9);
+  int k = 50;
+  while (belief.probabilities()[0] < 0.99 && k < 60) belief.Update({0.1 * k++, 0.0, 0.0, 0.0});
+  EXPECT_GT(belief.probabilities()[0], 0.99);
+  EXPECT_LE(k, 52);  // a 3 m miss is worth 1800 nats: one observation suffices
+}
+
+TEST(PredictionTest, PredictionStartsAtTheProjectedPositionOfALateAgent) {
+  AgentBelief belief = Pedestrian(Noisy());
+  belief.Update({3.0, 1.4, 1.25, 0.7});  // its script says x = 2.1 by now
+  const std::vector<TimedPose> walk = belief.Predict(0, 3.0, {0.5, 40});
+  ASSERT_EQ(walk.size(), 41u);
+  EXPECT_DOUBLE_EQ(walk[0].t, 0.0);
+  EXPECT_NEAR(walk[0].pose.x, 1.4, 1e-12);
+  EXPECT_NEAR(walk[0].pose.y, 1.2, 1e-12);  // snapped onto the route
+  EXPECT_NEAR(walk[4].pose.x, 1.4 + 0.7 * 2.0, 1e-12);
+  EXPECT_NEAR(walk[40].pose.x, 12.0, 1e-12);  // stopped at the route's end (arc 12)
+  EXPECT_DOUBLE_EQ(walk[40].t, 20.0);
+  const std::vector<TimedPose> cross = belief.Predict(1, 3.0, {0.5, 40});
+  EXPECT_NEAR(cross[40].pose.x, 5.0, 1e-12);
+  EXPECT_NEAR(cross[40].pose.y, -2.0, 1e-12);
+  EXPECT_NEAR(cross[40].pose.heading, -M_PI / 2, 1e-12);
+}
+
+TEST(PredictionTest, SpeedProfileIsEvaluatedInRunTime) {
+  // slows from 1 m/s to a stop at t = 2 (scripted arc 1.0); observed late, at t = 1
+  const AgentMotion m(Path({{0, 0}, {10, 0}}), SpeedProfile::Piecewise({{0, 1.0}, {2, 0.0}}));
+  const std::vector<TimedPose> p = PredictAlongRoute(m, {1.0, 0.2, 0.0, 0.5}, 1.5, {0.5, 4});
+  EXPECT_NEAR(p[0].pose.x, 0.2 + 0.1875, 1e-12);  // ∫ (1 − t/2) from t = 1 to now = 1.5
+  EXPECT_NEAR(p[1].pose.x, 0.2 + 0.25, 1e-12);    // the stop comes at t = 2 all the same
+  EXPECT_NEAR(p[4].pose.x, 0.2 + 0.25, 1e-12);
+  EXPECT_THROW(PredictAlongRoute(m, {1.0, 0.2, 0.0, 0.5}, 0.5, {0.5, 4}), std::invalid_argument);
+}
+
+// Both walk (4.5 + u, 1.2) vs (4.5 + u/√2, 1.2 − u/√2): the gap is u·sqrt(2 − √2).
+TEST(PredictionTest, RevealTimeMatchesTheGeometry) {
+  PredictionParams params = Noisy();
+  params.model_error = 0.0;  // σ = 0.1, so the threshold is 0.3 m
+  AgentBelief belief = Pedestrian(params);
+  belief.Update({0.0, 0.0, 1.2, 0.7});
+  const double u = 0.3 / std::sqrt(2.0 - std::sqrt(2.0));
+  EXPECT_NEAR(belief.RevealTime(0.0, {0.1, 100}), (4.5 + u) / 0.7 + 0.1, 1e-9);
+  // a coarser horizon samples the same linear gap
+  EXPECT_NEAR(belief.RevealTime(0.0, {0.5, 20}), (4.5 + u) / 0.7 + 0.1, 1e-9);
+  // too short a horizon: not revealed within it
+  EXPECT_EQ(belief.RevealTime(0.0, {0.1, 50}), kInf);
+  // a pedestrian 1 s late is revealed 1 s later, relative to its own position
+  belief.Update({3.0, 1.4, 1.2, 0.7});
+  EXPECT_NEAR(belief.RevealTime(3.0, {0.1, 100}), (4.5 + u - 1.4) / 0.7 + 0.1, 1e-9);
+  EXPECT_TRUE(belief.Uncertain());
+}
+
+TEST(PredictionTest, RevealTimeIsZeroOnceApartOrCertain) {
+  PredictionParams params = Noisy();
+  params.min_probability = 0.0;  // keep both hypotheses in play whatever the posterior
+  AgentBelief belief = Pedestrian(params);
+  belief.Update(Observe(Crosses(), 8.0));  // (5, 0.31): 0.9 m from the kerb route
+  EXPECT_EQ(belief.RevealTime(8.0, {0.1, 50}), 0.0);
+
+  AgentBelief settled("ped", {{"walks_on", 0.9999, WalksOn()}, {"crosses", 0.0001, Crosses()}});
+  settled.Update({0.0, 0.0, 1.2, 0.7});
+  EXPECT_FALSE(settled.Uncertain());
+  EXPECT_EQ(settled.RevealTime(0.0, {0.1, 100}), 0.0);
+  EXPECT_EQ(settled.MostProbable(), 0);
+}
+
+TEST(PredictionTest, JointFuturesAreTheProductOfTheAgents) {
+  const AgentMotion road(Path({{0, 0}, {10, 0}}), SpeedProfile::Constant(1.0));
+  const std::vector<AgentBelief> beliefs = {
+      Pedestrian(PredictionParams{}),
+      AgentBelief("car", {{"straight", 1.0, road}}),
+      AgentBelief("bike", {{"a", 0.5, road}, {"b", 0.3, road}, {"c", 0.2, road}}),
+  };
+  const std::vector<JointFuture> futures = JointFutures(beliefs);
+  ASSERT_EQ(futures.size(), 6u);
+  EXPECT_EQ(futures[0].name, "ped=walks_on,car=straight,bike=a");
+  EXPECT_EQ(futures[1].name, "ped=walks_on,car=straight,bike=b");
+  EXPECT_EQ(futures[5].name, "ped=crosses,car=straight,bike=c");
+  EXPECT_EQ(futures[5].hypotheses, (std::vector<int>{1, 0, 2}));
+  EXPECT_NEAR(futures[1].probability, 0.8 * 0.3, 1e-9);
+  double sum = 0.0;
+  for (const JointFuture& f : futures) sum += f.probability;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+
+  const std::vector<JointFuture> none = JointFutures({});
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(none[0].probability, 1.0);
+}
+
+TEST(PredictionTest, JointRevealIsTheEarliestAmongUncertainAgents) {
+  PredictionParams params = Noisy();
+  params.model_error = 0.0;
+  AgentBelief ped = Pedestrian(params);
+  // a car that goes straight or turns left at x = 2: gap u·√2 after the corner
+  const SpeedProfile one = SpeedProfile::Constant(1.0);
+  AgentBelief car("car",
+                  {{"straight", 0.5, AgentMotion(Path({{0, 0}, {10, 0}}), one)},
+                   {"left", 0.5, AgentMotion(Path({{0, 0}, {2, 0}, {2, 5}}), one)}},
+                  params);
+  AgentBelief sure("truck",
+                   {{"straight", 0.99999, AgentMotion(Path({{0, 0}, {10, 0}}), one)},
+                    {"left", 0.00001, AgentMotion(Path({{0, 0}, {0.5, 0}, {0.5, 5}}), one)}},
+                   params);
+  for (AgentBelief* b : {&ped, &car, &sure}) {
+    const Pose2 start = b->hypotheses()[0].motion.PoseAt(0.0);
+    b->Update({0.0, start.x, start.y, 0.0});
+  }
+  const Horizon horizon{0.1, 100};
+  const double car_reveal = 2.0 + 0.3 / std::sqrt(2.0) + 0.1;
+  EXPECT_NEAR(car.RevealTime(0.0, horizon), car_reveal, 1e-9);
+  // the certain truck would reveal at 0.71 s but carries no meaningful doubt
+  EXPECT_NEAR(JointRevealTime({ped, car, sure}, 0.0, horizon), car_reveal, 1e-9);
+  EXPECT_NEAR(JointRevealTime({ped, sure}, 0.0, horizon), ped.RevealTime(0.0, horizon), 1e-12);
+  EXPECT_EQ(JointRevealTime({sure}, 0.0, horizon), 0.0);
+  EXPECT_EQ(JointRevealTime({}, 0.0, horizon), 0.0);
+}
+
+TEST(PredictionTest, RejectsBadInput) {
+  EXPECT_THROW(AgentBelief("ped", {}), std::invalid_argument);
+  EXPECT_THROW(AgentBelief("ped", {{"a", 0.5, WalksOn()}, {"b", 0.4, Crosses()}}),
+               std::invalid_argument);
+  EXPECT_THROW(AgentBelief("ped", {{"a", 0.5, WalksOn()}, {"a", 0.5, Crosses()}}),
+               std::invalid_argument);
+  EXPECT_THROW(AgentBelief("ped", {{"a", -0.5, WalksOn()}, {"b", 1.5, Crosses()}}),
+               std::invalid_argument);
+  PredictionParams zero_sigma;
+  zero_sigma.model_error = 0.0;
+  EXPECT_THROW(Pedestrian(zero_sigma), std::invalid_argument);
+  PredictionParams bad_floor;
+  bad_floor.probability_floor = 0.0;
+  try {
+    Pedestrian(bad_floor);
+    ADD_FAILURE() << "no error for probability_floor 0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("probability_floor"), std::string::npos);
+  }
+
+  AgentBelief belief = Pedestrian(PredictionParams{});
+  EXPECT_THROW(belief.Predict(0, 0.0, {0.1, 10}), std::runtime_error);
+  belief.Update({2.0, 1.4, 1.2, 0.7});
+  EXPECT_THROW(belief.Update({1.0, 0.7, 1.2, 0.7}), std::invalid_argument);
+  EXPECT_THROW(belief.Update({3.0, NAN, 1.2, 0.7}), std::invalid_argument);
+  EXPECT_THROW(belief.Predict(2, 2.0, {0.1, 10}), std::out_of_range);
+  EXPECT_THROW(belief.Predict(0, 2.0, {0.0, 10}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ddp::planner
