@@ -10,9 +10,10 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 scripts/behaviour_snapshot.py "$1" "$out/old"
 scripts/behaviour_snapshot.py "$2" "$out/new"
-if diff -rq "$out/old" "$out/new"; then
+if diff -rq "$out/old" "$out/new" > "$out/differ"; then
   echo "compare_behaviour: identical ($(ls "$out/new" | wc -l) files)"
 else
-  diff -r "$out/old" "$out/new" | head -40
+  sed 's/^Files .*\/\([^/ ]*\) and .*/differs: \1/' "$out/differ"
+  echo "compare_behaviour: $(wc -l < "$out/differ") of $(ls "$out/new" | wc -l) files differ"
   exit 1
 fi

@@ -7,9 +7,10 @@ namespace ddp::planner {
 namespace {
 
 void Step(double dt, double j, double* s, double* v, double* a) {
-  *s += *v * dt + *a * dt * dt / 2 + j * dt * dt * dt / 6;
-  *v += *a * dt + j * dt * dt / 2;
-  *a += j * dt;
+  const EgoState next = JerkStep({*s, *v, *a}, j, dt);
+  *s = next.s;
+  *v = next.v;
+  *a = next.a;
 }
 
 }  // namespace
@@ -27,7 +28,7 @@ BranchTrajectory ShiftOneStep(const BranchTrajectory& branch, const Horizon& hor
   double s = out.s[n - 1], v = out.v[n - 1], a = out.a[n - 1];
   double j = std::clamp(-a / dt, limits.j_min, limits.j_max);
   // never let the appended step reverse: if the speed would go negative, brake less
-  if (v + a * dt + j * dt * dt / 2 < 0) j = std::min(limits.j_max, -2 * (v + a * dt) / (dt * dt));
+  if (JerkStep({s, v, a}, j, dt).v < 0) j = std::min(limits.j_max, -2 * (v + a * dt) / (dt * dt));
   Step(dt, j, &s, &v, &a);
   out.j[n - 1] = j;
   out.s[n] = s;
