@@ -51,6 +51,17 @@ if(DDPLAN_BUILD_TWIN)
   add_subdirectory(twin)
 endif()
 
+# planner/ and bridge/ run on the car: their libraries must never link MuJoCo or GL
+# (tests/planner/layering_test.cc checks the includes)
+foreach(lib ddplan_planner ddplan_bridge)
+  get_target_property(deps ${lib} LINK_LIBRARIES)
+  foreach(dep IN LISTS deps)
+    if(dep MATCHES "mujoco|OpenGL|EGL|OSMesa|osmesa")
+      message(FATAL_ERROR "${lib} links ${dep}: planner/ and bridge/ never use MuJoCo or GL")
+    endif()
+  endforeach()
+endforeach()
+
 if(DDPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,103 @@
+// The architecture as a test (ARCHITECTURE.md, "Layers"): planner/ and bridge/ never include
+// MuJoCo (or anything of the twin), bridge/ never includes the planner, and inside planner/ an
+// include only runs down the stages, core → geometry → predict → cells → qp → decide →
+// control → io → stack. Reads the source tree, so a new file is checked without listing it.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kRoot = DDPLAN_SOURCE_DIR;
+
+// stage order inside planner/
+const std::map<std::string, int> kStage = {{"core", 0},    {"geometry", 1}, {"predict", 2},
+                                           {"cells", 3},   {"qp", 4},       {"decide", 5},
+                                           {"control", 6}, {"io", 7},       {"stack", 8}};
+
+struct Include {
+  fs::path file;
+  int line;
+  std::string target;
+};
+
+std::vector<Include> IncludesUnder(const fs::path& dir) {
+  static const std::regex kInclude(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
+  std::vector<Include> out;
+  for (const auto& e : fs::recursive_directory_iterator(kRoot / dir)) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".h" && ext != ".cc") continue;
+    std::ifstream in(e.path());
+    std::string text;
+    int n = 0;
+    while (std::getline(in, text)) {
+      ++n;
+      std::smatch m;
+      if (std::regex_search(text, m, kInclude)) out.push_back({e.path(), n, m[1]});
+    }
+  }
+  return out;
+}
+
+// planner/<stage>/... → the stage's rank, or -1 outside a stage folder
+int StageOf(const fs::path& relative_to_planner) {
+  const auto it = kStage.find(relative_to_planner.begin()->string());
+  return it == kStage.end() ? -1 : it->second;
+}
+
+std::string Where(const Include& inc) {
+  return fs::relative(inc.file, kRoot).string() + ":" + std::to_string(inc.line) + " includes " +
+         inc.target;
+}
+
+TEST(Layering, PlannerAndBridgeNeverIncludeMujocoOrTheTwin) {
+  for (const char* layer : {"planner", "bridge"}) {
+    const std::vector<Include> includes = IncludesUnder(layer);
+    ASSERT_FALSE(includes.empty()) << layer;
+    for (const Include& inc : includes) {
+      EXPECT_EQ(inc.target.rfind("mujoco", 0), std::string::npos) << Where(inc);
+      EXPECT_EQ(inc.target.rfind("twin/", 0), std::string::npos) << Where(inc);
+      EXPECT_EQ(inc.target.find("GL/"), std::string::npos) << Where(inc);
+      EXPECT_EQ(inc.target.find("EGL/"), std::string::npos) << Where(inc);
+    }
+  }
+}
+
+TEST(Layering, BridgeNeverIncludesThePlanner) {
+  for (const Include& inc : IncludesUnder("bridge")) {
+    EXPECT_EQ(inc.target.rfind("planner/", 0), std::string::npos) << Where(inc);
+  }
+}
+
+TEST(Layering, PlannerIncludesRunDownTheStages) {
+  int checked = 0;
+  for (const Include& inc : IncludesUnder("planner")) {
+    if (inc.target.rfind("planner/", 0) != 0) continue;
+    const int from = StageOf(fs::relative(inc.file, kRoot / "planner"));
+    const int to = StageOf(fs::path(inc.target.substr(8)));
+    ASSERT_GE(from, 0) << fs::relative(inc.file, kRoot) << " lies outside a stage folder";
+    ASSERT_GE(to, 0) << Where(inc) << ": not a stage folder";
+    EXPECT_LE(to, from) << Where(inc) << ": runs back up a stage";
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(Layering, OnlyTheIpoptBackendIncludesIpopt) {
+  for (const Include& inc : IncludesUnder("planner")) {
+    if (inc.target.rfind("Ip", 0) != 0 && inc.target.find("ipopt/") == std::string::npos) continue;
+    const std::string file = fs::relative(inc.file, kRoot / "planner").string();
+    const bool in_backend = file.rfind("qp/ipopt/", 0) == 0;
+    EXPECT_TRUE(in_backend) << Where(inc);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,84 @@
+#include "twin/metrics_recorder.h"
+
+#include <gtest/gtest.h>
+
+namespace ddp::twin {
+namespace {
+
+planner::Plan PlanWith(planner::PlanStatus status, int decision_step) {
+  planner::Plan p;
+  p.status = status;
+  p.planner = planner::PlannerKind::kMulti;
+  p.horizon = {0.1, 50};
+  p.decision_step = decision_step;
+  p.stats.solve_ms = 1.0 + decision_step;
+  return p;
+}
+
+TEST(MetricsRecorder, CountsPlansAndTheShortestLockedTrunk) {
+  RunMetrics id;
+  id.scenario = "s";
+  MetricsRecorder rec(id, 10.0);
+  rec.OnPlan(PlanWith(planner::PlanStatus::kOk, 12), 2, 2.0);
+  rec.OnPlan(PlanWith(planner::PlanStatus::kOk, 7), 2, 2.0);
+  rec.OnPlan(PlanWith(planner::PlanStatus::kOk, 3), 1, 2.0);  // one future: nothing to lock
+  rec.OnPlan(PlanWith(planner::PlanStatus::kFallback, 50), 2, 2.0);
+  rec.OnPlan(PlanWith(planner::PlanStatus::kEmergency, 50), 2, 2.0);
+  const RunMetrics m = rec.Finish(3.0, 0.5, 5.0, "tree_ipm", 0.1);
+  EXPECT_EQ(m.scenario, "s");
+  EXPECT_EQ(m.cycles, 5);
+  EXPECT_EQ(m.fallbacks, 1);
+  EXPECT_EQ(m.emergencies, 1);
+  EXPECT_NEAR(m.min_decision_time_s, 0.7, 1e-12);
+  EXPECT_EQ(m.solver, "tree_ipm");
+  EXPECT_DOUBLE_EQ(m.plan_ms.max, 51.0);
+  EXPECT_DOUBLE_EQ(m.progress_m, 3.0);
+}
+
+TEST(MetricsRecorder, NoUncertainCycleReadsTheHorizon) {
+  MetricsRecorder rec({}, 10.0);
+  rec.OnPlan(PlanWith(planner::PlanStatus::kOk, 50), 1, 1.0);
+  EXPECT_DOUBLE_EQ(rec.Finish(0, 0, 5.0, "x", 0).min_decision_time_s, 5.0);
+}
+
+TEST(MetricsRecorder, SafetyFromContactsAndClearance) {
+  MetricsRecorder rec({}, 10.0);
+  StepReport a;
+  a.first_contact = {std::nullopt, std::nullopt};
+  a.min_clearance = {0.4, 0.9};
+  StepReport b;
+  b.first_contact = {std::nullopt, 2.5};
+  b.min_clearance = {0.3, 0.0};
+  StepReport c;
+  c.first_contact = {2.4, std::nullopt};  // an earlier contact reported later still counts
+  c.min_clearance = {0.0, 0.2};
+  rec.OnStep(a);
+  RunMetrics m = rec.Finish(0, 0, 5, "x", 0);
+  EXPECT_FALSE(m.collided);
+  EXPECT_DOUBLE_EQ(m.min_clearance_m, 0.4);
+  rec.OnStep(b);
+  rec.OnStep(c);
+  m = rec.Finish(0, 0, 5, "x", 0);
+  EXPECT_TRUE(m.collided);
+  EXPECT_DOUBLE_EQ(*m.first_collision_s, 2.4);
+  EXPECT_DOUBLE_EQ(m.min_clearance_m, 0.0);
+}
+
+TEST(MetricsRecorder, ComfortFromTheSpeedsAtPlanningCycles) {
+  MetricsRecorder rec({}, 10.0);
+  // 2.0 → 1.8 → 1.4 → 1.4 m/s at 10 Hz: decel 2 and 4 m/s², jerks (−0.2, 0.4)·100
+  for (double v : {2.0, 1.8, 1.4, 1.4}) {
+    rec.OnPlan(PlanWith(planner::PlanStatus::kOk, 50), 1, v);
+    rec.OnTick(v);
+  }
+  rec.OnGoal(7.5);
+  const RunMetrics m = rec.Finish(10.0, 7.5, 5, "x", 0);
+  EXPECT_NEAR(m.max_decel_mps2, 4.0, 1e-9);
+  EXPECT_NEAR(m.rms_jerk_mps3, std::sqrt((20.0 * 20.0 + 40.0 * 40.0) / 2.0), 1e-6);
+  EXPECT_DOUBLE_EQ(m.min_speed_mps, 1.4);
+  EXPECT_TRUE(m.reached_goal);
+  EXPECT_DOUBLE_EQ(*m.time_to_goal_s, 7.5);
+}
+
+}  // namespace
+}  // namespace ddp::twin
