@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl1-mesa-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpng-dev ffmpeg
+  clang-tidy python3
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

@@ -13,6 +13,24 @@ cmake --build build -j"$jobs"
 echo "== Release tests"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
+# the car's build: planner and bridge without Ipopt/MUMPS (tree_ipm alone)
+echo "== planner without Ipopt (-DDDPLAN_WITH_IPOPT=OFF)"
+cmake -S . -B build-noipopt -DCMAKE_BUILD_TYPE=Release -DDDPLAN_WITH_IPOPT=OFF \
+  -DDDPLAN_BUILD_TWIN=OFF -DDDPLAN_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-noipopt -j"$jobs"
+ctest --test-dir build-noipopt --output-on-failure -j"$jobs"
+build-noipopt/bin/plan models/problems/pedestrian_80_20.json --compact >/dev/null
+
+# STYLE.md: clang-tidy runs clean (.clang-tidy says which checks and why); the compile
+# commands are GCC's, hence the unknown-warning-option flag
+if command -v clang-tidy >/dev/null; then
+  echo "== clang-tidy"
+  find planner bridge twin -name '*.cc' -print0 | sort -z |
+    xargs -0 -P"$jobs" -n4 clang-tidy -p build --quiet --extra-arg=-Wno-unknown-warning-option
+else
+  echo "== clang-tidy not installed: skipped (scripts/install-deps.sh installs it)"
+fi
+
 if [ "$sanitize" = 1 ]; then
   echo "== ASan + UBSan build"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDDPLAN_SANITIZE=ON \

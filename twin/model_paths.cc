@@ -16,7 +16,7 @@ std::filesystem::path ModelsDir() {
     beside_binary = (exe.parent_path() / ".." / ".." / "models").lexically_normal();
     if (fs::exists(beside_binary / "car.xml", ec)) return beside_binary;
   }
-  const fs::path source = fs::path(DDPLAN_SOURCE_DIR) / "models";
+  fs::path source = fs::path(DDPLAN_SOURCE_DIR) / "models";
   if (fs::exists(source / "car.xml", ec)) return source;
   throw std::runtime_error(
       "cannot find the models directory (car.xml) at " +
@@ -31,7 +31,7 @@ std::filesystem::path ScenePath(const std::filesystem::path& models_dir, const s
            c == '-';
   });
   if (!plain) throw std::invalid_argument("scene '" + scene + "' is not a plain name");
-  const fs::path file = models_dir / "scenes" / (scene + ".xml");
+  fs::path file = models_dir / "scenes" / (scene + ".xml");
   std::error_code ec;
   if (fs::is_regular_file(file, ec)) return file;
   std::vector<std::string> known;

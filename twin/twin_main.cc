@@ -176,9 +176,7 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
   return failed ? 1 : 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{
       "The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
   app.require_subcommand(1);
@@ -244,6 +242,18 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "twin: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Main catches what a run throws; this is the last net, so that no exception leaves main
+  try {
+    return Main(argc, argv);
+  } catch (...) {
+    std::cerr << "twin: internal error\n";
     return 1;
   }
 }

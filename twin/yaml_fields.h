@@ -72,8 +72,8 @@ class Field final {
   const YAML::Node& node() const { return node_; }
 
  private:
-  Field(YAML::Node node, std::string path, std::shared_ptr<const std::string> file)
-      : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {}
+  Field(const YAML::Node& node, std::string path, std::shared_ptr<const std::string> file)
+      : node_(node), path_(std::move(path)), file_(std::move(file)) {}
   void RequireMap() const;
 
   YAML::Node node_;

@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Slack for the reach test against rounding only: the envelope is an exact outer bound
-// (planner/reachability.h), the sub-step dip of speed below zero included.
+// (planner/cells/reachability.h), the sub-step dip of speed below zero included.
 constexpr double kReachSlack = 1e-9;
 
 void MakeMonotone(const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, Eigen::VectorXd* lbm,

@@ -26,9 +26,7 @@ std::string JoinNames() {
   return s;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   using namespace ddp::planner;
   CLI::App app{
       "Delayed-decision multi-future speed planner: reads a planning problem (JSON), "
@@ -88,6 +86,19 @@ int main(int argc, char** argv) {
     return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "plan: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Main catches what the planner throws; this is the last net (e.g. std::bad_alloc while
+  // printing the usage text), so that no exception leaves main
+  try {
+    return Main(argc, argv);
+  } catch (...) {
+    std::cerr << "plan: internal error\n";
     return 1;
   }
 }

@@ -61,7 +61,8 @@ Piece MakePiece(const Path& path, int i) {
 void PieceBox(const Path& path, int i, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
   const auto& pts = path.points();
   const int last = PieceCount(path) - 1;
-  const Eigen::Vector2d a = pts[i], b = pts[i + 1];
+  const Eigen::Vector2d& a = pts[i];
+  const Eigen::Vector2d& b = pts[i + 1];
   *lo = a.cwiseMin(b);
   *hi = a.cwiseMax(b);
   for (int d = 0; d < 2; ++d) {

@@ -302,7 +302,9 @@ template <class S, class C>
 
 // One set of entry points per instruction set. The kernels are inlined into each, so each
 // is compiled for its own target; neither target enables FMA, so no variant contracts
-// a·b + c differently from the other.
+// a·b + c differently from the other. (`attributes` is an attribute list and S, C are
+// template arguments: neither can be parenthesised.)
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define DDP_BOUND_VARIANT(suffix, attributes, S, C)                                               \
   attributes BoundSums Residual##suffix(NodeBounds* nodes, int count, double alpha, double rho) { \
     return ResidualKernel<S, C>(nodes, count, alpha, rho);                                        \
@@ -315,6 +317,7 @@ template <class S, class C>
                                       double alpha_aff, double target_mu) {                       \
     return RecoverKernel<S, C>(nodes, count, corrector, alpha_aff, target_mu);                    \
   }
+// NOLINTEND(bugprone-macro-parentheses)
 
 DDP_BOUND_VARIANT(Baseline, , P2x4, P2x2)
 #if defined(__x86_64__) && defined(__GNUC__)

@@ -69,7 +69,7 @@ double IndependentViolation(const MultiFutureQp& qp, const QpSolution& sol) {
   return worst;
 }
 
-double TrajectoryDistance(const QpSolution& x, const QpSolution& y) {
+[[maybe_unused]] double TrajectoryDistance(const QpSolution& x, const QpSolution& y) {
   double d = 0.0;
   for (size_t i = 0; i < x.branches.size(); ++i) {
     const BranchTrajectory& a = x.branches[i];
@@ -105,7 +105,7 @@ QpStatus ExpectAgreement(const MultiFutureQp& qp, const std::string& what) {
   return fast.status;
 }
 
-std::string Describe(int index, const MultiFutureQp& qp) {
+[[maybe_unused]] std::string Describe(int index, const MultiFutureQp& qp) {
   return "problem " + std::to_string(index) + " (m=" + std::to_string(qp.branches.size()) +
          " N=" + std::to_string(qp.horizon.steps) + " d=" + std::to_string(qp.decision_step) + ")";
 }
