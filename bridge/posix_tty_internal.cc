@@ -24,7 +24,9 @@ void MakeRaw(int fd, const std::string& name) {
   cfmakeraw(&tio);
   tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS | CSIZE);
   tio.c_cflag |= CS8 | CLOCAL | CREAD;
-  tio.c_cc[VMIN] = 0;
+  // VMIN 1 (O_NONBLOCK keeps reads from waiting): with VMIN 0 Linux returns 0 for "no data",
+  // and 0 could no longer mean a hang-up
+  tio.c_cc[VMIN] = 1;
   tio.c_cc[VTIME] = 0;
   if (cfsetispeed(&tio, B115200) != 0 || cfsetospeed(&tio, B115200) != 0) {
     throw TransportError(ErrnoMessage(name, "cfsetspeed 115200", errno));
@@ -92,7 +94,7 @@ bool TtyTransport::Read(std::vector<std::uint8_t>& out) {
       continue;
     }
     if (n == 0) {
-      // non-blocking with VMIN = 0 reports no data as EAGAIN; zero is a hang-up
+      // no data is EAGAIN (non-blocking, VMIN 1); zero is a hang-up
       if (status_.ok) status_ = {false, name_ + ": read: end of file (hung up)"};
       return false;
     }

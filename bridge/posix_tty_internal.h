@@ -17,7 +17,8 @@ inline constexpr double kTtyWriteTimeout = 0.5;
 /// "<what> <path>: <action>: <strerror(errno)>", the one form of every error message here.
 std::string ErrnoMessage(const std::string& name, const char* action, int error);
 
-/// Raw mode, 115200 baud 8N1, no flow control, reads return at once (VMIN = VTIME = 0).
+/// Raw mode, 115200 baud 8N1, no flow control, VMIN 1 / VTIME 0 (the descriptor is
+/// non-blocking, so reads still return at once).
 /// Throws TransportError naming `name`.
 void MakeRaw(int fd, const std::string& name);
 
