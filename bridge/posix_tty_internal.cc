@@ -51,7 +51,7 @@ bool TtyTransport::Fail(const char* action, int error) {
 }
 
 bool TtyTransport::Write(std::span<const std::uint8_t> bytes) {
-  if (!status_.ok) return false;
+  // no early return on a failed status: after a read fault a stop may still get through
   using Clock = std::chrono::steady_clock;
   const Clock::time_point deadline =
       Clock::now() +

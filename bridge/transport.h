@@ -34,8 +34,9 @@ class Transport {
   Transport& operator=(const Transport&) = delete;
   virtual ~Transport() = default;
 
-  /// Writes every byte; false if the transport has failed or fails now (status() says why).
-  /// Waits at most the transport's write timeout for room in a full output buffer.
+  /// Writes every byte; false if it fails (status() says why). Still tried after a read fault,
+  /// so a stop can get out over a half-broken device; waits at most the transport's write
+  /// timeout for room in a full output buffer.
   virtual bool Write(std::span<const std::uint8_t> bytes) = 0;
 
   /// Appends every byte available now to `out` without waiting; false if the transport has

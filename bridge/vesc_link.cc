@@ -56,7 +56,7 @@ VescLink::VescLink(Transport& transport, Clock clock, const VescLinkOptions& opt
 }
 
 VescLink::~VescLink() {
-  if (status_.state == LinkState::kReady && transport_.status().ok) {
+  if (status_.state == LinkState::kReady) {
     Emit({VescSetCurrentBrake{options_.brake_current}});
   }
 }
@@ -65,13 +65,13 @@ bool VescLink::Down() const {
   return status_.state == LinkState::kLost || status_.state == LinkState::kFailedToStart;
 }
 
-void VescLink::GoDown(LinkState state, std::string reason) {
+void VescLink::GoDown(LinkState state, std::string reason, bool writable) {
   const bool was_ready = status_.state == LinkState::kReady;
   status_ = {state, std::move(reason)};
   telemetry_.clear();
   lost_at_ = now_;
-  // a write fault leaves nothing to write to; otherwise the stop goes out at once
-  if (was_ready && transport_.status().ok) {
+  // after a read fault or silence the stop is still tried: the device may well hear it
+  if (was_ready && writable) {
     tx_.clear();
     AppendCommandFrame(VescSetCurrentBrake{options_.brake_current}, tx_);
     stop_written_ = transport_.Write(tx_);
@@ -89,7 +89,7 @@ const LinkStatus& VescLink::Service() {
   if (Down()) {
     if (stop_written_ && !released_ && now_ - lost_at_ >= options_.stop_hold) {
       released_ = true;
-      if (transport_.status().ok) Emit({VescSetCurrent{0.0}});
+      Emit({VescSetCurrent{0.0}});
     }
     return status_;
   }
@@ -115,7 +115,7 @@ const LinkStatus& VescLink::Service() {
                                             " (is it a VESC?)");
     } else if (poll_due) {
       ++polls_sent_;
-      if (!Emit({VescFwVersionRequest{}})) GoDown(failure, transport_.status().error);
+      if (!Emit({VescFwVersionRequest{}})) GoDown(failure, transport_.status().error, false);
     }
     return status_;
   }
@@ -129,13 +129,13 @@ const LinkStatus& VescLink::Service() {
     // the owner stopped sending: brake rather than let the firmware's timeout coast
     next_stale_brake_ = now_ + options_.poll_period;
     if (!Emit({VescSetCurrentBrake{options_.brake_current}})) {
-      GoDown(LinkState::kLost, transport_.status().error);
+      GoDown(LinkState::kLost, transport_.status().error, false);
       return status_;
     }
   }
   if (poll_due) {
     ++polls_sent_;
-    if (!Emit({VescGetValuesRequest{}})) GoDown(failure, transport_.status().error);
+    if (!Emit({VescGetValuesRequest{}})) GoDown(failure, transport_.status().error, false);
   }
   return status_;
 }
@@ -211,7 +211,7 @@ void VescLink::SendTargets(const ActuatorTargets& targets) {
   const VescCommand drive = at_rest ? VescCommand{VescSetCurrentBrake{options_.brake_current}}
                                     : VescCommand{VescSetRpm{static_cast<std::int32_t>(erpm)}};
   if (!Emit({drive, VescSetServoPos{servo}})) {
-    GoDown(LinkState::kLost, transport_.status().error);
+    GoDown(LinkState::kLost, transport_.status().error, false);
     throw LinkLostError(status_);
   }
   servo_sent_ = servo;

@@ -59,7 +59,7 @@ class LinkLostError : public std::runtime_error {
 /// target at rest) and SET_SERVO_POS, which feeds the firmware's command timeout (SET_SERVO_POS
 /// alone does not, and the firmware's timeout coasts, so the link commands stops itself).
 /// Loss (kLost): no GET_VALUES reply within telemetry_deadline, or a transport fault. The link
-/// then writes SET_CURRENT_BRAKE if the transport still takes bytes, drops unread telemetry,
+/// then writes SET_CURRENT_BRAKE unless a write just failed, drops unread telemetry,
 /// and, if still serviced, writes SET_CURRENT 0 after stop_hold (the firmware's own timeout
 /// releases the brake after its timeout_msec anyway). A down link stays down.
 class VescLink final : public ActuatorLink {
@@ -98,7 +98,8 @@ class VescLink final : public ActuatorLink {
 
  private:
   bool Down() const;
-  void GoDown(LinkState state, std::string reason);
+  // `writable`: false after a write fault, when writing the stop is pointless
+  void GoDown(LinkState state, std::string reason, bool writable = true);
   void HandleReply(std::span<const std::uint8_t> payload);
   bool Emit(std::initializer_list<VescCommand> commands);
 
