@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project builds, tests and renders with.
 # The list is the one in ../shared/design/ARCHITECTURE.md; nothing is vendored.
+# clang builds the libFuzzer targets; its fuzzer runtime (libclang_rt.fuzzer) is in
+# libclang-rt-14-dev on Debian 12, only recommended by clang, hence libclang-rt-dev by name.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
@@ -9,6 +11,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl1-mesa-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpng-dev ffmpeg
+  clang libclang-rt-dev
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the Release build (tests, benchmarks built but not timed) and an
-# ASan+UBSan build of the same tests. Usage: scripts/test.sh [--no-sanitize]
+# ASan+UBSan build of the same tests, then a bounded libFuzzer run of the VESC decoder
+# (FUZZ_SECONDS, default 60; 0 skips it). Usage: scripts/test.sh [--no-sanitize]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${DDPLAN_JOBS:-$(nproc)}
@@ -25,4 +26,17 @@ if [ "$sanitize" = 1 ]; then
   # the full sweep ran in Release; instrumented, every 8th case of it
   echo "== ASan + UBSan: one shard of the twin sweep"
   build-asan/bin/twin sweep models/scenarios/*.yaml --shard 0/8
+fi
+
+fuzz_seconds=${FUZZ_SECONDS:-60}
+if [ "$fuzz_seconds" != 0 ]; then
+  # its own clang build: libFuzzer needs clang, and only the fuzz target is built
+  echo "== libFuzzer: the VESC decoder for ${fuzz_seconds} s"
+  cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DDDPLAN_FUZZ=ON -DDDPLAN_BUILD_TWIN=OFF -DDDPLAN_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build build-fuzz -j"$jobs" --target vesc_decoder_fuzz
+  # new inputs go to the build dir; the seed corpus in the tree is only read
+  mkdir -p build-fuzz/corpus/vesc_decoder
+  build-fuzz/bin/vesc_decoder_fuzz -max_total_time="$fuzz_seconds" -print_final_stats=1 \
+    -artifact_prefix=build-fuzz/ build-fuzz/corpus/vesc_decoder tests/fuzz/corpus/vesc_decoder
 fi

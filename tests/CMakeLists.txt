@@ -27,6 +27,12 @@ if(DDPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# libFuzzer targets: clang only, so off unless asked for (scripts/test.sh builds them apart)
+option(DDPLAN_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang++)" OFF)
+if(DDPLAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 # The headless physics regression: every shipped scenario x truth x planner, expectations
 # checked (twin sweep exits 1 if one does not hold).
 if(TARGET twin)
