@@ -7,6 +7,7 @@
 //  - the decoder never holds a whole frame's worth of bytes;
 //  - the message decoders either read a payload or throw VescProtocolError.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
