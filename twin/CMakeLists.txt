@@ -17,3 +17,6 @@ target_compile_definitions(ddplan_twin PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOUR
 
 add_executable(twin twin_main.cc)
 target_link_libraries(twin PRIVATE ddplan_twin CLI11::CLI11 ddplan_warnings)
+
+# off-screen rendering, clips and contact sheets (its own library: twin/render/CMakeLists.txt)
+add_subdirectory(render)

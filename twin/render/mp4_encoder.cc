@@ -1,0 +1,257 @@
+#include "twin/render/mp4_encoder.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+#include <vector>
+
+extern char** environ;
+
+namespace ddp::twin::render {
+namespace {
+
+std::filesystem::path FindOnPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string_view dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  while (!dirs.empty()) {
+    const size_t colon = std::min(dirs.find(':'), dirs.size());
+    const std::filesystem::path candidate =
+        std::filesystem::path(std::string(dirs.substr(0, colon))) / name;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    dirs.remove_prefix(std::min(colon + 1, dirs.size()));
+  }
+  return {};
+}
+
+// runs argv with stdin from `in_fd` (or /dev/null), stdout to `out_fd` (or /dev/null) and
+// stderr to `err_path` (or /dev/null); returns the child's pid or -1
+pid_t Spawn(const std::vector<std::string>& args, int in_fd, int out_fd,
+            const std::filesystem::path& err_path) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (in_fd >= 0) {
+    posix_spawn_file_actions_adddup2(&actions, in_fd, 0);
+  } else {
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  }
+  if (out_fd >= 0) {
+    posix_spawn_file_actions_adddup2(&actions, out_fd, 1);
+  } else {
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  }
+  posix_spawn_file_actions_addopen(&actions, 2, err_path.empty() ? "/dev/null" : err_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+int WaitExit(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// writes all of buf to fd without letting a closed pipe raise SIGPIPE in the process
+bool WriteAll(int fd, const std::uint8_t* buf, size_t n) {
+  sigset_t pipe_set, old;
+  sigemptyset(&pipe_set);
+  sigaddset(&pipe_set, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
+  bool ok = true;
+  while (n > 0) {
+    const ssize_t w = write(fd, buf, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      if (errno == EPIPE) {
+        // drop the SIGPIPE this write left pending before unblocking it
+        const timespec zero = {0, 0};
+        sigtimedwait(&pipe_set, nullptr, &zero);
+      }
+      ok = false;
+      break;
+    }
+    buf += w;
+    n -= static_cast<size_t>(w);
+  }
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  return ok;
+}
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::filesystem::path CheckFfmpeg() {
+  const std::filesystem::path ffmpeg = FindOnPath("ffmpeg");
+  if (ffmpeg.empty()) {
+    throw FfmpegUnavailable("ffmpeg not found on PATH (Debian: apt-get install ffmpeg)");
+  }
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw FfmpegUnavailable("ffmpeg check: pipe failed");
+  const pid_t pid =
+      Spawn({ffmpeg.string(), "-hide_banner", "-h", "encoder=libx264"}, -1, fds[1], {});
+  close(fds[1]);
+  std::string out;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) != 0;) {
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    out.append(buf, static_cast<size_t>(n));
+  }
+  close(fds[0]);
+  if (pid < 0) throw FfmpegUnavailable(ffmpeg.string() + " cannot be started");
+  const int rc = WaitExit(pid);
+  if (rc != 0 || out.find("libx264") == std::string::npos ||
+      out.find("is not recognized") != std::string::npos) {
+    throw FfmpegUnavailable(ffmpeg.string() + " has no libx264 encoder");
+  }
+  return ffmpeg;
+}
+
+Mp4Encoder::Mp4Encoder(std::filesystem::path target, int width, int height, Mp4Options options)
+    : target_(std::move(target)), width_(width), height_(height) {
+  if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
+    throw std::invalid_argument("Mp4Encoder: frame size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " must be positive and even");
+  }
+  if (!(options.fps > 0.0)) throw std::invalid_argument("Mp4Encoder: fps must be > 0");
+  const std::filesystem::path ffmpeg = options.ffmpeg.empty() ? CheckFfmpeg() : options.ffmpeg;
+  static std::atomic<int> counter{0};
+  const std::string stem = "." + target_.filename().string() + ".tmp-" + std::to_string(getpid()) +
+                           "-" + std::to_string(counter++);
+  const std::filesystem::path dir =
+      target_.parent_path().empty() ? std::filesystem::path(".") : target_.parent_path();
+  temp_ = dir / stem;
+  log_ = dir / (stem + ".log");
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw EncodeError(target_.string() + ": pipe failed");
+  const std::vector<std::string> args = {ffmpeg.string(),
+                                         "-hide_banner",
+                                         "-loglevel",
+                                         "error",
+                                         "-y",
+                                         "-f",
+                                         "rawvideo",
+                                         "-pix_fmt",
+                                         "rgb24",
+                                         "-s",
+                                         std::to_string(width) + "x" + std::to_string(height),
+                                         "-framerate",
+                                         Num(options.fps),
+                                         "-i",
+                                         "pipe:0",
+                                         "-an",
+                                         "-c:v",
+                                         "libx264",
+                                         "-preset",
+                                         options.preset,
+                                         "-crf",
+                                         std::to_string(options.crf),
+                                         "-pix_fmt",
+                                         "yuv420p",
+                                         "-movflags",
+                                         "+faststart",
+                                         "-f",
+                                         "mp4",
+                                         temp_.string()};
+  pid_ = Spawn(args, fds[0], -1, log_);
+  close(fds[0]);
+  if (pid_ < 0) {
+    close(fds[1]);
+    std::error_code ec;
+    std::filesystem::remove(log_, ec);
+    throw FfmpegUnavailable(ffmpeg.string() + " cannot be started");
+  }
+  pipe_ = fds[1];
+}
+
+Mp4Encoder::~Mp4Encoder() { Abandon(); }
+
+void Mp4Encoder::Abandon() {
+  if (pipe_ >= 0) close(pipe_);
+  pipe_ = -1;
+  if (pid_ > 0) {
+    kill(pid_, SIGKILL);
+    WaitExit(pid_);
+    pid_ = -1;
+  }
+  std::error_code ec;
+  std::filesystem::remove(temp_, ec);
+  std::filesystem::remove(log_, ec);
+}
+
+std::string Mp4Encoder::LastErrorLine() const {
+  std::ifstream in(log_);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last.empty() ? "no message" : last;
+}
+
+void Mp4Encoder::Write(const Image& frame) {
+  if (pipe_ < 0) throw EncodeError(target_.string() + ": write after Close");
+  if (frame.width != width_ || frame.height != height_) {
+    throw std::invalid_argument("Mp4Encoder: frame is " + std::to_string(frame.width) + "x" +
+                                std::to_string(frame.height) + ", the clip " +
+                                std::to_string(width_) + "x" + std::to_string(height_));
+  }
+  if (!WriteAll(pipe_, frame.rgb.data(), frame.rgb.size())) {
+    close(pipe_);
+    pipe_ = -1;
+    const int rc = WaitExit(pid_);
+    pid_ = -1;
+    const std::string why = LastErrorLine();
+    Abandon();
+    throw EncodeError(target_.string() + ": ffmpeg stopped (exit " + std::to_string(rc) +
+                      "): " + why);
+  }
+  ++frames_;
+}
+
+void Mp4Encoder::Close() {
+  if (pid_ < 0) return;
+  close(pipe_);
+  pipe_ = -1;
+  const int rc = WaitExit(pid_);
+  pid_ = -1;
+  if (rc != 0) {
+    const std::string why = LastErrorLine();
+    Abandon();
+    throw EncodeError(target_.string() + ": ffmpeg failed (exit " + std::to_string(rc) +
+                      "): " + why);
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp_, target_, ec);
+  if (ec) {
+    Abandon();
+    throw EncodeError(target_.string() + ": cannot rename the encoded clip into place");
+  }
+  std::filesystem::remove(log_, ec);
+}
+
+}  // namespace ddp::twin::render
