@@ -23,6 +23,11 @@ if(TARGET ddplan_twin)
   ddplan_layer_tests(twin_tests DIR twin LIBS ddplan_twin)
 endif()
 
+# off-screen rendering (twin/render): its own binaries, tests/render/CMakeLists.txt
+if(TARGET ddplan_render)
+  add_subdirectory(render)
+endif()
+
 if(DDPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

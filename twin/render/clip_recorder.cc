@@ -83,7 +83,8 @@ bool ClipRecorder::OnPhysicsStep(const mjData& data, double t, const OverlayFram
 void ClipRecorder::Keep(const std::string& label) {
   if (!pending_) return;
   for (Kept& k : kept_) {
-    if (k.frame.label != label) continue;
+    // a label names one moment (the latest wins); unlabelled frames are kept_times, each kept
+    if (k.frame.label != label || (label.empty() && k.index != *pending_)) continue;
     if (k.index != *pending_) k = {{last_, last_time_, label}, *pending_};
     return;
   }

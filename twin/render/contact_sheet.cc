@@ -30,7 +30,7 @@ Tile TileOf(const std::vector<const SheetFrame*>& frames, const SheetOptions& o)
   Tile t;
   t.width = first.width / o.downscale;
   t.height = first.height / o.downscale;
-  t.scale = std::max(1, t.width / 200);
+  t.scale = std::max(1, t.width / 160);  // 14 px captions on 320 px tiles
   t.strip = TextHeight(t.scale) + 4 * t.scale;
   return t;
 }

@@ -145,6 +145,9 @@ Mp4Encoder::Mp4Encoder(std::filesystem::path target, int width, int height, Mp4O
                            "-" + std::to_string(counter++);
   const std::filesystem::path dir =
       target_.parent_path().empty() ? std::filesystem::path(".") : target_.parent_path();
+  if (!std::filesystem::is_directory(dir)) {
+    throw EncodeError(target_.string() + ": no directory " + dir.string() + " to write into");
+  }
   temp_ = dir / stem;
   log_ = dir / (stem + ".log");
   int fds[2];

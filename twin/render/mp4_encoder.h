@@ -49,7 +49,8 @@ struct Mp4Options {
 class Mp4Encoder final : public FrameSink {
  public:
   /// Starts ffmpeg. Throws std::invalid_argument for an odd or non-positive size (4:2:0
-  /// needs even sizes), FfmpegUnavailable / EncodeError when ffmpeg cannot be started.
+  /// needs even sizes), EncodeError when the target's directory does not exist,
+  /// FfmpegUnavailable when ffmpeg cannot be started.
   Mp4Encoder(std::filesystem::path target, int width, int height, Mp4Options options = {});
   ~Mp4Encoder() override;
   Mp4Encoder(const Mp4Encoder&) = delete;
