@@ -5,28 +5,29 @@
 
 #include <gtest/gtest.h>
 
-#include <memory>
 #include <string>
 
 #include "twin/render/gl_context.h"
 
 namespace ddp::twin::render::testing {
 
-// the process's EGL context, or null with the reason it could not be made
+// the process's EGL context, or null with the reason it could not be made. Never destroyed:
+// Mesa's EGL tears its displays down in its own exit handler, and a context released after
+// that (by a static destructor) is a double free.
 inline GlContext* SharedEgl(std::string* why) {
-  static std::unique_ptr<GlContext> context;
+  static GlContext* context = nullptr;
   static std::string reason;
   static bool tried = false;
   if (!tried) {
     tried = true;
     try {
-      context = std::make_unique<GlContext>(GlBackend::kEgl);
+      context = new GlContext(GlBackend::kEgl);
     } catch (const GlUnavailable& e) {
       reason = e.what();
     }
   }
   *why = reason;
-  return context.get();
+  return context;
 }
 
 }  // namespace ddp::twin::render::testing

@@ -30,7 +30,8 @@ class GlUnavailable : public std::runtime_error {
 /// An OpenGL context current on the thread that made it. A process uses one backend: the
 /// first context loads its plugin, and asking for the other backend later throws
 /// GlUnavailable (MuJoCo binds its GL functions to the platform it finds first).
-/// Not copyable or movable (MuJoCo's contexts refer to it).
+/// Not copyable or movable (MuJoCo's contexts refer to it). Destroy it before main returns
+/// (not from a static destructor): Mesa's EGL releases its displays in its own exit handler.
 class GlContext final {
  public:
   /// Loads the backend's plugin (once per process), creates a context and makes it current.
