@@ -11,8 +11,9 @@
 namespace ddp::twin::render {
 namespace {
 
-// legible text: 100 % at 480 rows (rendering.md), 150 % at 720
+// legible text: 100 % at 480 rows (rendering.md), 150 % at 720; 50 % keeps small frames clear
 int FontScale(int height) {
+  if (height < 360) return mjFONTSCALE_50;
   if (height < 600) return mjFONTSCALE_100;
   if (height < 900) return mjFONTSCALE_150;
   return mjFONTSCALE_200;
