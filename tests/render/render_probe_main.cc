@@ -1,5 +1,5 @@
-// render_probe --gl egl|osmesa OUT.rgb [WIDTH HEIGHT]: renders the test world once with every
-// overlay and writes the raw top-down RGB bytes. The EGL-vs-OSMesa test runs it once per
+// render_probe --gl egl|osmesa OUT.rgb [WIDTH HEIGHT [CAMERA]]: renders the test world once with
+// every overlay and writes the raw top-down RGB bytes. The EGL-vs-OSMesa test runs it once per
 // backend, each in its own process (a process uses one GL platform), and compares the bytes.
 
 #include <cstdio>
@@ -15,7 +15,7 @@
 int main(int argc, char** argv) {
   using namespace ddp::twin::render;
   if (argc < 4 || std::string(argv[1]) != "--gl") {
-    std::fprintf(stderr, "usage: render_probe --gl egl|osmesa OUT.rgb [WIDTH HEIGHT]\n");
+    std::fprintf(stderr, "usage: render_probe --gl egl|osmesa OUT.rgb [WIDTH HEIGHT [CAMERA]]\n");
     return 2;
   }
   try {
@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     auto world = testing::MakeTestWorld();
     RenderOptions options;
     if (argc >= 6) options.size = {std::atoi(argv[4]), std::atoi(argv[5])};
+    if (argc >= 7) options.camera = ParseCameraMode(argv[6]);
     GlContext gl(backend);
     SceneRenderer renderer(gl, world->model(), options);
     const OverlayFrame overlay = testing::MakeTestOverlay(world->Ego().pose.x);

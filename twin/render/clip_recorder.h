@@ -9,6 +9,21 @@
 /// Per physics step, the loop calls OnPhysicsStep (once at t = 0 after the reset, then after
 /// every step); most calls only compare a step index. At planning and tracking ticks the
 /// loop updates its one OverlayFrame in place; KeepFrame marks moments for the sheet.
+///
+/// ```cpp
+/// render::ClipRecorder rec(world.model(), world.timestep(), clip_options);  // before the run
+/// render::OverlayFrame overlay;
+/// rec.OnPhysicsStep(world.data(), world.time(), overlay);                   // t = 0
+/// for (each physics step) {
+///   world.Step(1);
+///   if (planning tick) { /* overlay.paths, overlay.st, overlay.hud from the typed plan */ }
+///   if (tracking tick) { overlay.hud.speed_mps = v; overlay.speed.t/v.push_back(...); }
+///   rec.OnPhysicsStep(world.data(), world.time(), overlay);
+///   if (new minimum clearance) rec.KeepFrame("closest approach");
+///   if (reveal just passed) rec.KeepFrame("reveal");
+/// }
+/// const render::ClipSummary summary = rec.Finish(world.time());
+/// ```
 
 #include <mujoco/mujoco.h>
 
