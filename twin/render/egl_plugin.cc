@@ -6,7 +6,6 @@
 
 #include <cstdio>
 #include <cstring>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -23,19 +22,10 @@ struct EglContext {
   std::string description;
 };
 
-// displays are per process and shared by every context on them: terminate with the last
-std::map<EGLDisplay, int>& DisplayUsers() {
-  static std::map<EGLDisplay, int> users;
-  return users;
-}
-
-void ReleaseDisplay(EGLDisplay display) {
-  if (--DisplayUsers()[display] == 0) {
-    DisplayUsers().erase(display);
-    eglTerminate(display);
-  }
-}
-
+// Displays stay initialised for the life of the process, never eglTerminate'd: a display is
+// a per-process singleton shared by every context on it, initialising it again reloads Mesa's
+// driver (once per clip in a sweep), and Mesa's eglTerminate leaks inside the driver it then
+// unloads (LeakSanitizer reports it as an unknown module). Mesa's exit handler releases it.
 bool HasExtension(const char* list, const char* name) {
   if (list == nullptr) return false;
   const size_t n = std::strlen(name);
@@ -50,7 +40,6 @@ std::string TryDisplay(EGLDisplay display, EglContext* out) {
   if (display == EGL_NO_DISPLAY) return "no display";
   EGLint major = 0, minor = 0;
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) return "eglInitialize failed";
-  ++DisplayUsers()[display];
   // MuJoCo renders into its own framebuffer object: the config only needs to exist
   const EGLint attributes[] = {EGL_RED_SIZE,
                                8,
@@ -72,23 +61,19 @@ std::string TryDisplay(EGLDisplay display, EglContext* out) {
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (eglChooseConfig(display, attributes, &config, 1, &count) != EGL_TRUE || count < 1) {
-    ReleaseDisplay(display);
     return "no RGBA8 / depth 24 / stencil 8 OpenGL config";
   }
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
-    ReleaseDisplay(display);
     return "eglBindAPI(EGL_OPENGL_API) failed";
   }
   // no attributes: the highest compatibility-profile version, which MuJoCo's fixed-function
   // renderer needs
   EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, nullptr);
   if (context == EGL_NO_CONTEXT) {
-    ReleaseDisplay(display);
     return "eglCreateContext failed";
   }
   if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE) {
     eglDestroyContext(display, context);
-    ReleaseDisplay(display);
     return "eglMakeCurrent without a surface failed";
   }
   out->display = display;
@@ -180,7 +165,6 @@ void Destroy(void* context) {
     eglMakeCurrent(ctx->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }
   eglDestroyContext(ctx->display, ctx->context);
-  ReleaseDisplay(ctx->display);
   delete ctx;
 }
 

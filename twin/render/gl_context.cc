@@ -116,3 +116,12 @@ std::string ProbeGl(GlBackend backend) {
 }
 
 }  // namespace ddp::twin::render
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under ASan, Mesa's OSMesa leaks a few hundred bytes of framebuffer state per context
+// (OSMesaMakeCurrent / OSMesaDestroyContext): not ours to fix, so every binary that renders
+// suppresses exactly that module's leaks. LeakSanitizer calls this hook at start-up.
+extern "C" __attribute__((visibility("default"), used)) const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
+#endif
