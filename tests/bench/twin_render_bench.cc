@@ -88,6 +88,7 @@ BENCHMARK(BM_FrameEndToEnd)
     ->Args({640, 480})
     ->Args({1280, 720})
     ->Unit(benchmark::kMillisecond)
+    ->MinTime(4.0)  // past x264's start-up latency: the steady state of a clip
     ->UseRealTime();
 
 // a whole 10 s 640x480 clip through ClipRecorder (frames at physics-step resolution), ffmpeg
