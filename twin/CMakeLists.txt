@@ -20,3 +20,6 @@ target_link_libraries(twin PRIVATE ddplan_twin CLI11::CLI11 ddplan_warnings)
 if(DDPLAN_WITH_IPOPT)
   target_link_libraries(twin PRIVATE ddplan_qp_ipopt)
 endif()
+
+# off-screen rendering, clips and contact sheets (its own library: twin/render/CMakeLists.txt)
+add_subdirectory(render)
