@@ -33,12 +33,12 @@ if(TARGET ddplan_twin)
   if(DDPLAN_WITH_IPOPT)
     list(APPEND twin_test_libs ddplan_qp_ipopt)
   endif()
-  ddplan_layer_tests(twin_tests DIR twin LIBS ${twin_test_libs})
+  ddplan_layer_tests(twin_tests DIR twin LIBS ${twin_test_libs} EXCLUDE "/twin/render/")
 endif()
 
-# off-screen rendering (twin/render): its own binaries, tests/render/CMakeLists.txt
+# off-screen rendering (twin/render): its own binaries, tests/twin/render/CMakeLists.txt
 if(TARGET ddplan_render)
-  add_subdirectory(render)
+  add_subdirectory(twin/render)
 endif()
 
 if(DDPLAN_BUILD_BENCHMARKS)

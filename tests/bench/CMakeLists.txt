@@ -21,7 +21,7 @@ endif()
 if(TARGET ddplan_render)
   add_executable(twin_render_bench twin_render_bench.cc)
   target_include_directories(twin_render_bench PRIVATE ${PROJECT_SOURCE_DIR}
-                             ${PROJECT_SOURCE_DIR}/tests/render)
+                             ${PROJECT_SOURCE_DIR}/tests/twin/render)
   target_link_libraries(twin_render_bench PRIVATE ddplan_render ddplan_twin
                         benchmark::benchmark_main ddplan_warnings)
 endif()

@@ -23,7 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// one EGL context for the whole run (never destroyed: see tests/render/gl_test_support.h)
+// one EGL context for the whole run (never destroyed: see tests/twin/render/gl_test_support.h)
 GlContext* Gl(benchmark::State& state) {
   static GlContext* gl = [] {
     try {
