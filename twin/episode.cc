@@ -101,6 +101,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   double s_start = 0.0, s_now = 0.0;
   vesc.Publish(0.0);
   actuators.ReadOdometry();  // the first sample sets the odometry's time base
+  if (opt.on_step) opt.on_step(world, world.time());
   const int total_tracks = static_cast<int>(std::ceil(sc.duration * opt.track_rate_hz - 1e-9));
   for (int tick = 0; tick <= total_tracks; ++tick) {
     const double now = world.time();
@@ -117,6 +118,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
 
     if (stack.PlansThisTick()) in.observations = sensor.ObserveAll(world);
     actuators.Send(stack.Tick(in));
+    if (opt.on_stack) opt.on_stack(stack, now);
     if (stack.watch().planned) {
       const planner::StackWatch& w = stack.watch();
       metrics.OnPlan(w.plan, w.problem.futures.size(), truth.speed);
@@ -125,6 +127,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
     for (int k = 0; k < steps_per_track; ++k) {
       vesc.Apply(world.time());
       metrics.OnStep(world.Step(1));
+      if (opt.on_step) opt.on_step(world, world.time());
     }
     vesc.Publish(world.time());
     metrics.OnTick(world.Ego().speed);

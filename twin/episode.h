@@ -14,6 +14,7 @@
 #include <string>
 
 #include "planner/core/planning_problem.h"
+#include "planner/stack/autonomy_stack.h"
 #include "twin/run_metrics.h"
 #include "twin/scenario.h"
 #include "twin/world.h"
@@ -37,6 +38,15 @@ struct EpisodeOptions {
   /// sim_time_s · track_rate_hz calls, the last at sim_time_s; none for the state at t = 0.
   /// It runs inside the loop (before realtime pacing); the reference is valid during the call.
   std::function<void(const World& world, double t)> on_tick;
+  /// Called after every tracking tick's stack update (before that tick's physics steps),
+  /// with the stack: its watch() has the problem, the ST obstacles per hypothesis, the plan
+  /// and the command; beliefs() and config() the agents' hypotheses and posteriors. The seam
+  /// for renderers and loggers that need the typed plan. Read-only: a run with it gives the
+  /// same bits as one without.
+  std::function<void(const planner::AutonomyStack& stack, double t)> on_stack;
+  /// Called once at t = 0 before the first physics step and after every physics step, with
+  /// the world and its time: frames at exact times (physics-step resolution). Read-only.
+  std::function<void(const World& world, double t)> on_step;
 };
 
 /// Runs the scenario with its agents following their truth. Throws InputError for bad
