@@ -1,5 +1,7 @@
 #include "twin/agent_sensor.h"
 
+#include <cmath>
+
 namespace ddp::twin {
 
 AgentSensor::AgentSensor(const ObservationNoise& noise, std::uint64_t seed)
@@ -10,7 +12,11 @@ std::vector<std::optional<planner::AgentObservation>> AgentSensor::ObserveAll(co
   const double t = world.time();
   for (int i = 0; i < world.agent_count(); ++i) {
     const planner::Pose2 pose = world.AgentPose(i);
-    planner::AgentObservation o{t, pose.x, pose.y, 0.0};
+    double speed = 0.0;
+    if (static_cast<int>(last_pose_.size()) == world.agent_count() && t > last_time_) {
+      speed = std::hypot(pose.x - last_pose_[i].x, pose.y - last_pose_[i].y) / (t - last_time_);
+    }
+    planner::AgentObservation o{t, pose.x, pose.y, speed};
     if (noise_.position > 0) {
       std::normal_distribution<double> n(0.0, noise_.position);
       o.x += n(rng_);
@@ -18,6 +24,9 @@ std::vector<std::optional<planner::AgentObservation>> AgentSensor::ObserveAll(co
     }
     out.push_back(o);
   }
+  last_pose_.clear();
+  for (int i = 0; i < world.agent_count(); ++i) last_pose_.push_back(world.AgentPose(i));
+  last_time_ = t;
   return out;
 }
 

@@ -8,11 +8,12 @@
 #include <utility>
 
 #include "bridge/actuator_bridge.h"
-#include "bridge/in_process_link.h"
 #include "planner/io/plan_json.h"
 #include "planner/stack/autonomy_stack.h"
 #include "twin/agent_sensor.h"
 #include "twin/car_config.h"
+#include "twin/car_link.h"
+#include "twin/localisation_sensor.h"
 #include "twin/metrics_recorder.h"
 #include "twin/vesc_emulator.h"
 #include "twin/world.h"
@@ -75,6 +76,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   World world(models_dir, sc.scene_file, sc.Bodies());
   const int steps_per_track = StepsPer(opt.track_rate_hz, world.timestep(), "track rate");
   StepsPer(opt.plan_rate_hz, 1.0 / opt.track_rate_hz, "plan rate");
+  const bool real_car = opt.bridge.real_car();
 
   // the world: ego at the start of its path, agents on their true scripts
   planner::StackConfig config = MakeStackConfig(sc, car, opt);
@@ -82,34 +84,55 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   for (int i = 0; i < static_cast<int>(sc.agents.size()); ++i) {
     world.SetAgentMotion(i, sc.agents[i].Truth().Motion());
   }
-  // the car: bridge to the (emulated) VESC and the autonomy stack
-  bridge::InProcessLink link;
-  VescEmulator vesc(car.hardware, link, world);
-  bridge::ActuatorBridge actuators(car.calibration, link);
+  // the car: VESC frames to the emulator (or the real car), the bridge, the autonomy stack.
+  // Lock-step runs keep the link on simulated time, so they stay deterministic.
+  bridge::VescLink::Clock link_clock = [&world] { return world.time(); };
+  if (opt.realtime) {
+    link_clock = [wall_start] {
+      return std::chrono::duration<double>(Clock::now() - wall_start).count();
+    };
+  }
+  CarLink car_link(opt.bridge, car, world, link_clock, opt.vesc);
+  car_link.Connect();
+  bridge::ActuatorBridge actuators(car.calibration, car_link.link());
   planner::AutonomyStack stack(std::move(config));
-  // what the twin measures: perception of the agents, and the run's metrics on the truth
+  // what the twin measures: perception of the agents and of the ego, the metrics on the truth
   const std::uint64_t seed = opt.seed ? *opt.seed : sc.seed.value_or(0);
   AgentSensor sensor(sc.observation_noise, seed);
+  LocalisationSettings localisation = sc.localisation;
+  if (opt.perfect_localisation) localisation.perfect = true;
+  LocalisationSensor localiser(localisation, seed);
   RunMetrics identity;
   identity.scenario = sc.name;
   identity.planner = planner::ToString(opt.planner);
   identity.truth = sc.TruthMap();
   identity.seed = seed;
+  identity.bridge = opt.bridge.ToString();
+  // a real car has no twin truth to localise from: odometry from the surveyed start pose
+  identity.estimate = real_car ? "odometry from the start pose"
+                               : "odometry + localisation (" + localisation.Describe() + ")";
   MetricsRecorder metrics(std::move(identity), opt.plan_rate_hz);
 
   const planner::Path& path = sc.ego.path;
   double s_start = 0.0, s_now = 0.0;
-  vesc.Publish(0.0);
-  actuators.ReadOdometry();  // the first sample sets the odometry's time base
-  if (opt.on_step) opt.on_step(world, world.time());
+  std::optional<std::string> lost;
   const int total_tracks = static_cast<int>(std::ceil(sc.duration * opt.track_rate_hz - 1e-9));
+  if (opt.on_step) opt.on_step(world, world.time());
   for (int tick = 0; tick <= total_tracks; ++tick) {
     const double now = world.time();
+    car_link.BeforeRead();
+    planner::TickInput in{now, std::nullopt, std::nullopt, {}};
+    try {
+      in.odometry = actuators.ReadOdometry();
+    } catch (const bridge::LinkLostError& e) {
+      lost = e.status().reason;
+      break;
+    }
     const EgoTruth truth = world.Ego();
-    s_now = path.Project({truth.pose.x, truth.pose.y}).s;
-    if (tick == 0) s_start = s_now;
-    planner::TickInput in{
-        now, planner::LocalisationFix{now, truth.pose}, actuators.ReadOdometry(), {}};
+    if (!real_car) in.localisation = localiser.Observe(now, truth.pose);
+    // progress: the physics' truth in the twin; the car's own estimate on a real car
+    s_now = real_car ? stack.watch().ego_s : path.Project({truth.pose.x, truth.pose.y}).s;
+    if (tick == 0) s_start = real_car ? 0.0 : s_now;
     if (s_now >= sc.ego.goal) {
       metrics.OnGoal(now);
       break;
@@ -117,19 +140,27 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
     if (tick == total_tracks) break;
 
     if (stack.PlansThisTick()) in.observations = sensor.ObserveAll(world);
-    actuators.Send(stack.Tick(in));
+    const bridge::DriveCommand cmd = stack.Tick(in);
     if (opt.on_stack) opt.on_stack(stack, now);
+    try {
+      actuators.Send(cmd);
+    } catch (const bridge::LinkLostError& e) {
+      lost = e.status().reason;
+      break;
+    }
+    car_link.AfterSend();
     if (stack.watch().planned) {
       const planner::StackWatch& w = stack.watch();
       metrics.OnPlan(w.plan, w.problem.futures.size(), truth.speed);
       if (opt.on_plan) opt.on_plan(planner::PlanToJson(w.plan), now);
     }
+    // a real car: the world shows it where the stack believes it is, among virtual agents
+    if (real_car) world.PlaceEgo(stack.watch().ego.pose, stack.watch().ego.speed, cmd.steering);
     for (int k = 0; k < steps_per_track; ++k) {
-      vesc.Apply(world.time());
+      car_link.BeforePhysicsStep(world.time());
       metrics.OnStep(world.Step(1));
       if (opt.on_step) opt.on_step(world, world.time());
     }
-    vesc.Publish(world.time());
     metrics.OnTick(world.Ego().speed);
     if (opt.on_tick) opt.on_tick(world, world.time());
     if (opt.realtime) {
@@ -137,6 +168,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
                                                      std::chrono::duration<double>(world.time())));
     }
   }
+  if (lost) metrics.OnLinkLost(*lost);
   const planner::Horizon& h = stack.horizon();
   return metrics.Finish(s_now - s_start, world.time(), h.steps * h.dt, stack.solver(),
                         std::chrono::duration<double>(Clock::now() - wall_start).count());

@@ -15,6 +15,7 @@
 
 #include "planner/core/planning_problem.h"
 #include "planner/stack/autonomy_stack.h"
+#include "twin/car_link.h"
 #include "twin/run_metrics.h"
 #include "twin/scenario.h"
 #include "twin/world.h"
@@ -27,10 +28,16 @@ struct EpisodeOptions {
   std::string solver;                 ///< QP backend; empty: the default
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (observation noise)
   bool realtime = false;              ///< pace simulated time by the wall clock
-  double plan_rate_hz = 10.0;         ///< planning cycles per simulated second
-  double track_rate_hz = 50.0;        ///< tracking ticks per simulated second
-  double horizon_s = 5.0;             ///< planning horizon (50 steps of 0.1 s)
-  double planning_margin_m = 0.1;     ///< safety margin around agent footprints (ST obstacles)
+  /// Which link carries the VESC frames (--bridge): memory (default), pty, serial:DEVICE.
+  BridgeSpec bridge;
+  /// The emulated controller (memory and pty): command timeout, actuation latency, ...
+  VescEmulatorOptions vesc;
+  /// Feed the stack the physics' pose every tick (overrides the scenario's localisation).
+  bool perfect_localisation = false;
+  double plan_rate_hz = 10.0;      ///< planning cycles per simulated second
+  double track_rate_hz = 50.0;     ///< tracking ticks per simulated second
+  double horizon_s = 5.0;          ///< planning horizon (50 steps of 0.1 s)
+  double planning_margin_m = 0.1;  ///< safety margin around agent footprints (ST obstacles)
   /// Called after every planning cycle with the plan JSON (interfaces.md §2) and sim time.
   std::function<void(const nlohmann::json& plan, double t)> on_plan;
   /// Called after every tracking tick (50 Hz), once that tick's physics steps are done, with
@@ -50,8 +57,9 @@ struct EpisodeOptions {
 };
 
 /// Runs the scenario with its agents following their truth. Throws InputError for bad
-/// options, ModelLoadError / PhysicsWarning from the world (a run that goes unstable ends
-/// with a clear message instead of producing nonsense).
+/// options, BridgeSetupError when the link cannot be set up, ModelLoadError / PhysicsWarning
+/// from the world (a run that goes unstable ends with a clear message instead of producing
+/// nonsense). A link lost during the run ends it early: the metrics' link_lost says why.
 RunMetrics RunEpisode(const Scenario& scenario, const std::filesystem::path& models_dir,
                       const EpisodeOptions& options);
 

@@ -47,6 +47,8 @@ void MetricsRecorder::OnGoal(double t) {
   m_.time_to_goal_s = t;
 }
 
+void MetricsRecorder::OnLinkLost(const std::string& reason) { m_.link_lost = reason; }
+
 RunMetrics MetricsRecorder::Finish(double progress_m, double sim_time_s, double horizon_s,
                                    std::string solver, double wall_time_s) {
   RunMetrics m = m_;

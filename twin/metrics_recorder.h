@@ -27,6 +27,8 @@ class MetricsRecorder final {
   void OnTick(double true_speed);
   /// The goal was reached at sim time t.
   void OnGoal(double t);
+  /// The link to the car was lost (the run ends).
+  void OnLinkLost(const std::string& reason);
 
   /// The finished metrics; `horizon_s` is what min_decision_time_s reads when no uncertain
   /// cycle locked a trunk.

@@ -53,6 +53,9 @@ nlohmann::json ToJson(const RunMetrics& m) {
   j["solver"] = m.solver;
   j["seed"] = OrNull(m.seed);
   j["min_decision_time_s"] = m.min_decision_time_s;
+  j["bridge"] = m.bridge;
+  j["estimate"] = m.estimate;
+  j["link_lost"] = OrNull(m.link_lost);
   return j;
 }
 

@@ -40,7 +40,10 @@ struct RunMetrics {
   // additive fields
   std::string solver;
   std::optional<std::uint64_t> seed;
-  double min_decision_time_s = 0.0;  ///< smallest t_d the planner locked while uncertain
+  double min_decision_time_s = 0.0;      ///< smallest t_d the planner locked while uncertain
+  std::string bridge = "memory";         ///< the --bridge the frames went through
+  std::string estimate;                  ///< how the ego was estimated (localisation + odometry)
+  std::optional<std::string> link_lost;  ///< why the link to the car was lost, if it was
 };
 
 /// The JSON object of interfaces.md §4 (null for absent optionals), plus additive fields.

@@ -185,6 +185,18 @@ ObservationNoise ParseNoise(const std::optional<Field>& f) {
   return n;
 }
 
+LocalisationSettings ParseLocalisation(const std::optional<Field>& f) {
+  LocalisationSettings l;
+  if (!f) return l;
+  f->CheckKeys({"perfect", "rate_hz", "position_noise", "heading_noise", "latency_s"});
+  if (auto v = f->Find("perfect")) l.perfect = v->Bool();
+  if (auto v = f->Find("rate_hz")) l.rate_hz = Positive(*v);
+  if (auto v = f->Find("position_noise")) l.position_noise = AtLeast(*v, 0.0);
+  if (auto v = f->Find("heading_noise")) l.heading_noise = AtLeast(*v, 0.0);
+  if (auto v = f->Find("latency_s")) l.latency_s = AtLeast(*v, 0.0);
+  return l;
+}
+
 Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& agents) {
   f.CheckKeys(
       {"planner", "truth", "collided", "reached_goal", "min_clearance_m", "max_time_to_goal_s"});
@@ -267,7 +279,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
   const Field root = Field::Parse(text, file_label);
   if (!root.IsMap()) root.Fail("expected a mapping of keys to values at the top level");
   root.CheckKeys({"name", "description", "scene", "duration", "ego", "agents", "expectations",
-                  "observation_noise", "seed"});
+                  "observation_noise", "seed", "localisation"});
   std::string name = NonEmptyString(root.Get("name"));
   std::string description;
   if (auto d = root.Find("description")) description = d->String();
@@ -315,6 +327,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
                   std::move(ego),
                   std::move(agents),
                   ParseNoise(root.Find("observation_noise")),
+                  ParseLocalisation(root.Find("localisation")),
                   seed,
                   std::move(expectations),
                   std::filesystem::path()};

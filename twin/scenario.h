@@ -18,6 +18,7 @@
 #include "planner/geometry/path.h"
 #include "planner/geometry/speed_profile.h"
 #include "twin/agent_body.h"
+#include "twin/localisation_sensor.h"
 
 namespace ddp::twin {
 
@@ -87,6 +88,7 @@ struct Scenario {
   EgoTask ego;
   std::vector<ScenarioAgent> agents;
   ObservationNoise observation_noise;
+  LocalisationSettings localisation;  ///< how the ego is localised (default: noisy, 10 Hz)
   std::optional<std::uint64_t> seed;  ///< for observation noise
   std::vector<Expectation> expectations;
   std::filesystem::path source;  ///< the file it came from ("" if parsed from text)

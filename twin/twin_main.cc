@@ -1,12 +1,16 @@
 // twin — runs scenarios of the MuJoCo twin with the planner in the loop.
 //   twin run SCENARIO.yaml [--planner P] [--truth AGENT=FUTURE]... [--seed N] [--json FILE]
 //            [--log FILE] [--solver NAME] [--realtime]
+//            [--bridge memory|pty|serial:DEVICE] [--perfect-localisation] [--vesc-latency S]
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME]
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or the
-// physics went wrong; 2 bad input or usage (one line naming the file and field).
+// physics went wrong; 2 bad input or usage (one line naming the file and field, or the
+// --bridge that cannot be opened or does not answer); 3 the link to the car was lost during
+// the run (the car was told to brake; the metrics are still written).
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -30,6 +34,14 @@ namespace {
 
 using namespace ddp;
 constexpr int kBadInput = 2;
+constexpr int kLinkLost = 3;
+
+// The car link options of `twin run` (README, "Driving the real car").
+struct LinkChoice {
+  std::string bridge = "memory";
+  bool perfect_localisation = false;
+  double vesc_latency = 0.0;
+};
 
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -68,6 +80,7 @@ std::string TruthText(const std::map<std::string, std::string>& truth) {
 void PrintSummary(const twin::RunMetrics& m) {
   std::cout << "scenario      " << m.scenario << "\n"
             << "planner       " << m.planner << " (QP backend " << m.solver << ")\n"
+            << "bridge        " << m.bridge << "; ego estimate: " << m.estimate << "\n"
             << "truth         " << TruthText(m.truth) << "\n"
             << "collided      "
             << (m.collided ? "YES at " + Fixed(*m.first_collision_s) + " s" : "no") << "\n"
@@ -91,7 +104,7 @@ twin::Scenario Load(const std::string& file, const std::filesystem::path& models
 int Run(const std::string& file, const std::string& planner_name,
         const std::vector<std::string>& truths, std::optional<std::uint64_t> seed,
         const std::string& json_out, const std::string& log_out, const std::string& solver,
-        bool realtime) {
+        bool realtime, const LinkChoice& link) {
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
   const std::filesystem::path models = twin::ModelsDir();
   twin::Scenario sc = Load(file, models);
@@ -111,6 +124,12 @@ int Run(const std::string& file, const std::string& planner_name,
   opt.solver = solver;
   opt.seed = seed;
   opt.realtime = realtime;
+  opt.bridge = twin::BridgeSpec::Parse(link.bridge);
+  opt.perfect_localisation = link.perfect_localisation;
+  if (!(link.vesc_latency >= 0.0) || !std::isfinite(link.vesc_latency)) {
+    throw BadInput("--vesc-latency: must be a finite number >= 0");
+  }
+  opt.vesc.actuation_latency = link.vesc_latency;
   std::string log;
   if (!log_out.empty()) {
     opt.on_plan = [&log](const nlohmann::json& plan, double t) {
@@ -123,6 +142,11 @@ int Run(const std::string& file, const std::string& planner_name,
   PrintSummary(m);
   if (!json_out.empty()) WriteAtomically(json_out, twin::ToJson(m).dump(2) + "\n");
   if (!log_out.empty()) WriteAtomically(log_out, log);
+  if (m.link_lost) {
+    std::cerr << "twin: link to the car lost at " << Fixed(m.sim_time_s) << " s: " << *m.link_lost
+              << " (brake commanded)\n";
+    return kLinkLost;
+  }
   return 0;
 }
 
@@ -196,6 +220,14 @@ int Main(int argc, char** argv) {
   run->add_option("--log", log_out, "write every cycle's plan as JSON lines to FILE");
   run->add_option("--solver", solver, "QP backend");
   run->add_flag("--realtime", realtime, "pace simulated time by the wall clock");
+  LinkChoice link;
+  run->add_option("--bridge", link.bridge,
+                  "memory (default) | pty (the emulator behind a pseudo-terminal) | "
+                  "serial:DEVICE (a real car's VESC)");
+  run->add_flag("--perfect-localisation", link.perfect_localisation,
+                "feed the stack the physics' pose every tick (no noise, no latency)");
+  run->add_option("--vesc-latency", link.vesc_latency,
+                  "actuation latency of the emulated VESC (s, default 0)");
 
   CLI::App* sweep =
       app.add_subcommand("sweep", "run every scenario x truth x planner, check expectations");
@@ -225,10 +257,13 @@ int Main(int argc, char** argv) {
     if (*run) {
       std::optional<std::uint64_t> seed;
       if (*seed_opt) seed = seed_value;
-      return Run(file, planner_name, truths, seed, json_out, log_out, solver, realtime);
+      return Run(file, planner_name, truths, seed, json_out, log_out, solver, realtime, link);
     }
     return Sweep(files, sweep_json, shard, solver);
   } catch (const twin::InputError& e) {
+    std::cerr << "twin: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const twin::BridgeSetupError& e) {
     std::cerr << "twin: " << e.what() << "\n";
     return kBadInput;
   } catch (const BadInput& e) {

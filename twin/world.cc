@@ -100,6 +100,7 @@ World::World(const std::filesystem::path& models_dir, const std::filesystem::pat
   chassis_geom_ = Require(m, mjOBJ_GEOM, "chassis", "geom", car_xml);
   drive_act_ = Require(m, mjOBJ_ACTUATOR, "drive", "actuator", car_xml);
   steer_act_ = Require(m, mjOBJ_ACTUATOR, "steer", "actuator", car_xml);
+  drive_force_limit_ = m->actuator_forcerange[2 * drive_act_ + 1];
   steer_joint_ = Require(m, mjOBJ_JOINT, "steering", "joint", car_xml);
   fl_steer_ = Require(m, mjOBJ_JOINT, "fl_steer", "joint", car_xml);
   fr_steer_ = Require(m, mjOBJ_JOINT, "fr_steer", "joint", car_xml);
@@ -177,9 +178,28 @@ void World::Reset(const planner::Pose2& pose, double speed, double steering) {
       !std::isfinite(speed) || !std::isfinite(steering)) {
     throw std::invalid_argument("World::Reset: pose, speed and steering must be finite");
   }
+  mj_resetData(model_.get(), data_.get());
+  PlaceCar(pose, speed, steering);
+  for (int i = 0; i < agent_count(); ++i) {
+    PlaceAgent(i, motions_[i] ? motions_[i]->PoseAt(0.0) : agent_poses_[i]);
+  }
+  mj_step1(model_.get(), data_.get());  // kinematics, contacts and actuator state of the new state
+  ThrowOnPhysicsWarning(*data_);
+}
+
+void World::PlaceEgo(const planner::Pose2& pose, double speed, double steering) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.heading) ||
+      !std::isfinite(speed) || !std::isfinite(steering)) {
+    throw std::invalid_argument("World::PlaceEgo: pose, speed and steering must be finite");
+  }
+  PlaceCar(pose, speed, steering);
+  mj_step1(model_.get(), data_.get());
+  ThrowOnPhysicsWarning(*data_);
+}
+
+void World::PlaceCar(const planner::Pose2& pose, double speed, double steering) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  mj_resetData(m, d);
   const int qadr = m->jnt_qposadr[m->body_jntadr[car_body_]];
   const int vadr = m->jnt_dofadr[m->body_jntadr[car_body_]];
   d->qpos[qadr + 0] = pose.x;
@@ -197,11 +217,6 @@ void World::Reset(const planner::Pose2& pose, double speed, double steering) {
   d->qvel[vadr + 5] = speed * std::tan(delta) / wheelbase_;
   for (const int j : wheel_joints_) d->qvel[m->jnt_dofadr[j]] = speed / rolling_radius_;
   SetTargets(speed, delta);
-  for (int i = 0; i < agent_count(); ++i) {
-    PlaceAgent(i, motions_[i] ? motions_[i]->PoseAt(0.0) : agent_poses_[i]);
-  }
-  mj_step1(m, d);  // kinematics, contacts and actuator state of the new initial state
-  ThrowOnPhysicsWarning(*d);
 }
 
 void World::SetTargets(double wheel_speed, double steering) {
@@ -211,7 +226,29 @@ void World::SetTargets(double wheel_speed, double steering) {
   const mjtNum* r = model_->actuator_ctrlrange;
   data_->ctrl[drive_act_] = std::clamp(wheel_speed, r[2 * drive_act_], r[2 * drive_act_ + 1]);
   data_->ctrl[steer_act_] = std::clamp(steering, r[2 * steer_act_], r[2 * steer_act_ + 1]);
+  model_->actuator_forcerange[2 * drive_act_] = -drive_force_limit_;
+  model_->actuator_forcerange[2 * drive_act_ + 1] = drive_force_limit_;
 }
+
+void World::SetDrive(double wheel_speed, double max_force) {
+  if (!std::isfinite(wheel_speed) || !std::isfinite(max_force)) {
+    throw std::invalid_argument("World::SetDrive: targets must be finite");
+  }
+  const mjtNum* r = model_->actuator_ctrlrange;
+  data_->ctrl[drive_act_] = std::clamp(wheel_speed, r[2 * drive_act_], r[2 * drive_act_ + 1]);
+  // the force cap is the controller's current limit: part of the model, set per command
+  const double cap = std::clamp(max_force, 0.0, drive_force_limit_);
+  model_->actuator_forcerange[2 * drive_act_] = -cap;
+  model_->actuator_forcerange[2 * drive_act_ + 1] = cap;
+}
+
+void World::SetSteering(double steering) {
+  if (!std::isfinite(steering)) throw std::invalid_argument("World::SetSteering: not finite");
+  const mjtNum* r = model_->actuator_ctrlrange;
+  data_->ctrl[steer_act_] = std::clamp(steering, r[2 * steer_act_], r[2 * steer_act_ + 1]);
+}
+
+double World::drive_force() const { return data_->actuator_force[drive_act_]; }
 
 void World::CheckAgent(int agent) const {
   if (agent < 0 || agent >= agent_count()) {

@@ -69,6 +69,24 @@ class World final {
   /// angle (rad, the servo's set point); each is clamped to its actuator's range.
   void SetTargets(double wheel_speed, double steering);
 
+  /// Puts the car at pose (rear axle, resting height) rolling at speed with steering, now,
+  /// without touching time or agents: a real car's estimated pose mirrored into the world, so
+  /// contacts and clearances are computed against virtual agents.
+  void PlaceEgo(const planner::Pose2& pose, double speed, double steering = 0.0);
+
+  /// The drive as a motor controller holds it: the speed loop's set point (m/s) with the
+  /// tractive force capped at `max_force` (N, clamped to [0, the model's motor current
+  /// limit]). A cap of 0 lets the car coast; set point 0 with a cap brakes with that force
+  /// (SET_CURRENT_BRAKE); a set point beyond reach with a cap pushes with that force
+  /// (SET_CURRENT). SetTargets restores the model's cap.
+  void SetDrive(double wheel_speed, double max_force);
+  /// Sets only the steering servo's set point (rad, clamped).
+  void SetSteering(double steering);
+  /// The model's tractive force limit of the drive (N): the motor current limit at the tyres.
+  double drive_force_limit() const { return drive_force_limit_; }
+  /// Tractive force the drive applies now (N, forward positive).
+  double drive_force() const;
+
   /// Poses agent i now (footprint centre and heading). Throws std::out_of_range for a bad i.
   void SetAgentPose(int agent, const planner::Pose2& pose);
 
@@ -121,6 +139,7 @@ class World final {
     void operator()(mjData* d) const { mj_deleteData(d); }
   };
   void CheckAgent(int agent) const;
+  void PlaceCar(const planner::Pose2& pose, double speed, double steering);
   void PlaceAgent(int agent, const planner::Pose2& pose);
   void SetSteeringJoints(double steering);
   double PolyOf(int equality, double x) const;
@@ -133,6 +152,7 @@ class World final {
   std::vector<int> geom_agent_;  // per geom: agent index, or -1
   std::vector<bool> geom_ego_;   // per geom: part of the ego car
   int car_body_ = -1, chassis_geom_ = -1, drive_act_ = -1, steer_act_ = -1;
+  double drive_force_limit_ = 0.0;
   int steer_joint_ = -1, fl_steer_ = -1, fr_steer_ = -1, ack_left_ = -1, ack_right_ = -1;
   std::vector<int> wheel_joints_;
   std::vector<int> agent_mocap_;  // per agent: its mocap index

@@ -4,8 +4,11 @@
 /// The ego estimate the stack plans and tracks from: where the car is and how fast it goes,
 /// from what the car can measure — a localisation fix (pose in the map frame) when one
 /// arrives, and the bridge's wheel odometry (vesc_to_odom). Between fixes the pose is carried
-/// forward by odometry: the last fix anchors the odometry frame in the map frame.
+/// forward by odometry: the last fix anchors the odometry frame in the map frame. A fix that
+/// arrives late (stamped before now: localisation latency) is anchored to the odometry pose at
+/// its stamp, interpolated from the recent samples, so the latency does not turn into lag.
 
+#include <deque>
 #include <optional>
 
 #include "bridge/drive_command.h"
@@ -34,9 +37,9 @@ class EgoEstimator final {
   /// surveyed start pose on the real car); speed holds until the first odometry sample.
   explicit EgoEstimator(const EgoEstimate& start);
 
-  /// Takes this tick's inputs (either may be absent) and returns the estimate at `now`.
-  /// A fix sets the pose; otherwise the pose moves with the odometry since the last anchor.
-  /// The speed is the latest odometry speed.
+  /// Takes this tick's inputs (either may be absent) and returns the estimate at `now`:
+  /// the last fix moved by the odometry since its stamp. The speed is the latest odometry
+  /// speed.
   EgoEstimate Update(double now, const std::optional<LocalisationFix>& fix,
                      const std::optional<bridge::Odometry>& odometry);
 
@@ -48,6 +51,10 @@ class EgoEstimator final {
   std::optional<bridge::Odometry> anchor_odometry_;
   Pose2 anchor_pose_;
   std::optional<bridge::Odometry> last_odometry_;
+  std::deque<bridge::Odometry> recent_;  // odometry samples of the last second, oldest first
+
+  // the odometry pose at time t (linear between samples; the oldest one before them)
+  std::optional<bridge::Odometry> OdometryAt(double t) const;
 };
 
 }  // namespace ddp::planner
