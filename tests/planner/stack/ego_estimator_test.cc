@@ -58,3 +58,28 @@ TEST(EgoEstimator, DeadReckonsFromTheLastAnchorInTheMapFrame) {
 
 }  // namespace
 }  // namespace ddp::planner
+
+namespace ddp::planner {
+namespace {
+
+TEST(EgoEstimator, ALateFixIsAnchoredWhereTheOdometryWasAtItsStamp) {
+  // driving +x at 2 m/s in both frames; the fix is 60 ms old when it arrives
+  EgoEstimator est({0.0, {0.0, 0.0, 0.0}, 0.0, true});
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.02 * k;
+    std::optional<LocalisationFix> fix;
+    if (k == 10) fix = LocalisationFix{t - 0.06, {2.0 * (t - 0.06) + 0.01, 0.0, 0.0}};
+    bridge::Odometry o;
+    o.stamp = t;
+    o.x = 2.0 * t;
+    o.speed = 2.0;
+    const EgoEstimate e = est.Update(t, fix, o);
+    if (k == 10) {
+      // the fix (1 cm ahead of odometry then) plus the 12 cm driven since its stamp
+      EXPECT_NEAR(e.pose.x, 2.0 * t + 0.01, 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ddp::planner
