@@ -25,6 +25,8 @@ void MakeRaw(int fd, const std::string& name);
 /// A Transport over a terminal file descriptor it owns (opened non-blocking).
 class TtyTransport : public Transport {
  public:
+  /// Closes the descriptor (public: owners may hold it as a Transport or as itself).
+  ~TtyTransport() override;
   bool Write(std::span<const std::uint8_t> bytes) override;
   bool Read(std::vector<std::uint8_t>& out) override;
   bool WaitReadable(double timeout) override;
@@ -34,7 +36,6 @@ class TtyTransport : public Transport {
  protected:
   /// Takes ownership of `fd` (closed on destruction).
   TtyTransport(int fd, std::string name);
-  ~TtyTransport() override;
   int fd() const { return fd_; }
 
  private:
