@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -30,7 +29,6 @@ struct Include {
 };
 
 std::vector<Include> IncludesUnder(const fs::path& dir) {
-  static const std::regex kInclude(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
   std::vector<Include> out;
   for (const auto& e : fs::recursive_directory_iterator(kRoot / dir)) {
     const std::string ext = e.path().extension().string();
@@ -40,8 +38,16 @@ std::vector<Include> IncludesUnder(const fs::path& dir) {
     int n = 0;
     while (std::getline(in, text)) {
       ++n;
-      std::smatch m;
-      if (std::regex_search(text, m, kInclude)) out.push_back({e.path(), n, m[1]});
+      // #include <x> or "x" (std::regex is avoided: GCC 12 warns inside it under ASan)
+      const size_t hash = text.find_first_not_of(" \t");
+      if (hash == std::string::npos || text[hash] != '#') continue;
+      const size_t word = text.find_first_not_of(" \t", hash + 1);
+      if (word == std::string::npos || text.compare(word, 7, "include") != 0) continue;
+      const size_t open = text.find_first_of("<\"", word + 7);
+      if (open == std::string::npos) continue;
+      const size_t close = text.find_first_of(">\"", open + 1);
+      if (close == std::string::npos) continue;
+      out.push_back({e.path(), n, text.substr(open + 1, close - open - 1)});
     }
   }
   return out;
