@@ -23,3 +23,6 @@ endif()
 
 # off-screen rendering, clips and contact sheets (its own library: twin/render/CMakeLists.txt)
 add_subdirectory(render)
+# clips of episodes (clip_session, overlay_builder, sweep_media) draw through ddplan_render,
+# which loads GL only when a clip is asked for
+target_link_libraries(ddplan_twin PUBLIC ddplan_render)

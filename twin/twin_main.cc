@@ -1,7 +1,9 @@
 // twin — runs scenarios of the MuJoCo twin with the planner in the loop.
 //   twin run SCENARIO.yaml [--planner P] [--truth AGENT=FUTURE]... [--seed N] [--json FILE]
 //            [--log FILE] [--solver NAME] [--realtime]
-//   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME]
+//            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
+//            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
+//   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or the
 // physics went wrong; 2 bad input or usage (one line naming the file and field).
 
@@ -13,17 +15,22 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "planner/qp/qp_registry.h"
+#include "twin/clip_session.h"
 #include "twin/episode.h"
 #include "twin/model_paths.h"
 #include "twin/mujoco_errors.h"
+#include "twin/render/gl_context.h"
+#include "twin/render/mp4_encoder.h"
 #include "twin/scenario.h"
 #include "twin/sweep.h"
+#include "twin/sweep_media.h"
 #include "twin/yaml_fields.h"
 
 namespace {
@@ -84,6 +91,33 @@ void PrintSummary(const twin::RunMetrics& m) {
             << " s (" << Fixed(m.sim_time_s / std::max(m.wall_time_s, 1e-9), 1) << "x real time)\n";
 }
 
+// clips: a missing ffmpeg or GL is a usage error found before the run (exit 2)
+void PreflightClip(const twin::render::ClipOptions& options) {
+  try {
+    twin::PreflightClip(options);
+  } catch (const twin::render::FfmpegUnavailable& e) {
+    throw BadInput(std::string("--clip: ") + e.what());
+  } catch (const twin::render::GlUnavailable& e) {
+    throw BadInput(std::string("--gl: ") + e.what());
+  }
+}
+
+void PrintClip(const twin::render::ClipSummary& s, const twin::render::ClipOptions& o) {
+  std::cout << "clip          " << s.frames << " frames at " << Fixed(o.fps, 0) << " fps ("
+            << Fixed(s.duration_s) << " s) by " << s.gl << "\n";
+}
+
+std::unique_ptr<twin::SweepMedia> MakeSweepMedia(const std::string& dir) {
+  const twin::render::ClipOptions base = twin::ParseClipRequest({});
+  try {
+    twin::render::CheckFfmpeg();
+    twin::render::ProbeGl(base.gl);
+  } catch (const std::runtime_error& e) {  // FfmpegUnavailable, GlUnavailable
+    throw BadInput(std::string("--media: ") + e.what());
+  }
+  return std::make_unique<twin::SweepMedia>(dir, base);
+}
+
 twin::Scenario Load(const std::string& file, const std::filesystem::path& models) {
   return twin::LoadScenario(file, models);
 }
@@ -91,8 +125,9 @@ twin::Scenario Load(const std::string& file, const std::filesystem::path& models
 int Run(const std::string& file, const std::string& planner_name,
         const std::vector<std::string>& truths, std::optional<std::uint64_t> seed,
         const std::string& json_out, const std::string& log_out, const std::string& solver,
-        bool realtime) {
+        bool realtime, const twin::ClipRequest& clip_request) {
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
+  const twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
   const std::filesystem::path models = twin::ModelsDir();
   twin::Scenario sc = Load(file, models);
   for (const std::string& t : truths) {
@@ -119,15 +154,24 @@ int Run(const std::string& file, const std::string& planner_name,
       log += line.dump() + "\n";
     };
   }
+  // a clip: ffmpeg and GL checked before the run; the recording only reads it
+  std::unique_ptr<twin::ClipSession> clip;
+  if (clip_request.Any()) {
+    PreflightClip(clip_options);
+    clip = std::make_unique<twin::ClipSession>(
+        clip_options, twin::OverlayIdentity{sc.name, planner_name, TruthText(sc.TruthMap())});
+    clip->Attach(&opt);
+  }
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   PrintSummary(m);
+  if (clip) PrintClip(clip->Finish(), clip_options);
   if (!json_out.empty()) WriteAtomically(json_out, twin::ToJson(m).dump(2) + "\n");
   if (!log_out.empty()) WriteAtomically(log_out, log);
   return 0;
 }
 
 int Sweep(const std::vector<std::string>& files, const std::string& json_out,
-          const std::string& shard_spec, const std::string& solver) {
+          const std::string& shard_spec, const std::string& solver, const std::string& media_dir) {
   int shard = 0, n = 1;
   if (!shard_spec.empty()) {
     char slash = 0;
@@ -141,6 +185,8 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
   std::vector<twin::Scenario> scenarios;
   for (const std::string& f : files) scenarios.push_back(Load(f, models));
   const std::vector<twin::SweepCase> cases = twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
+  std::unique_ptr<twin::SweepMedia> media;
+  if (!media_dir.empty()) media = MakeSweepMedia(media_dir);
   nlohmann::json all = nlohmann::json::array();
   int failed = 0;
   // the truth column is as wide as the widest truth of this sweep
@@ -157,7 +203,10 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
     twin::EpisodeOptions opt;
     opt.planner = c.planner;
     opt.solver = solver;
+    std::unique_ptr<twin::ClipSession> clip;
+    if (media) (clip = media->Begin(c))->Attach(&opt);
     const twin::RunMetrics m = twin::RunEpisode(c.scenario, models, opt);
+    if (media) media->End(c, *clip);
     const std::vector<std::string> why = twin::FailedExpectations(c.scenario, m);
     failed += !why.empty();
     nlohmann::json j = twin::ToJson(m);
@@ -196,6 +245,16 @@ int Main(int argc, char** argv) {
   run->add_option("--log", log_out, "write every cycle's plan as JSON lines to FILE");
   run->add_option("--solver", solver, "QP backend");
   run->add_flag("--realtime", realtime, "pace simulated time by the wall clock");
+  twin::ClipRequest clip;
+  run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
+  run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
+  run->add_option("--sheet", clip.sheet, "contact sheet PNG: start, reveal, closest approach, end");
+  run->add_option("--size", clip.size, "WxH, even (default 640x480)");
+  run->add_option("--fps", clip.fps, "frames per simulated second, (0, 240] (default 30)");
+  run->add_option("--camera", clip.camera, "chase|top|side (default chase)");
+  run->add_option("--quality", clip.quality, "fast|pretty (default fast)");
+  run->add_option("--overlay", clip.overlay, "all|none|hud,st,paths,speed (default all)");
+  run->add_option("--gl", clip.gl, "egl|osmesa (default egl)");
 
   CLI::App* sweep =
       app.add_subcommand("sweep", "run every scenario x truth x planner, check expectations");
@@ -205,6 +264,8 @@ int Main(int argc, char** argv) {
   sweep->add_option("--json", sweep_json, "write the list of run metrics to FILE");
   sweep->add_option("--shard", shard, "I/N: run only cases i with i mod N = I (0-based)");
   sweep->add_option("--solver", solver, "QP backend");
+  std::string media_dir;
+  sweep->add_option("--media", media_dir, "write a clip and sheet per case, comparison sheets");
 
   try {
     app.parse(argc, argv);
@@ -225,9 +286,9 @@ int Main(int argc, char** argv) {
     if (*run) {
       std::optional<std::uint64_t> seed;
       if (*seed_opt) seed = seed_value;
-      return Run(file, planner_name, truths, seed, json_out, log_out, solver, realtime);
+      return Run(file, planner_name, truths, seed, json_out, log_out, solver, realtime, clip);
     }
-    return Sweep(files, sweep_json, shard, solver);
+    return Sweep(files, sweep_json, shard, solver, media_dir);
   } catch (const twin::InputError& e) {
     std::cerr << "twin: " << e.what() << "\n";
     return kBadInput;
