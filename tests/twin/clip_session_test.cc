@@ -1,0 +1,276 @@
+// Clips of episodes (twin/clip_session.cc) and `twin run --clip` (twin/twin_main.cc): the
+// options parse with one message naming the option, bad values exit 2 and write nothing, a
+// clip's frame count and duration are sim time × fps (ffprobe), the sheet has the size of its
+// key frames, and a run with a clip gives the same metrics and plans as one without.
+// GL tests skip only where no EGL display exists; they run a 1 s scenario to stay short.
+
+#include "twin/clip_session.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "crossing_scenario.h"
+#include "twin/render/contact_sheet.h"
+#include "twin/render/gl_context.h"
+#include "twin/render/png_io.h"
+
+namespace ddp::twin {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// --- ParseClipRequest: no GL, no files ---
+
+struct BadOption {
+  std::string option, value;
+};
+
+void Set(ClipRequest* r, const BadOption& b) {
+  if (b.option == "--size") r->size = b.value;
+  if (b.option == "--fps") r->fps = b.value;
+  if (b.option == "--camera") r->camera = b.value;
+  if (b.option == "--overlay") r->overlay = b.value;
+  if (b.option == "--quality") r->quality = b.value;
+  if (b.option == "--gl") r->gl = b.value;
+}
+
+const std::vector<BadOption> kBadOptions = {
+    {"--size", "641x480"}, {"--size", "640"},  {"--size", "8x8"},    {"--fps", "0"},
+    {"--fps", "abc"},      {"--fps", "500"},   {"--camera", "fish"}, {"--overlay", "hud,foo"},
+    {"--quality", "ugly"}, {"--gl", "vulkan"},
+};
+
+TEST(ParseClipRequest, DefaultsAreTheDocumentedOnes) {
+  ClipRequest r;
+  r.clip = "out.mp4";
+  const render::ClipOptions o = ParseClipRequest(r);
+  EXPECT_EQ(o.render.size.width, 640);
+  EXPECT_EQ(o.render.size.height, 480);
+  EXPECT_EQ(o.fps, 30.0);
+  EXPECT_EQ(o.render.camera, render::CameraMode::kChase);
+  EXPECT_EQ(o.render.quality, render::Quality::kFast);
+  EXPECT_EQ(render::ToString(o.render.overlays), "all");
+  EXPECT_EQ(o.gl, render::GlBackend::kEgl);
+  EXPECT_EQ(o.mp4, "out.mp4");
+}
+
+TEST(ParseClipRequest, ReadsEveryOption) {
+  ClipRequest r;
+  r.sheet = "s.png";
+  r.size = "320x240";
+  r.fps = "12.5";
+  r.camera = "top";
+  r.quality = "pretty";
+  r.overlay = "hud,st";
+  r.gl = "osmesa";
+  const render::ClipOptions o = ParseClipRequest(r);
+  EXPECT_EQ(o.render.size.width, 320);
+  EXPECT_EQ(o.fps, 12.5);
+  EXPECT_EQ(o.render.camera, render::CameraMode::kTop);
+  EXPECT_EQ(o.render.quality, render::Quality::kPretty);
+  EXPECT_TRUE(o.render.overlays.hud && o.render.overlays.st);
+  EXPECT_FALSE(o.render.overlays.paths || o.render.overlays.speed);
+  EXPECT_EQ(o.gl, render::GlBackend::kOsmesa);
+}
+
+TEST(ParseClipRequest, BadValuesNameTheOption) {
+  for (const BadOption& b : kBadOptions) {
+    ClipRequest r;
+    r.clip = "out.mp4";
+    Set(&r, b);
+    try {
+      ParseClipRequest(r);
+      ADD_FAILURE() << b.option << " " << b.value << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(b.option, 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(ParseClipRequest, OutputsMustHaveTheirExtension) {
+  ClipRequest r;
+  r.clip = "out.avi";
+  EXPECT_THROW(ParseClipRequest(r), std::invalid_argument);
+  r.clip.clear();
+  r.sheet = "sheet.jpg";
+  EXPECT_THROW(ParseClipRequest(r), std::invalid_argument);
+}
+
+TEST(PreflightClip, AMissingDirectoryNamesTheOption) {
+  ClipRequest r;
+  r.clip = "/nonexistent-dir-of-a-test/out.mp4";
+  try {
+    PreflightClip(ParseClipRequest(r));
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--clip"), std::string::npos) << e.what();
+  }
+}
+
+// --- the command line ---
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+struct Cli {
+  int status = -1;
+  std::string out, err;
+};
+
+// whether an EGL context can be made here, and why not (once per process)
+const std::string& NoEglReason() {
+  static const std::string why = [] {
+    try {
+      render::ProbeGl(render::GlBackend::kEgl);
+      return std::string();
+    } catch (const render::GlUnavailable& e) {
+      return std::string(e.what());
+    }
+  }();
+  return why;
+}
+
+#define REQUIRE_EGL() \
+  if (!NoEglReason().empty()) GTEST_SKIP() << "no EGL display on this machine: " << NoEglReason()
+
+class ClipCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) /
+           ("twin_clip_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "out");
+    scenario_ = dir_ / "crossing.yaml";
+    std::ofstream(scenario_) << testing::CrossingScenarioYaml("clip_crossing", "1.0", "crosses");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Cli Twin(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = Quote(fs::path(DDPLAN_BIN_DIR) / "twin") + " " + args + " >" +
+                            Quote(out) + " 2>" + Quote(err);
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(out), ReadAll(err)};
+  }
+  fs::path Out(const std::string& name) const { return dir_ / "out" / name; }
+  bool OutEmpty() const { return fs::is_empty(dir_ / "out"); }
+
+  fs::path dir_, scenario_;
+};
+
+TEST_F(ClipCliTest, BadOptionValuesExit2NamingTheOptionAndWriteNothing) {
+  for (const BadOption& b : kBadOptions) {
+    const Cli r = Twin("run " + Quote(scenario_) + " --clip " + Quote(Out("c.mp4")) + " --sheet " +
+                       Quote(Out("s.png")) + " --frames " + Quote(Out("frames")) + " --json " +
+                       Quote(Out("m.json")) + " " + b.option + " " + b.value);
+    EXPECT_EQ(r.status, 2) << b.option << " " << b.value << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(b.option), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_TRUE(OutEmpty()) << b.option << " " << b.value << " wrote something";
+  }
+}
+
+// metrics without the wall-clock fields, plan lines without their solve times
+json Deterministic(json metrics) {
+  metrics.erase("plan_ms");
+  metrics.erase("wall_time_s");
+  return metrics;
+}
+std::vector<json> Plans(const fs::path& log) {
+  std::vector<json> plans;
+  std::istringstream in(ReadAll(log));
+  for (std::string line; std::getline(in, line);) {
+    json p = json::parse(line);
+    p["stats"].erase("solve_ms");
+    plans.push_back(std::move(p));
+  }
+  return plans;
+}
+
+TEST_F(ClipCliTest, ClipHasSimTimeTimesFpsFramesAndTheRunIsUnchanged) {
+  REQUIRE_EGL();
+  const std::string common = "run " + Quote(scenario_) + " --seed 3";
+  const Cli plain =
+      Twin(common + " --json " + Quote(Out("m0.json")) + " --log " + Quote(Out("p0.jsonl")));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const Cli clip = Twin(common + " --json " + Quote(Out("m1.json")) + " --log " +
+                        Quote(Out("p1.jsonl")) + " --clip " + Quote(Out("c.mp4")) + " --sheet " +
+                        Quote(Out("s.png")) + " --size 320x240 --fps 25");
+  ASSERT_EQ(clip.status, 0) << clip.err;
+
+  // bit-identical metrics (but wall clock) and plans
+  const json m0 = json::parse(ReadAll(Out("m0.json")));
+  const json m1 = json::parse(ReadAll(Out("m1.json")));
+  EXPECT_EQ(Deterministic(m0), Deterministic(m1));
+  const std::vector<json> p0 = Plans(Out("p0.jsonl")), p1 = Plans(Out("p1.jsonl"));
+  EXPECT_FALSE(p0.empty());
+  EXPECT_EQ(p0, p1);
+
+  // the clip: ceil(sim time · fps) frames, lasting frames / fps
+  const double sim = m1.at("sim_time_s").get<double>();
+  const auto frames = static_cast<long>(std::ceil(sim * 25.0 - 1e-9));
+  const fs::path probe = Out("probe.json");
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height:format=duration -of json " +
+      Quote(Out("c.mp4")) + " >" + Quote(probe);
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "ffprobe (scripts/install-deps.sh installs ffmpeg)";
+  const json info = json::parse(ReadAll(probe));
+  const json& stream = info.at("streams").at(0);
+  EXPECT_EQ(stream.at("width").get<int>(), 320);
+  EXPECT_EQ(stream.at("height").get<int>(), 240);
+  EXPECT_EQ(std::stol(stream.at("nb_read_frames").get<std::string>()), frames);
+  EXPECT_NEAR(std::stod(info.at("format").at("duration").get<std::string>()), frames / 25.0,
+              0.5 / 25.0);
+
+  // the sheet: one row of its key frames (start, closest approach, end; the reveal if seen)
+  const render::Image sheet = render::ReadPng(Out("s.png"));
+  bool size_matches = false;
+  for (int n = 2; n <= 4; ++n) {
+    const std::vector<render::SheetFrame> tiles(n, {render::Image(320, 240), 0.0, ""});
+    const render::Image expected = render::ComposeContactSheet(tiles);
+    size_matches |= sheet.width == expected.width && sheet.height == expected.height;
+  }
+  EXPECT_TRUE(size_matches) << sheet.width << "x" << sheet.height;
+  EXPECT_NE(clip.out.find("clip "), std::string::npos) << clip.out;
+  // nothing temporary left beside the outputs
+  for (const auto& e : fs::directory_iterator(dir_ / "out")) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+TEST_F(ClipCliTest, FramesWritesOnePngPerFrameAndTheSheetAlone) {
+  REQUIRE_EGL();
+  const Cli r =
+      Twin("run " + Quote(scenario_) + " --frames " + Quote(Out("frames")) + " --sheet " +
+           Quote(Out("s.png")) + " --size 160x120 --fps 10 --json " + Quote(Out("m.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const double sim = json::parse(ReadAll(Out("m.json"))).at("sim_time_s").get<double>();
+  long pngs = 0;
+  for (const auto& e : fs::directory_iterator(Out("frames")))
+    pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, static_cast<long>(std::ceil(sim * 10.0 - 1e-9)));
+  EXPECT_GT(fs::file_size(Out("s.png")), 0u);
+}
+
+}  // namespace
+}  // namespace ddp::twin
