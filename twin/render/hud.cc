@@ -62,11 +62,11 @@ void DrawHud(const HudFields& hud, double t, mjrRect viewport, const mjrContext*
                 context);
       break;
     case StatusLevel::kFallback:
-      mjr_label(badge, mjFONT_BIG, text.c_str(), 1.0f, 0.6f, 0.0f, 0.95f, 0.0f, 0.0f, 0.0f,
+      mjr_label(badge, mjFONT_NORMAL, text.c_str(), 1.0f, 0.6f, 0.0f, 0.95f, 0.0f, 0.0f, 0.0f,
                 context);
       break;
     case StatusLevel::kEmergency: {
-      mjr_label(badge, mjFONT_BIG, text.c_str(), 0.9f, 0.0f, 0.0f, 0.95f, 1.0f, 1.0f, 1.0f,
+      mjr_label(badge, mjFONT_NORMAL, text.c_str(), 0.9f, 0.0f, 0.0f, 0.95f, 1.0f, 1.0f, 1.0f,
                 context);
       // a red frame round the picture: visible even in a small thumbnail
       const int t = std::max(3, viewport.height / 60);
