@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -163,10 +164,11 @@ class ClipCliTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Cli Twin(const std::string& args) {
+  // runs build/bin/twin with args; `env` (e.g. "PATH=/x") applies to twin alone
+  Cli Twin(const std::string& args, const std::string& env = "") {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = Quote(fs::path(DDPLAN_BIN_DIR) / "twin") + " " + args + " >" +
-                            Quote(out) + " 2>" + Quote(err);
+    const std::string cmd = env + " " + Quote(fs::path(DDPLAN_BIN_DIR) / "twin") + " " + args +
+                            " >" + Quote(out) + " 2>" + Quote(err);
     const int raw = std::system(cmd.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(out), ReadAll(err)};
   }
@@ -187,6 +189,17 @@ TEST_F(ClipCliTest, BadOptionValuesExit2NamingTheOptionAndWriteNothing) {
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_TRUE(OutEmpty()) << b.option << " " << b.value << " wrote something";
   }
+}
+
+TEST_F(ClipCliTest, AMissingFfmpegExits2BeforeTheRun) {
+  const Cli r = Twin("run " + Quote(scenario_) + " --clip " + Quote(Out("c.mp4")) + " --json " +
+                         Quote(Out("m.json")),
+                     "PATH=/nonexistent");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("ffmpeg"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << "the run started: " << r.out;
+  EXPECT_TRUE(OutEmpty());
 }
 
 // metrics without the wall-clock fields, plan lines without their solve times
