@@ -104,6 +104,7 @@ void ClipSession::Attach(EpisodeOptions* episode) {
 void ClipSession::OnStep(const World& world, double t) {
   if (!recorder_) {
     recorder_ = std::make_unique<render::ClipRecorder>(world.model(), world.timestep(), options_);
+    overlay_.OnStart(world.Ego().speed);  // the t = 0 frame comes before the first tick
   }
   t_last_ = t;
   const bool rendered = recorder_->OnPhysicsStep(world.data(), t, overlay_.frame());

@@ -65,6 +65,8 @@ OverlayBuilder::OverlayBuilder(OverlayIdentity identity) {
   frame_.hud.truth = std::move(identity.truth);
 }
 
+void OverlayBuilder::OnStart(double speed_mps) { frame_.hud.speed_mps = speed_mps; }
+
 void OverlayBuilder::OnStack(const planner::AutonomyStack& stack, double t) {
   const planner::StackWatch& w = stack.watch();
   frame_.hud.speed_mps = w.ego.speed;

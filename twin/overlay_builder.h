@@ -24,6 +24,9 @@ class OverlayBuilder final {
  public:
   explicit OverlayBuilder(OverlayIdentity identity);
 
+  /// Before the first tick (the frame at t = 0): the ego's speed as the run starts.
+  void OnStart(double speed_mps);
+
   /// After each tracking tick (EpisodeOptions::on_stack) at run time t: the speed trace
   /// every tick; paths, HUD plan fields and the ST inset when the tick planned (or first).
   void OnStack(const planner::AutonomyStack& stack, double t);

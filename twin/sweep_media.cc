@@ -49,7 +49,10 @@ std::unique_ptr<ClipSession> SweepMedia::Begin(const SweepCase& c) const {
   if (const auto g = groups_.find(GroupKey(c)); g != groups_.end()) {
     for (const render::SheetFrame& f : g->second.times) o.keep_times.push_back(f.time_s);
   }
-  const std::string truth = TruthSpelling(c.scenario);
+  std::string truth;  // as the CLI's summary writes it: "ped=crosses,car=yields"
+  for (const auto& [agent, future] : c.scenario.TruthMap()) {
+    truth += (truth.empty() ? "" : ",") + agent + "=" + future;
+  }
   return std::make_unique<ClipSession>(
       std::move(o), OverlayIdentity{c.scenario.name, planner::ToString(c.planner), truth});
 }
