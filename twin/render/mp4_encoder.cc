@@ -25,7 +25,7 @@ std::filesystem::path FindOnPath(const std::string& name) {
   std::string_view dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
   while (!dirs.empty()) {
     const size_t colon = std::min(dirs.find(':'), dirs.size());
-    const std::filesystem::path candidate =
+    std::filesystem::path candidate =
         std::filesystem::path(std::string(dirs.substr(0, colon))) / name;
     if (access(candidate.c_str(), X_OK) == 0) return candidate;
     dirs.remove_prefix(std::min(colon + 1, dirs.size()));
@@ -104,7 +104,7 @@ std::string Num(double v) {
 }  // namespace
 
 std::filesystem::path CheckFfmpeg() {
-  const std::filesystem::path ffmpeg = FindOnPath("ffmpeg");
+  std::filesystem::path ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty()) {
     throw FfmpegUnavailable("ffmpeg not found on PATH (Debian: apt-get install ffmpeg)");
   }
@@ -132,7 +132,8 @@ std::filesystem::path CheckFfmpeg() {
   return ffmpeg;
 }
 
-Mp4Encoder::Mp4Encoder(std::filesystem::path target, int width, int height, Mp4Options options)
+Mp4Encoder::Mp4Encoder(std::filesystem::path target, int width, int height,
+                       const Mp4Options& options)
     : target_(std::move(target)), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
     throw std::invalid_argument("Mp4Encoder: frame size " + std::to_string(width) + "x" +

@@ -51,7 +51,7 @@ class Mp4Encoder final : public FrameSink {
   /// Starts ffmpeg. Throws std::invalid_argument for an odd or non-positive size (4:2:0
   /// needs even sizes), EncodeError when the target's directory does not exist,
   /// FfmpegUnavailable when ffmpeg cannot be started.
-  Mp4Encoder(std::filesystem::path target, int width, int height, Mp4Options options = {});
+  Mp4Encoder(std::filesystem::path target, int width, int height, const Mp4Options& options = {});
   ~Mp4Encoder() override;
   Mp4Encoder(const Mp4Encoder&) = delete;
   Mp4Encoder& operator=(const Mp4Encoder&) = delete;
