@@ -67,6 +67,30 @@ planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
   return c;
 }
 
+// What identifies a run in its metrics: scenario, planner, truth, seed, bridge and estimate.
+RunMetrics RunIdentity(const Scenario& sc, const EpisodeOptions& opt, std::uint64_t seed,
+                       const LocalisationSettings& localisation) {
+  RunMetrics id;
+  id.scenario = sc.name;
+  id.planner = planner::ToString(opt.planner);
+  id.truth = sc.TruthMap();
+  id.seed = seed;
+  id.bridge = opt.bridge.ToString();
+  // a real car has no twin truth to localise from: odometry from the surveyed start pose
+  id.estimate = opt.bridge.real_car() ? "odometry from the start pose"
+                                      : "odometry + localisation (" + localisation.Describe() + ")";
+  return id;
+}
+
+// The link's time: simulated in lock-step (so runs stay deterministic), the wall clock with
+// --realtime (a real controller's deadlines are in real seconds).
+bridge::VescLink::Clock LinkClock(bool realtime, const World& world, Clock::time_point start) {
+  if (realtime) {
+    return [start] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  }
+  return [&world] { return world.time(); };
+}
+
 }  // namespace
 
 RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_dir,
@@ -86,13 +110,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   }
   // the car: VESC frames to the emulator (or the real car), the bridge, the autonomy stack.
   // Lock-step runs keep the link on simulated time, so they stay deterministic.
-  bridge::VescLink::Clock link_clock = [&world] { return world.time(); };
-  if (opt.realtime) {
-    link_clock = [wall_start] {
-      return std::chrono::duration<double>(Clock::now() - wall_start).count();
-    };
-  }
-  CarLink car_link(opt.bridge, car, world, link_clock, opt.vesc);
+  CarLink car_link(opt.bridge, car, world, LinkClock(opt.realtime, world, wall_start), opt.vesc);
   car_link.Connect();
   bridge::ActuatorBridge actuators(car.calibration, car_link.link());
   planner::AutonomyStack stack(std::move(config));
@@ -102,16 +120,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   LocalisationSettings localisation = sc.localisation;
   if (opt.perfect_localisation) localisation.perfect = true;
   LocalisationSensor localiser(localisation, seed);
-  RunMetrics identity;
-  identity.scenario = sc.name;
-  identity.planner = planner::ToString(opt.planner);
-  identity.truth = sc.TruthMap();
-  identity.seed = seed;
-  identity.bridge = opt.bridge.ToString();
-  // a real car has no twin truth to localise from: odometry from the surveyed start pose
-  identity.estimate = real_car ? "odometry from the start pose"
-                               : "odometry + localisation (" + localisation.Describe() + ")";
-  MetricsRecorder metrics(std::move(identity), opt.plan_rate_hz);
+  MetricsRecorder metrics(RunIdentity(sc, opt, seed, localisation), opt.plan_rate_hz);
 
   const planner::Path& path = sc.ego.path;
   double s_start = 0.0, s_now = 0.0;
