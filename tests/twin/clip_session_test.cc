@@ -24,6 +24,7 @@
 #include "twin/render/contact_sheet.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/png_io.h"
+#include "twin_cli_runner.h"
 
 namespace ddp::twin {
 namespace {
@@ -121,19 +122,9 @@ TEST(PreflightClip, AMissingDirectoryNamesTheOption) {
 
 // --- the command line ---
 
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
-
-struct Cli {
-  int status = -1;
-  std::string out, err;
-};
+using testing::Quote;
+using testing::ReadAll;
+using Cli = testing::CliRun;
 
 // whether an EGL context can be made here, and why not (once per process)
 const std::string& NoEglReason() {
@@ -166,11 +157,7 @@ class ClipCliTest : public ::testing::Test {
 
   // runs build/bin/twin with args; `env` (e.g. "PATH=/x") applies to twin alone
   Cli Twin(const std::string& args, const std::string& env = "") {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = env + " " + Quote(fs::path(DDPLAN_BIN_DIR) / "twin") + " " + args +
-                            " >" + Quote(out) + " 2>" + Quote(err);
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(out), ReadAll(err)};
+    return testing::RunTwin(args, dir_, env);
   }
   fs::path Out(const std::string& name) const { return dir_ / "out" / name; }
   bool OutEmpty() const { return fs::is_empty(dir_ / "out"); }

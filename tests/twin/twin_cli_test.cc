@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "crossing_scenario.h"
+#include "twin_cli_runner.h"
 
 namespace ddp::twin {
 namespace {
@@ -30,20 +31,9 @@ using nlohmann::json;
 const std::string kScenario = testing::CrossingScenarioYaml(
     "cli_crossing", "1.0", "walks_on", "a pedestrian may cross in front of the car");
 
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
-
-struct CliRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using testing::CliRun;
+using testing::Quote;
+using testing::ReadAll;
 
 class TwinCliTest : public ::testing::Test {
  protected:
@@ -73,17 +63,7 @@ class TwinCliTest : public ::testing::Test {
   }
 
   // Runs build/bin/twin with args, capturing stdout and stderr.
-  CliRun Twin(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = Quote(fs::path(DDPLAN_BIN_DIR) / "twin") + " " + args + " >" +
-                            Quote(out) + " 2>" + Quote(err);
-    const int raw = std::system(cmd.c_str());
-    CliRun r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = ReadAll(out);
-    r.err = ReadAll(err);
-    return r;
-  }
+  CliRun Twin(const std::string& args) { return testing::RunTwin(args, dir_); }
 
   fs::path dir_;
 };
