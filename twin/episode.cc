@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -34,6 +35,18 @@ int StepsPer(double rate_hz, double timestep, const char* what) {
                                 std::to_string(timestep) + " s)");
   }
   return n;
+}
+
+// Tracking ticks of a run of duration s at rate_hz, counted in 64 bits: an int overflowed at
+// duration 42949673 s (50 Hz), wrapping to a run of 0 cycles. More ticks than a double counts
+// exactly (2^53) is no run at all.
+std::int64_t TrackTicks(double duration, double rate_hz) {
+  const double ticks = std::ceil(duration * rate_hz - 1e-9);
+  if (!(ticks >= 0.0 && ticks <= 9007199254740992.0)) {
+    throw std::invalid_argument("duration " + std::to_string(duration) + " s at " +
+                                std::to_string(rate_hz) + " Hz: not a countable number of ticks");
+  }
+  return static_cast<std::int64_t>(ticks);
 }
 
 // The stack's configuration for this scenario and car: what the car knows before the run.
@@ -125,9 +138,9 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   const planner::Path& path = sc.ego.path;
   double s_start = 0.0, s_now = 0.0;
   std::optional<std::string> lost;
-  const int total_tracks = static_cast<int>(std::ceil(sc.duration * opt.track_rate_hz - 1e-9));
+  const std::int64_t total_tracks = TrackTicks(sc.duration, opt.track_rate_hz);
   if (opt.on_step) opt.on_step(world, world.time());
-  for (int tick = 0; tick <= total_tracks; ++tick) {
+  for (std::int64_t tick = 0; tick <= total_tracks; ++tick) {
     const double now = world.time();
     car_link.BeforeRead();
     planner::TickInput in{now, std::nullopt, std::nullopt, {}};

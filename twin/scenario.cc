@@ -9,6 +9,7 @@
 
 #include "planner/core/planning_problem.h"
 #include "twin/model_paths.h"
+#include "twin/scenario_limits.h"
 #include "twin/yaml_fields.h"
 
 namespace ddp::twin {
@@ -319,26 +320,24 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
     if (v < 0) s->Fail("must be >= 0");
     seed = static_cast<std::uint64_t>(v);
   }
-  return Scenario{std::move(name),
-                  std::move(description),
-                  scene.String(),
-                  std::move(scene_file),
-                  duration,
-                  std::move(ego),
-                  std::move(agents),
-                  ParseNoise(root.Find("observation_noise")),
-                  ParseLocalisation(root.Find("localisation")),
-                  seed,
-                  std::move(expectations),
-                  std::filesystem::path()};
+  Scenario sc{std::move(name),
+              std::move(description),
+              scene.String(),
+              std::move(scene_file),
+              duration,
+              std::move(ego),
+              std::move(agents),
+              ParseNoise(root.Find("observation_noise")),
+              ParseLocalisation(root.Find("localisation")),
+              seed,
+              std::move(expectations),
+              std::filesystem::path()};
+  CheckScenarioLimits(sc, root);  // twin/scenario_limits.h: sizes and physical ranges
+  return sc;
 }
 
 Scenario LoadScenario(const std::filesystem::path& file, const std::filesystem::path& models_dir) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  Scenario s = ParseScenario(text.str(), file.string(), models_dir);
+  Scenario s = ParseScenario(ReadTextFile(file, kMaxYamlBytes), file.string(), models_dir);
   s.source = file;
   return s;
 }

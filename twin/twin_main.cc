@@ -5,10 +5,12 @@
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
-// Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or the
-// physics went wrong; 2 bad input or usage (one line naming the file and field, or the
-// --bridge that cannot be opened or does not answer); 3 the link to the car was lost during
-// the run (the car was told to brake; the metrics are still written).
+// Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or another
+// failure during the run; 2 bad input or usage (one line naming the file and field, the
+// option, or the --bridge that cannot be opened or does not answer), found before the run;
+// 3 the link to the car was lost during the run (the car was told to brake; the metrics are
+// still written); 4 the physics went unstable (one line with the simulated time; nothing is
+// written). Outputs (--json, --log) are written all or nothing (twin/output_files.h).
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -16,7 +18,6 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -30,6 +31,7 @@
 #include "twin/episode.h"
 #include "twin/model_paths.h"
 #include "twin/mujoco_errors.h"
+#include "twin/output_files.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
 #include "twin/scenario.h"
@@ -42,6 +44,7 @@ namespace {
 using namespace ddp;
 constexpr int kBadInput = 2;
 constexpr int kLinkLost = 3;
+constexpr int kPhysicsUnstable = 4;
 
 // The car link options of `twin run` (README, "Driving the real car").
 struct LinkChoice {
@@ -57,19 +60,6 @@ struct BadInput : std::runtime_error {
 planner::PlannerKind ParsePlanner(const std::string& s) {
   if (const auto kind = planner::PlannerKindFromString(s)) return *kind;
   throw BadInput("--planner " + s + ": must be " + planner::kPlannerKindChoices);
-}
-
-// Writes the whole text to path.tmp and renames it over path: never a half-written file.
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw BadInput(path + ": cannot write");
-    out << text;
-    out.flush();
-    if (!out) throw BadInput(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 std::string Fixed(double v, int digits = 2) {
@@ -131,6 +121,13 @@ std::unique_ptr<twin::SweepMedia> MakeSweepMedia(const std::string& dir) {
   return std::make_unique<twin::SweepMedia>(dir, base);
 }
 
+// The one line on stderr of a failed command; control characters escaped (input may hold
+// them), so it stays one line.
+int Report(const std::string& message, int status) {
+  std::cerr << "twin: " << twin::EscapeControl(message) << "\n";
+  return status;
+}
+
 twin::Scenario Load(const std::string& file, const std::filesystem::path& models) {
   return twin::LoadScenario(file, models);
 }
@@ -141,6 +138,17 @@ int Run(const std::string& file, const std::string& planner_name,
         bool realtime, const LinkChoice& link, const twin::ClipRequest& clip_request) {
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
   const twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
+  if (!(link.vesc_latency >= 0.0) || !std::isfinite(link.vesc_latency)) {
+    throw BadInput("--vesc-latency " + std::to_string(link.vesc_latency) +
+                   ": must be a finite number >= 0");
+  }
+  // every output path before the run: all of them written, or none
+  twin::OutputFiles outputs;
+  if (!json_out.empty()) outputs.Add("--json", json_out);
+  if (!log_out.empty()) outputs.Add("--log", log_out);
+  if (!clip_request.clip.empty()) outputs.Reserve("--clip", clip_request.clip, false);
+  if (!clip_request.sheet.empty()) outputs.Reserve("--sheet", clip_request.sheet, false);
+  if (!clip_request.frames.empty()) outputs.Reserve("--frames", clip_request.frames, true);
   const std::filesystem::path models = twin::ModelsDir();
   twin::Scenario sc = Load(file, models);
   for (const std::string& t : truths) {
@@ -161,16 +169,14 @@ int Run(const std::string& file, const std::string& planner_name,
   opt.realtime = realtime;
   opt.bridge = twin::BridgeSpec::Parse(link.bridge);
   opt.perfect_localisation = link.perfect_localisation;
-  if (!(link.vesc_latency >= 0.0) || !std::isfinite(link.vesc_latency)) {
-    throw BadInput("--vesc-latency: must be a finite number >= 0");
-  }
   opt.vesc.actuation_latency = link.vesc_latency;
-  std::string log;
+  outputs.Begin();  // the temporary files: a folder that cannot be written fails here
   if (!log_out.empty()) {
+    std::ostream& log = outputs.Stream("--log");
     opt.on_plan = [&log](const nlohmann::json& plan, double t) {
       nlohmann::json line = plan;
       line["t"] = t;
-      log += line.dump() + "\n";
+      log << line.dump() << "\n";
     };
   }
   // a clip: ffmpeg and GL checked before the run; the recording only reads it
@@ -184,8 +190,8 @@ int Run(const std::string& file, const std::string& planner_name,
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   PrintSummary(m);
   if (clip) PrintClip(clip->Finish(), clip_options);
-  if (!json_out.empty()) WriteAtomically(json_out, twin::ToJson(m).dump(2) + "\n");
-  if (!log_out.empty()) WriteAtomically(log_out, log);
+  if (!json_out.empty()) outputs.Stream("--json") << twin::ToJson(m).dump(2) << "\n";
+  outputs.Commit();
   if (m.link_lost) {
     std::cerr << "twin: link to the car lost at " << Fixed(m.sim_time_s) << " s: " << *m.link_lost
               << " (brake commanded)\n";
@@ -205,12 +211,16 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
       throw BadInput("--shard " + shard_spec + ": expected I/N with 0 <= I < N");
     }
   }
+  twin::OutputFiles outputs;
+  if (!json_out.empty()) outputs.Add("--json", json_out);
+  if (!media_dir.empty()) outputs.Reserve("--media", media_dir, true);
   const std::filesystem::path models = twin::ModelsDir();
   std::vector<twin::Scenario> scenarios;
   for (const std::string& f : files) scenarios.push_back(Load(f, models));
   const std::vector<twin::SweepCase> cases = twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
   std::unique_ptr<twin::SweepMedia> media;
   if (!media_dir.empty()) media = MakeSweepMedia(media_dir);
+  outputs.Begin();
   nlohmann::json all = nlohmann::json::array();
   int failed = 0;
   // the truth column is as wide as the widest truth of this sweep
@@ -245,7 +255,8 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
     for (size_t i = 1; i < why.size(); ++i) std::cout << std::setw(tw + 74) << "" << why[i] << "\n";
   }
   std::cout << cases.size() - failed << " passed, " << failed << " failed\n";
-  if (!json_out.empty()) WriteAtomically(json_out, all.dump(2) + "\n");
+  if (!json_out.empty()) outputs.Stream("--json") << all.dump(2) << "\n";
+  outputs.Commit();
   return failed ? 1 : 0;
 }
 
@@ -253,6 +264,10 @@ int Main(int argc, char** argv) {
   CLI::App app{
       "The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
   app.require_subcommand(1);
+  // a usage error is one line, like every other bad input (CLI11 adds "Run with --help")
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "twin: " + twin::EscapeControl(e.what()) + "\n";
+  });
   std::string solver;
   app.add_option("--solver", solver, "QP backend (default: the first of the built-in list)");
 
@@ -323,23 +338,21 @@ int Main(int argc, char** argv) {
     }
     return Sweep(files, sweep_json, shard, solver, media_dir);
   } catch (const twin::InputError& e) {
-    std::cerr << "twin: " << e.what() << "\n";
-    return kBadInput;
+    return Report(e.what(), kBadInput);
   } catch (const twin::BridgeSetupError& e) {
-    std::cerr << "twin: " << e.what() << "\n";
-    return kBadInput;
+    return Report(e.what(), kBadInput);
   } catch (const BadInput& e) {
-    std::cerr << "twin: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "twin: " << e.what() << "\n";
-    return kBadInput;
+    return Report(e.what(), kBadInput);
+  } catch (const std::invalid_argument& e) {  // OutputPathError, ClipRequest, --truth, ...
+    return Report(e.what(), kBadInput);
   } catch (const twin::PhysicsWarning& e) {
-    std::cerr << "twin: physics: " << e.what() << "\n";
-    return 1;
+    return Report(
+        "physics went unstable at simulated t = " + Fixed(e.sim_time(), 3) + " s: " + e.what(),
+        kPhysicsUnstable);
+  } catch (const twin::MujocoError& e) {  // World::Step adds the simulated time
+    return Report(std::string("physics failed: ") + e.what(), kPhysicsUnstable);
   } catch (const std::exception& e) {
-    std::cerr << "twin: " << e.what() << "\n";
-    return 1;
+    return Report(e.what(), 1);
   }
 }
 

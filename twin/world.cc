@@ -296,11 +296,17 @@ StepReport World::Step(int steps) {
   for (int k = 0; k < steps; ++k) {
     // step2 integrates the state step1 evaluated; step1 then evaluates the new state, so
     // kinematics and contacts always describe the current time
-    mj_step2(m, d);
-    for (int i = 0; i < agent_count(); ++i) {
-      if (motions_[i]) PlaceAgent(i, motions_[i]->PoseAt(d->time));
+    try {
+      mj_step2(m, d);
+      for (int i = 0; i < agent_count(); ++i) {
+        if (motions_[i]) PlaceAgent(i, motions_[i]->PoseAt(d->time));
+      }
+      mj_step1(m, d);
+    } catch (const MujocoError& e) {
+      // MuJoCo's message knows no time; the run's report needs it
+      throw MujocoError(std::string(e.what()) + " (at simulated t = " + std::to_string(d->time) +
+                        " s)");
     }
-    mj_step1(m, d);
     ThrowOnPhysicsWarning(*d);
     for (const int i : AgentsInContact()) {
       if (!report.first_contact[i]) report.first_contact[i] = d->time;

@@ -1,14 +1,146 @@
 #include "twin/yaml_fields.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace ddp::twin {
+namespace {
+
+// Plain decimal: [sign] (digits [. digits*] | . digits) [(e|E) [sign] digits], where the whole
+// part has no leading zero (YAML 1.1 readers take 010 as octal 8; the author may have meant
+// either). Rejects 0x10 (strtod reads it as 16), 0o10, 0b1, .inf, .nan, 1_000.
+bool IsDecimal(const std::string& s, bool whole_only) {
+  size_t i = 0;
+  const size_t n = s.size();
+  auto digits = [&] {
+    const size_t start = i;
+    while (i < n && s[i] >= '0' && s[i] <= '9') ++i;
+    return i - start;
+  };
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  const size_t whole_start = i;
+  const size_t whole = digits();
+  if (whole > 1 && s[whole_start] == '0') return false;
+  if (whole_only) return whole > 0 && i == n;
+  size_t fraction = 0;
+  if (i < n && s[i] == '.') {
+    ++i;
+    fraction = digits();
+  }
+  if (whole == 0 && fraction == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == n;
+}
+
+// Why a scalar that is not plain decimal was refused, for the message.
+std::string NotDecimalHint(const std::string& s) {
+  const size_t at = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+  if (s.size() > at + 1 && s[at] == '0' && std::isalnum(static_cast<unsigned char>(s[at + 1]))) {
+    return " (write it in decimal: hexadecimal, octal, binary and leading zeros are not accepted)";
+  }
+  return "";
+}
+
+// Walks the parsed tree once: keys given twice, nesting depth and node count. yaml-cpp 0.7
+// keeps every pair of a mapping in order and answers node[key] with the first, so a repeated
+// key would otherwise be dropped silently.
+class TreeCheck {
+ public:
+  explicit TreeCheck(const std::string& file) : file_(file) {}
+
+  void Walk(const YAML::Node& node, const std::string& path, int depth) {
+    if (++nodes_ > kMaxYamlNodes) {
+      Fail(path,
+           "more than " + std::to_string(kMaxYamlNodes) + " values (aliases expand too far?)");
+    }
+    if (depth > kMaxYamlDepth) {
+      Fail(path, "nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+    }
+    if (node.IsSequence()) {
+      for (size_t i = 0; i < node.size(); ++i) {
+        Walk(node[i], path + "[" + std::to_string(i) + "]", depth + 1);
+      }
+    } else if (node.IsMap()) {
+      std::map<std::string, int> seen;  // key → line (1-based) of its first occurrence
+      for (const auto& kv : node) {
+        // non-scalar keys are refused where the key is read (Field::CheckKeys)
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+        const std::string child = path.empty() ? key : path + "." + key;
+        if (kv.first.IsScalar()) {
+          const int line = kv.first.Mark().line + 1;
+          const auto [it, fresh] = seen.emplace(key, line);
+          if (!fresh) {
+            Fail(child, "key '" + key + "' given twice (lines " + std::to_string(it->second) +
+                            " and " + std::to_string(line) + ")");
+          }
+        }
+        Walk(kv.second, child, depth + 1);
+      }
+    }
+  }
+
+ private:
+  [[noreturn]] void Fail(const std::string& path, const std::string& problem) const {
+    throw InputError(EscapeControl(file_ + ": " + (path.empty() ? "" : path + ": ") + problem));
+  }
+
+  const std::string& file_;
+  long nodes_ = 0;
+};
+
+}  // namespace
+
+std::string EscapeControl(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string ReadTextFile(const std::filesystem::path& file, std::uintmax_t max_bytes) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(EscapeControl(file.string() + ": cannot read the file"));
+  std::string text;
+  char buf[65536];
+  // read in blocks, never more than one block past the limit: /dev/zero ends here too
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > max_bytes) {
+      throw InputError(
+          EscapeControl(file.string() + ": larger than " + std::to_string(max_bytes) + " bytes"));
+    }
+  }
+  if (in.bad()) throw InputError(EscapeControl(file.string() + ": cannot read the file"));
+  return text;
+}
 
 int EditDistance(std::string_view a, std::string_view b) {
   const size_t n = a.size(), m = b.size();
@@ -29,24 +161,30 @@ int EditDistance(std::string_view a, std::string_view b) {
 
 Field Field::Parse(const std::string& text, const std::string& file) {
   auto label = std::make_shared<const std::string>(file);
+  std::vector<YAML::Node> docs;
   try {
-    return Field(YAML::Load(text), "", label);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ": line " + std::to_string(e.mark.line + 1) + ", column " +
-                     std::to_string(e.mark.column + 1) + ": YAML does not parse: " + e.msg);
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {  // ParserException, and DeepRecursion from its guard
+    throw InputError(EscapeControl(file + ": line " + std::to_string(e.mark.line + 1) +
+                                   ", column " + std::to_string(e.mark.column + 1) +
+                                   ": YAML does not parse: " + e.msg));
   }
+  if (docs.size() > 1) {
+    // a second document would be ignored by a reader that takes the first: refuse it
+    throw InputError(EscapeControl(file + ": line " + std::to_string(docs[1].Mark().line + 1) +
+                                   ": a second YAML document; the file must hold one"));
+  }
+  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();  // empty text: a null node
+  TreeCheck(file).Walk(root, "", 0);
+  return Field(root, "", label);
 }
 
 Field Field::Load(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), file.string());
+  return Parse(ReadTextFile(file, kMaxYamlBytes), file.string());
 }
 
 void Field::Fail(const std::string& problem) const {
-  throw InputError(*file_ + ": " + (path_.empty() ? "" : path_ + ": ") + problem);
+  throw InputError(EscapeControl(*file_ + ": " + (path_.empty() ? "" : path_ + ": ") + problem));
 }
 
 void Field::RequireMap() const {
@@ -79,10 +217,11 @@ size_t Field::Size() const {
 double Field::Number() const {
   if (!node_.IsScalar()) Fail("expected a number");
   const std::string& s = node_.Scalar();
+  if (!IsDecimal(s, false)) Fail("expected a finite number, got '" + s + "'" + NotDecimalHint(s));
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) {
+  if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) {
     Fail("expected a finite number, got '" + s + "'");
   }
   return v;
@@ -91,10 +230,11 @@ double Field::Number() const {
 std::int64_t Field::Integer() const {
   if (!node_.IsScalar()) Fail("expected a whole number");
   const std::string& s = node_.Scalar();
+  if (!IsDecimal(s, true)) Fail("expected a whole number, got '" + s + "'" + NotDecimalHint(s));
   errno = 0;
   char* end = nullptr;
   const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) {
+  if (end != s.c_str() + s.size() || errno == ERANGE) {
     Fail("expected a whole number, got '" + s + "'");
   }
   return v;

@@ -4,6 +4,11 @@
 /// Reading YAML input (scenarios, car calibration) once at the edge, with errors that name the
 /// file and the field: "pedestrian_may_cross.yaml: agents[0].futures[1].path: needs at least
 /// two points". Unknown keys are ignored unless they look like misspellings of known ones.
+///
+/// Strict where YAML is lenient: one document per file, no key twice in a mapping, numbers in
+/// plain decimal (no hexadecimal, octal, binary or leading zeros, no .inf/.nan), a bounded
+/// nesting depth and node count (aliases cannot expand a small file into a huge tree), and
+/// messages that stay on one line whatever the input holds (control characters escaped).
 
 #include <yaml-cpp/yaml.h>
 
@@ -24,6 +29,21 @@ class InputError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// Deepest nesting of mappings and lists a YAML input may have.
+inline constexpr int kMaxYamlDepth = 64;
+/// Most values (scalars, lists, mappings; an alias counts each time it is used) in one input.
+inline constexpr long kMaxYamlNodes = 1'000'000;
+/// Largest YAML file Field::Load (and LoadScenario) reads, in bytes.
+inline constexpr std::uintmax_t kMaxYamlBytes = 1 << 20;
+
+/// The text with every control character (and DEL) written as an escape (\n, \t, \r, \xNN),
+/// so a message built from input stays one line.
+std::string EscapeControl(std::string_view text);
+
+/// Reads at most max_bytes of a file; more is an InputError "file: larger than N bytes", an
+/// unreadable file "file: cannot read the file". Works on pipes and devices (/dev/zero).
+std::string ReadTextFile(const std::filesystem::path& file, std::uintmax_t max_bytes);
+
 /// Optimal-string-alignment edit distance (insertions, deletions, substitutions and adjacent
 /// transpositions each cost 1).
 int EditDistance(std::string_view a, std::string_view b);
@@ -31,12 +51,16 @@ int EditDistance(std::string_view a, std::string_view b);
 /// A YAML node together with the path of keys and indices that reached it.
 class Field final {
  public:
-  /// Parses a whole document; a syntax error becomes InputError with the line and column.
+  /// Parses a whole document; a syntax error becomes InputError with the line and column, and
+  /// so do a second document, a key given twice in one mapping, nesting deeper than
+  /// kMaxYamlDepth and more than kMaxYamlNodes values.
   static Field Parse(const std::string& text, const std::string& file);
-  /// Reads and parses a file; an unreadable file becomes InputError.
+  /// Reads (at most kMaxYamlBytes) and parses a file; an unreadable or larger file becomes
+  /// InputError.
   static Field Load(const std::filesystem::path& file);
 
-  /// Throws InputError "file: path: problem" (or "file: problem" at the root).
+  /// Throws InputError "file: path: problem" (or "file: problem" at the root), control
+  /// characters escaped.
   [[noreturn]] void Fail(const std::string& problem) const;
 
   /// The value under key of this map; missing (or null) → InputError "path.key: missing".
@@ -52,9 +76,10 @@ class Field final {
   bool IsSequence() const { return node_.IsSequence(); }
   bool IsScalar() const { return node_.IsScalar(); }
 
-  /// A finite number; anything else → InputError "expected a number".
+  /// A finite number in decimal notation (-1.5, 2, 3e-2, .5); anything else (text, .inf,
+  /// 0x10, 010, 1e400) → InputError "expected a ... number".
   double Number() const;
-  /// A whole number.
+  /// A whole number in decimal notation without leading zeros.
   std::int64_t Integer() const;
   /// true / false.
   bool Bool() const;

@@ -1,0 +1,68 @@
+#pragma once
+
+/// @file
+/// The ranges a scenario's values may take, checked when it is loaded: sizes that bound the
+/// run's time and memory (agents, futures, joint futures, duration, points) and physical
+/// ranges for a 1/10-scale car that keep MuJoCo's physics meaningful (sizes, speeds,
+/// coordinates, noise). Each is about ten times the largest value of a shipped scenario
+/// (models/scenarios; five_agents and frogger are the largest) or a physical bound of the car,
+/// whichever is tighter; models/scenarios/README.md lists them. A value outside its range is
+/// an InputError naming the field and the limit: "f.yaml: agents[0].size[1]: must lie in
+/// [0.02, 6] m (scenario limit), got 1e+20".
+
+#include <cstddef>
+
+#include "twin/scenario.h"
+#include "twin/yaml_fields.h"
+
+namespace ddp::twin {
+
+/// The limits, one place. Counts bound time and memory; ranges keep the physics sane.
+namespace scenario_limits {
+
+/// Agents in one scenario (frogger has 6). Each is a MuJoCo body and a belief per cycle.
+inline constexpr std::size_t kMaxAgents = 64;
+/// Futures (hypotheses) of one agent (shipped: 2).
+inline constexpr std::size_t kMaxFuturesPerAgent = 8;
+/// Joint futures: the product of the agents' future counts (five_agents has 4). The planner
+/// plans every joint future every cycle (ARCHITECTURE.md), so time and memory grow with it:
+/// 10 agents of 4 futures (about a million) must be refused, not run.
+inline constexpr std::size_t kMaxJointFutures = 64;
+/// Simulated seconds of a run (shipped: up to 22 s); 300 s is 15 000 tracking ticks.
+inline constexpr double kMaxDuration = 300.0;
+/// Points of one path (ego or agent future; shipped: up to 6).
+inline constexpr std::size_t kMaxPathPoints = 1000;
+/// Knots of one speed profile (shipped: up to 3).
+inline constexpr std::size_t kMaxSpeedKnots = 1000;
+/// |x| and |y| of every path point (m): the shipped scenes span about ±60 m.
+inline constexpr double kMaxCoordinate = 1000.0;
+/// Length and width of an agent (m): shipped 0.3 (pedestrian) to 0.58 (car). Larger boxes
+/// make MuJoCo's box-box collision search run on (an agent 1e20 m wide never finishes a step).
+inline constexpr double kMinAgentSize = 0.02;
+inline constexpr double kMaxAgentSize = 6.0;
+/// An agent's scripted speed (m/s; shipped up to 1.5). Agents are kinematic (mocap) bodies;
+/// faster ones jump through the car between physics steps.
+inline constexpr double kMaxAgentSpeed = 15.0;
+/// Times of speed knots (s), |t|.
+inline constexpr double kMaxKnotTime = 3600.0;
+/// The ego's initial speed (m/s; shipped 2.5): twice the car's top speed (ERPM limit 23250,
+/// about 5 m/s, models/car.yaml). Far beyond it the wheels' spin per step breaks the
+/// contact model (1e6 m/s ends in a NaN state).
+inline constexpr double kMaxEgoSpeed = 10.0;
+/// Standard deviations of observation and localisation noise: position (m), heading (rad).
+inline constexpr double kMaxPositionNoise = 1.0;
+inline constexpr double kMaxHeadingNoise = 3.14159265358979323846;
+/// Localisation fixes per second (the physics runs at 500 Hz) and their latency (s).
+inline constexpr double kMaxLocalisationRate = 1000.0;
+inline constexpr double kMaxLocalisationLatency = 10.0;
+
+}  // namespace scenario_limits
+
+/// Checks a parsed scenario against scenario_limits; `root` is the YAML it was parsed from
+/// (for the field paths). Throws InputError "file: field: ... (scenario limit)" for the first
+/// value out of range, counts first. Also: the goal must lie on the ego's path (a goal past
+/// its end is never reached, and the run would only end at `duration`). Parsing is bounded by
+/// kMaxYamlBytes; this runs before anything whose cost grows with the counts.
+void CheckScenarioLimits(const Scenario& scenario, const Field& root);
+
+}  // namespace ddp::twin
