@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,20 @@ TEST_F(EpisodeTest, TheGoalEndsTheRun) {
   EXPECT_DOUBLE_EQ(last_t, m.sim_time_s);
   EXPECT_FALSE(m.collided);
   EXPECT_TRUE(m.truth.empty());
+}
+
+// Issue #12: duration 42949673 s at 50 Hz is 2147483650 ticks, which wrapped an int to a run
+// of 0 cycles. The loader refuses such a duration (scenario_limits.h); the episode itself
+// counts in 64 bits and refuses a count no double holds exactly.
+TEST_F(EpisodeTest, ALongDurationCountsItsTicksIn64Bits) {
+  Scenario sc = Parse(Empty(1.5, 1.5, 1.0, 10.0));
+  sc.duration = 42949673.0;
+  const RunMetrics m = RunEpisode(sc, Models(), {});
+  EXPECT_TRUE(m.reached_goal);  // the goal (1 m away) ends it, not a wrapped tick count
+  EXPECT_GT(m.cycles, 0);
+  EXPECT_LT(m.sim_time_s, 2.0);
+  sc.duration = 1e300;
+  EXPECT_THROW(RunEpisode(sc, Models(), {}), std::invalid_argument);
 }
 
 TEST_F(EpisodeTest, WithoutAgentsItDrivesToTheGoalAtAboutVRef) {
