@@ -10,6 +10,7 @@
 #include "planner/cells/approx_profile.h"
 #include "planner/cells/pairing.h"
 #include "planner/cells/reachability.h"
+#include "planner/core/problem_validation.h"
 #include "planner/decide/decision_search.h"
 #include "planner/decide/fallback_plans.h"
 #include "planner/qp/qp_registry.h"
@@ -355,6 +356,7 @@ void SpeedPlanner::Reset() {
 }
 
 Plan SpeedPlanner::MakePlan(const PlanningProblem& p) {
+  ValidateProblem(p);  // the same check as `plan` and the twin: throws ValidationError
   const auto t_start = std::chrono::steady_clock::now();
   planner::Plan plan;
   plan.planner = p.planner;

@@ -49,8 +49,8 @@ class SpeedPlanner final {
   SpeedPlanner(SpeedPlanner&&) = default;
   SpeedPlanner& operator=(SpeedPlanner&&) = default;
 
-  /// Plans one cycle. Never throws for a valid problem: infeasibility gives a fallback or an
-  /// emergency plan.
+  /// Plans one cycle. Throws ValidationError (planner/core/problem_validation.h) for an invalid
+  /// problem; never throws for a valid one: infeasibility gives a fallback or an emergency plan.
   planner::Plan MakePlan(const PlanningProblem& problem);
 
   /// Forgets the previous plan (a new episode).

@@ -3,15 +3,19 @@
 // 1 an internal error. Nothing is printed on stdout unless the whole plan is ready.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <exception>
 #include <fstream>
 #include <iostream>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "planner/core/input_limits.h"
 #include "planner/decide/speed_planner.h"
+#include "planner/io/cli_numbers.h"
 #include "planner/io/plan_json.h"
 #include "planner/io/problem_json.h"
 #include "planner/qp/qp_registry.h"
@@ -19,6 +23,28 @@
 namespace {
 
 constexpr int kBadInput = 2;
+// The integer options: far above their defaults (64, 16), bounded so no option can make the
+// planner's work unbounded.
+constexpr int kMaxBasinCapOption = 4096;
+constexpr int kMaxProblemsOption = 4096;
+
+// At most kMaxProblemBytes + 1 bytes, so that a larger input (or /dev/zero) is refused after
+// reading that much, with bounded memory. Empty optional: the file cannot be read.
+std::optional<std::string> ReadBounded(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string text;
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  const std::size_t cap = ddp::planner::kMaxProblemBytes + 1;
+  while (in && text.size() < cap) {
+    const std::size_t old = text.size();
+    text.resize(std::min(cap, old + kChunk));
+    in.read(text.data() + old, static_cast<std::streamsize>(text.size() - old));
+    text.resize(old + static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) return std::nullopt;
+  return text;
+}
 
 std::string JoinNames() {
   std::string s;
@@ -41,34 +67,33 @@ int Main(int argc, char** argv) {
       ->check(CLI::IsMember({"closest", "exhaustive"}));
   app.add_option("--probability-floor", options.probability_floor,
                  "drop futures less probable than this")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(FiniteRange(0.0, 1.0));
   app.add_option("--basin-cap", options.basins.cap, "at most this many basins per future")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, kMaxBasinCapOption));
   app.add_option("--max-problems", options.max_problems,
                  "pairings handed to the QP, best approximate cost first")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, kMaxProblemsOption));
   app.add_flag("--compact", compact, "print the plan on one line");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // one line naming the option (CLI11's own exit() adds a second: "Run with --help ...")
+    std::cerr << "plan: " << e.what() << "\n";
     return kBadInput;
   }
   options.pairing = pairing == "exhaustive" ? PlannerOptions::Pairing::kExhaustive
                                             : PlannerOptions::Pairing::kClosest;
 
-  std::ifstream in(path);
-  if (!in) {
+  const std::optional<std::string> text = ReadBounded(path);
+  if (!text) {
     std::cerr << "plan: " << path << ": cannot open file\n";
     return kBadInput;
   }
-  std::stringstream text;
-  text << in.rdbuf();
   PlanningProblem problem;
   try {
-    problem = ParseProblem(text.str());
+    problem = ParseProblem(*text);
   } catch (const ProblemError& e) {
     std::cerr << "plan: " << path << ": " << e.what() << "\n";
     return kBadInput;

@@ -1,8 +1,11 @@
 #include "planner/io/problem_json.h"
 
-#include <cmath>
+#include <cstddef>
+#include <cstdio>
 #include <string>
 #include <utility>
+
+#include "planner/core/input_limits.h"
 
 namespace ddp::planner {
 
@@ -20,16 +23,11 @@ const json& Require(const json& obj, const std::string& path, const std::string&
   return obj.at(key);
 }
 
-// Beyond this magnitude no quantity of a 1/10-scale car means anything, and squares in the
-// cost would overflow; rejecting it keeps every plan's cost finite.
-constexpr double kMaxMagnitude = 1e12;
-
+// Types only: ranges are ValidateProblem's (JSON cannot hold NaN or infinity, and a number
+// that overflows a double does not parse).
 double Number(const json& v, const std::string& field) {
   if (!v.is_number()) throw ProblemError(field, "must be a number");
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw ProblemError(field, "must be finite");
-  if (std::abs(x) > kMaxMagnitude) throw ProblemError(field, "must be within ±1e12");
-  return x;
+  return v.get<double>();
 }
 
 double RequireNumber(const json& obj, const std::string& path, const std::string& key) {
@@ -54,14 +52,13 @@ std::string OptionalString(const json& obj, const std::string& path, const std::
   return obj.at(key).get<std::string>();
 }
 
-void Positive(double x, const std::string& field) {
-  if (!(x > 0)) throw ProblemError(field, "must be > 0");
-}
-void Negative(double x, const std::string& field) {
-  if (!(x < 0)) throw ProblemError(field, "must be < 0");
-}
-void NonNegative(double x, const std::string& field) {
-  if (!(x >= 0)) throw ProblemError(field, "must be >= 0");
+// An array too long to validate element by element is rejected before it is converted.
+void AtMost(const json& array, int limit, const std::string& field, const char* what,
+            const char* name) {
+  if (array.size() > static_cast<size_t>(limit)) {
+    throw ProblemError(field, "has " + std::to_string(array.size()) + " " + what + ", at most " +
+                                  std::to_string(limit) + " (" + name + ")");
+  }
 }
 
 StObstacle ObstacleFromJson(const json& o, const std::string& path) {
@@ -80,16 +77,14 @@ StObstacle ObstacleFromJson(const json& o, const std::string& path) {
     if (!samples.is_array() || samples.empty()) {
       throw ProblemError(sp, "must be a non-empty array of [t, s_lo, s_hi]");
     }
+    AtMost(samples, kMaxSamplesPerBand, sp, "samples", "kMaxSamplesPerBand");
+    out.samples.reserve(samples.size());
     for (size_t i = 0; i < samples.size(); ++i) {
       const std::string ip = At(sp, i);
       const json& s = samples[i];
       if (!s.is_array() || s.size() != 3) throw ProblemError(ip, "must be [t, s_lo, s_hi]");
-      BandSample b{Number(s[0], ip + "[0]"), Number(s[1], ip + "[1]"), Number(s[2], ip + "[2]")};
-      if (b.s_lo > b.s_hi) throw ProblemError(ip, "s_lo must be <= s_hi");
-      if (!out.samples.empty() && b.t <= out.samples.back().t) {
-        throw ProblemError(ip, "t must be strictly increasing");
-      }
-      out.samples.push_back(b);
+      out.samples.push_back(
+          {Number(s[0], ip + "[0]"), Number(s[1], ip + "[1]"), Number(s[2], ip + "[2]")});
     }
     return out;
   }
@@ -98,31 +93,48 @@ StObstacle ObstacleFromJson(const json& o, const std::string& path) {
   const double t1 = RequireNumber(o, path, "t1");
   const double s_lo = RequireNumber(o, path, "s_lo");
   const double s_hi = RequireNumber(o, path, "s_hi");
+  // the rectangle is a JSON form only (the library sees its two samples): its own check
   if (t0 > t1) throw ProblemError(At(path, "t1"), "must be >= t0");
-  if (s_lo > s_hi) throw ProblemError(At(path, "s_lo"), "must be <= s_hi");
   return StObstacle::Rectangle(out.agent, t0, t1, s_lo, s_hi);
 }
 
-}  // namespace
+// ValidateProblem names a band sample's members ("futures[1].obstacles[0].samples[1].t"):
+// the document's path is "...samples[1][0]" for a band and "...t1" for a rectangle.
+std::string DocumentPath(const json& doc, const std::string& field) {
+  size_t i = 0, j = 0, k = 0;
+  int used = 0;
+  char member[8] = {};
+  if (std::sscanf(field.c_str(), "futures[%zu].obstacles[%zu].samples[%zu].%7s%n", &i, &j, &k,
+                  member, &used) != 4 ||
+      static_cast<size_t>(used) != field.size()) {
+    return field;
+  }
+  const std::string obstacle =
+      "futures[" + std::to_string(i) + "].obstacles[" + std::to_string(j) + "]";
+  const std::string m = member;
+  const json& o = doc.at("futures").at(i).at("obstacles").at(j);
+  if (o.contains("samples")) {
+    const char* index = m == "t" ? "[0]" : m == "s_lo" ? "[1]" : "[2]";
+    return obstacle + ".samples[" + std::to_string(k) + "]" + index;
+  }
+  if (m == "t") return obstacle + (k == 0 ? ".t0" : ".t1");
+  return obstacle + "." + m;
+}
 
-Weights DefaultWeights() { return Weights{}; }
-
-PlanningProblem ProblemFromJson(const json& doc) {
+PlanningProblem Convert(const json& doc) {
   if (!doc.is_object()) throw ProblemError("(document)", "must be a JSON object");
   PlanningProblem p;
   p.horizon.dt = RequireNumber(doc, "", "dt");
-  Positive(p.horizon.dt, "dt");
   const json& steps = Require(doc, "", "steps");
   if (!steps.is_number_integer()) throw ProblemError("steps", "must be an integer");
   const long long n = steps.get<long long>();
-  if (n < 1 || n > 1000) throw ProblemError("steps", "must be in 1..1000");
+  if (n < 1 || n > kMaxSteps) throw ProblemError("steps", "must be in 1.." + std::to_string(kMaxSteps));
   p.horizon.steps = static_cast<int>(n);
 
   const json& ego = RequireObject(doc, "", "ego");
   p.ego.s = RequireNumber(ego, "ego", "s");
   p.ego.v = RequireNumber(ego, "ego", "v");
   p.ego.a = RequireNumber(ego, "ego", "a");
-  NonNegative(p.ego.v, "ego.v");
 
   const json& lim = RequireObject(doc, "", "limits");
   p.limits.v_max = RequireNumber(lim, "limits", "v_max");
@@ -130,11 +142,6 @@ PlanningProblem ProblemFromJson(const json& doc) {
   p.limits.a_max = RequireNumber(lim, "limits", "a_max");
   p.limits.j_min = RequireNumber(lim, "limits", "j_min");
   p.limits.j_max = RequireNumber(lim, "limits", "j_max");
-  Positive(p.limits.v_max, "limits.v_max");
-  Negative(p.limits.a_min, "limits.a_min");
-  Positive(p.limits.a_max, "limits.a_max");
-  Negative(p.limits.j_min, "limits.j_min");
-  Positive(p.limits.j_max, "limits.j_max");
 
   p.weights = DefaultWeights();
   if (doc.contains("weights")) {
@@ -144,11 +151,6 @@ PlanningProblem ProblemFromJson(const json& doc) {
     p.weights.w_a = OptionalNumber(w, "weights", "w_a", p.weights.w_a);
     p.weights.w_j = OptionalNumber(w, "weights", "w_j", p.weights.w_j);
     p.weights.w_s = OptionalNumber(w, "weights", "w_s", p.weights.w_s);
-    NonNegative(p.weights.v_ref, "weights.v_ref");
-    NonNegative(p.weights.w_v, "weights.w_v");
-    NonNegative(p.weights.w_a, "weights.w_a");
-    Positive(p.weights.w_j, "weights.w_j");  // keeps the QP strictly convex in the jerks
-    NonNegative(p.weights.w_s, "weights.w_s");
   }
 
   const std::string planner = OptionalString(doc, "", "planner", "multi");
@@ -163,11 +165,9 @@ PlanningProblem ProblemFromJson(const json& doc) {
     if (mode == "search") {
       p.decision.mode = DecisionConfig::Mode::kSearch;
       p.decision.reveal_time = OptionalNumber(d, "decision", "reveal_time", p.decision.reveal_time);
-      NonNegative(p.decision.reveal_time, "decision.reveal_time");
     } else if (mode == "fixed") {
       p.decision.mode = DecisionConfig::Mode::kFixed;
       p.decision.t_d = RequireNumber(d, "decision", "t_d");
-      NonNegative(p.decision.t_d, "decision.t_d");
     } else {
       throw ProblemError("decision.mode", "must be search or fixed");
     }
@@ -177,7 +177,7 @@ PlanningProblem ProblemFromJson(const json& doc) {
   if (!futures.is_array() || futures.empty()) {
     throw ProblemError("futures", "must be a non-empty array");
   }
-  double total = 0.0;
+  AtMost(futures, kMaxFutures, "futures", "futures", "kMaxFutures");
   for (size_t i = 0; i < futures.size(); ++i) {
     const std::string fp = At("futures", i);
     const json& f = futures[i];
@@ -187,27 +187,67 @@ PlanningProblem ProblemFromJson(const json& doc) {
     if (!name.is_string()) throw ProblemError(At(fp, "name"), "must be a string");
     fut.name = name.get<std::string>();
     fut.probability = RequireNumber(f, fp, "probability");
-    if (fut.probability < 0 || fut.probability > 1) {
-      throw ProblemError(At(fp, "probability"), "must be in [0, 1]");
-    }
-    total += fut.probability;
     if (f.contains("obstacles")) {
       const json& obs = f.at("obstacles");
-      if (!obs.is_array()) throw ProblemError(At(fp, "obstacles"), "must be an array");
+      const std::string op = At(fp, "obstacles");
+      if (!obs.is_array()) throw ProblemError(op, "must be an array");
+      AtMost(obs, kMaxObstaclesPerFuture, op, "obstacles", "kMaxObstaclesPerFuture");
+      fut.obstacles.reserve(obs.size());
       for (size_t j = 0; j < obs.size(); ++j) {
-        fut.obstacles.push_back(ObstacleFromJson(obs[j], At(At(fp, "obstacles"), j)));
+        fut.obstacles.push_back(ObstacleFromJson(obs[j], At(op, j)));
       }
     }
     p.futures.push_back(std::move(fut));
   }
-  if (std::abs(total - 1.0) > 1e-6) {
-    throw ProblemError(
-        "futures", "probabilities sum to " + std::to_string(total) + ", must sum to 1 within 1e-6");
+  return p;
+}
+
+}  // namespace
+
+Weights DefaultWeights() { return Weights{}; }
+
+PlanningProblem ProblemFromJson(const json& doc) {
+  PlanningProblem p = Convert(doc);
+  try {
+    ValidateProblem(p);
+  } catch (const ValidationError& e) {
+    throw ProblemError(DocumentPath(doc, e.field()), e.reason());
   }
   return p;
 }
 
-PlanningProblem ParseProblem(const std::string& text) {
+void CheckProblemTextSize(std::string_view text) {
+  if (text.size() > kMaxProblemBytes) {
+    throw ProblemError("(document)", "more than " + std::to_string(kMaxProblemBytes) +
+                                         " bytes (kMaxProblemBytes)");
+  }
+  // brackets outside strings; nlohmann's parser would recurse (and allocate) once per level
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        throw ProblemError("(document)", "nested more than " + std::to_string(kMaxJsonDepth) +
+                                             " levels deep (kMaxJsonDepth)");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+PlanningProblem ParseProblem(std::string_view text) {
+  CheckProblemTextSize(text);
   json doc;
   try {
     doc = json::parse(text);
