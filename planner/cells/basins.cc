@@ -87,13 +87,7 @@ struct Search {
       return;
     }
     const int o = order[depth];
-    const ObstacleSteps& os = (*sampled)[o];
-    if (os.steps.empty()) {
-      // constrains no step of the horizon: either side holds; report "after" and do not branch
-      decisions[o] = Side::kAfter;
-      Recurse(depth + 1, lb, ub);
-      return;
-    }
+    const ObstacleSteps& os = (*sampled)[o];  // constrains a step, both sides viable alone
     // yield first: when the cap cuts the search, the corridors kept are the ones that leave
     // room to stop, the safe response a multi-future trunk most often has to keep open
     for (Side side : {Side::kAfter, Side::kBefore}) {
@@ -126,27 +120,46 @@ ObstacleSteps SampleObstacle(const StObstacle& obstacle, const Horizon& horizon)
 
 BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const EgoState& x0,
                          const ReachEnvelope& reach, const BasinOptions& options) {
-  std::vector<ObstacleSteps> sampled;
-  sampled.reserve(future.obstacles.size());
-  for (const StObstacle& o : future.obstacles) sampled.push_back(SampleObstacle(o, horizon));
-
   BasinSet out;
   const Eigen::VectorXd free_lb = Eigen::VectorXd::Constant(horizon.steps + 1, -kInf);
   const Eigen::VectorXd free_ub = Eigen::VectorXd::Constant(horizon.steps + 1, kInf);
+  // Before the search, every obstacle whose side is already decided is taken out of it, so
+  // that irrelevant obstacles never cost node budget or depth (issue #12: 20,000 copies of an
+  // obstacle beyond the horizon used the whole budget and left a free road without a basin):
+  //  - one that constrains no step of the horizon (entirely before t = 0 or after t_N):
+  //    either side holds; "after" is reported;
+  //  - one with a single side viable on its own (entirely behind the ego's reach: only
+  //    "before"; entirely beyond it: only "after"; or any other reason): adding obstacles
+  //    only shrinks a corridor, so no assignment can take the other side. Its side is applied
+  //    to the root corridor, which gives exactly the corridors branching on it would;
+  //  - one with neither side viable leaves no basin at all: answer at once.
+  // Only obstacles with both sides viable are branched on, and only their samples are kept.
+  std::vector<Side> decisions(future.obstacles.size(), Side::kAfter);
+  Eigen::VectorXd root_lb = free_lb, root_ub = free_ub;
+  std::vector<ObstacleSteps> sampled;  // of the branched obstacles
+  std::vector<int> branched;           // their indices in future.obstacles
   {
-    // an obstacle with neither side viable even alone leaves no basin: answer at once rather
-    // than after exploring every assignment of the others
-    Eigen::VectorXd lbm, ubm;
-    for (const ObstacleSteps& os : sampled) {
+    Eigen::VectorXd lb, ub, lbm, ubm;
+    for (size_t i = 0; i < future.obstacles.size(); ++i) {
+      ObstacleSteps os = SampleObstacle(future.obstacles[i], horizon);
       if (os.steps.empty()) continue;
-      bool any = false;
-      for (Side side : {Side::kAfter, Side::kBefore}) {
-        Eigen::VectorXd lb = free_lb, ub = free_ub;
-        ApplySide(os, side, &lb, &ub);
+      bool viable[2] = {false, false};
+      const Side sides[2] = {Side::kAfter, Side::kBefore};
+      for (int c = 0; c < 2; ++c) {
+        lb = free_lb;
+        ub = free_ub;
+        ApplySide(os, sides[c], &lb, &ub);
         MakeMonotone(lb, ub, &lbm, &ubm);
-        any = any || Viable(lbm, ubm, x0.s, reach);
+        viable[c] = Viable(lbm, ubm, x0.s, reach);
       }
-      if (!any) return out;
+      if (!viable[0] && !viable[1]) return out;
+      if (viable[0] && viable[1]) {
+        branched.push_back(static_cast<int>(i));
+        sampled.push_back(std::move(os));
+        continue;
+      }
+      decisions[i] = viable[0] ? Side::kAfter : Side::kBefore;
+      ApplySide(os, decisions[i], &root_lb, &root_ub);
     }
   }
   Search search;
@@ -155,9 +168,7 @@ BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const Ego
   std::iota(search.order.begin(), search.order.end(), 0);
   // earliest-constrained obstacles first: their choices prune the most
   std::stable_sort(search.order.begin(), search.order.end(), [&](int a, int b) {
-    const int ka = sampled[a].steps.empty() ? horizon.steps + 1 : sampled[a].steps.front();
-    const int kb = sampled[b].steps.empty() ? horizon.steps + 1 : sampled[b].steps.front();
-    return ka < kb;
+    return sampled[a].steps.front() < sampled[b].steps.front();
   });
   search.s0 = x0.s;
   search.reach = &reach;
@@ -165,7 +176,13 @@ BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const Ego
   search.node_budget = options.node_budget;
   search.out = &out;
   search.decisions.assign(sampled.size(), Side::kAfter);
-  search.Recurse(0, free_lb, free_ub);
+  search.Recurse(0, root_lb, root_ub);
+  // decisions of the branched obstacles back into input order, beside the decided ones
+  for (Basin& b : out.basins) {
+    std::vector<Side> all = decisions;
+    for (size_t k = 0; k < branched.size(); ++k) all[branched[k]] = b.decisions[k];
+    b.decisions = std::move(all);
+  }
   return out;
 }
 

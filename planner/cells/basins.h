@@ -45,10 +45,14 @@ struct BasinOptions {
   long node_budget = 20000;  ///< at most this many partial assignments visited per future
 };
 
-/// Depth-first enumeration of the basins of one future. Obstacles are branched in order of
-/// their first constrained step, which lets pruning cut early, "after" (yield) before
-/// "before", so a capped enumeration keeps the corridors that can stop. Bounds in the result
-/// are monotone: lb is the running max forward, ub the running min backward.
+/// Depth-first enumeration of the basins of one future. Obstacles whose side is decided
+/// before the search — constraining no step of the horizon, or with only one side viable on
+/// its own (entirely behind the ego's reach, or beyond it) — are not branched on and cost no
+/// node budget; their side is applied to the root corridor. The others are branched in order
+/// of their first constrained step, which lets pruning cut early, "after" (yield) before
+/// "before", so a capped enumeration keeps the corridors that can stop. A cap or budget that
+/// runs out keeps the basins found so far (and counts the rest in `cut`). Bounds in the
+/// result are monotone: lb is the running max forward, ub the running min backward.
 BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const EgoState& x0,
                          const ReachEnvelope& reach, const BasinOptions& options = {});
 

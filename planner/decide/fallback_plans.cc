@@ -42,7 +42,11 @@ BranchTrajectory EmergencyStop(const EgoState& x0, const Horizon& horizon, const
   const double dt = horizon.dt;
   BranchTrajectory out = BranchTrajectory::Starting(x0, n);
   double s = x0.s, v = std::max(x0.v, 0.0), a = x0.a;
-  bool stopped = v <= 0.0 && a <= 0.0;
+  // At rest only with a = 0. At rest with a < 0 (the car finishing its stop; issue #12:
+  // {"v": 0, "a": -2}) the dynamics would take v below 0 at once, so step 0 → 1 is the one
+  // rest step (v = a = 0 there, below). Treating it as already stopped instead ramped a up at
+  // j_max and held v = 0 with a < 0 for a second step.
+  bool stopped = v <= 0.0 && a == 0.0;
   for (int k = 0; k < n; ++k) {
     double j = 0.0;
     if (stopped) {

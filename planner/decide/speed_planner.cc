@@ -12,6 +12,7 @@
 #include "planner/cells/reachability.h"
 #include "planner/core/problem_validation.h"
 #include "planner/decide/decision_search.h"
+#include "planner/decide/ego_frame.h"
 #include "planner/decide/fallback_plans.h"
 #include "planner/qp/qp_registry.h"
 #include "planner/qp/qp_verify.h"
@@ -355,9 +356,13 @@ void SpeedPlanner::Reset() {
   consecutive_fallbacks_ = 0;
 }
 
-Plan SpeedPlanner::MakePlan(const PlanningProblem& p) {
-  ValidateProblem(p);  // the same check as `plan` and the twin: throws ValidationError
+Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
+  ValidateProblem(problem);  // the same check as `plan` and the twin: throws ValidationError
   const auto t_start = std::chrono::steady_clock::now();
+  // solved with the ego at s = 0 (ego_frame.h); the fallbacks shift the previous plan, which
+  // is on the path, so they work on the problem as given
+  const EgoFrame frame(problem);
+  const PlanningProblem& p = frame.problem();
   planner::Plan plan;
   plan.planner = p.planner;
   plan.horizon = p.horizon;
@@ -378,11 +383,13 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& p) {
     plan.status = PlanStatus::kOk;
     plan.decision_step = planned.futures.size() == 1 ? p.horizon.steps : best->result.decision_step;
     plan.branches = SolvedBranches(p, kept, planned, fb, *best);
+    frame.ToPath(&plan.branches);
     consecutive_fallbacks_ = 0;
   } else {
     plan.status = PlanStatus::kEmergency;
     plan.decision_step = p.horizon.steps;
-    plan.branches = SharedBranches(p, kept, planned, FallbackTrajectory(p, &plan.status));
+    plan.branches =
+        SharedBranches(problem, kept, planned, FallbackTrajectory(problem, &plan.status));
   }
   plan.cost = PlanCost(plan, p.weights);
   plan.stats.solve_ms =

@@ -106,6 +106,62 @@ TEST(BasinsTest, DeadEndsAreBoundedByTheNodeBudget) {
   EXPECT_EQ(none.cut, 0);
 }
 
+// Issue #12: 20,000 copies of an obstacle beyond the 5 s horizon used the node budget (one
+// node per obstacle) and left a free road with no basin (basins 0, basins_cut 1).
+TEST(BasinsTest, ObstaclesThatConstrainNoStepCostNoBudget) {
+  Future f{"free", 1.0, {}};
+  f.obstacles.assign(20000, StObstacle::Rectangle("late", 100.0, 101.0, 1.0, 2.0));
+  f.obstacles.push_back(StObstacle::Rectangle("past", -3.0, -1.0, 1.0, 2.0));
+  const BasinSet set = Enumerate(f, {0.0, 2.0, 0.0});
+  ASSERT_EQ(set.basins.size(), 1u);
+  EXPECT_EQ(set.cut, 0);
+  EXPECT_TRUE(std::isinf(set.basins[0].ub[kH.steps]));
+  ASSERT_EQ(set.basins[0].decisions.size(), f.obstacles.size());
+  EXPECT_EQ(set.basins[0].decisions.back(), Side::kAfter);
+  // a tiny budget is not spent on them either
+  const BasinSet tight =
+      EnumerateBasins(f, kH, {0.0, 2.0, 0.0}, ComputeReachEnvelope(kH, {0.0, 2.0, 0.0}, kLim),
+                      {64, 1});
+  EXPECT_EQ(tight.basins.size(), 1u);
+  EXPECT_EQ(tight.cut, 0);
+}
+
+TEST(BasinsTest, ObstaclesBehindOrBeyondReachAreDecidedWithoutBranching) {
+  const EgoState x0{0.0, 2.0, 0.0};
+  Future f{"f", 1.0, {}};
+  for (int i = 0; i < 5000; ++i) {
+    // behind the ego over the whole horizon: only "before"; beyond its reach: only "after"
+    f.obstacles.push_back(StObstacle::Rectangle("behind", 0.0, 5.0, -10.0, -9.0));
+    f.obstacles.push_back(StObstacle::Rectangle("beyond", 0.5, 5.0, 100.0, 101.0));
+  }
+  f.obstacles.push_back(StObstacle::Rectangle("real", 2.0, 3.0, 3.0, 4.0));  // both sides
+  const BasinSet set = EnumerateBasins(f, kH, x0, ComputeReachEnvelope(kH, x0, kLim), {64, 3});
+  ASSERT_EQ(set.basins.size(), 2u);  // the one real choice, within a budget of 3 nodes
+  EXPECT_EQ(set.cut, 0);
+  for (const Basin& b : set.basins) {
+    EXPECT_EQ(b.decisions[0], Side::kBefore);
+    EXPECT_EQ(b.decisions[1], Side::kAfter);
+  }
+  EXPECT_EQ(set.basins[0].decisions.back(), Side::kAfter);
+  EXPECT_EQ(set.basins[1].decisions.back(), Side::kBefore);
+  // the decided sides still bound the corridors as branching on them would
+  EXPECT_DOUBLE_EQ(set.basins[0].lb[0], -9.0);
+  EXPECT_DOUBLE_EQ(set.basins[0].ub[kH.steps], 100.0);
+}
+
+// A budget that runs out keeps what it found: the plan is made from those basins.
+TEST(BasinsTest, ABudgetThatRunsOutKeepsTheBasinsFound) {
+  Future f{"frogger", 1.0, {}};
+  for (int i = 0; i < 6; ++i) {
+    const double t = 0.6 + 0.7 * i, s = 1.0 + 2.0 * i;
+    f.obstacles.push_back(StObstacle::Rectangle("a" + std::to_string(i), t, t + 0.1, s, s + 0.05));
+  }
+  const EgoState x0{0.0, 2.0, 0.0};
+  const BasinSet set = EnumerateBasins(f, kH, x0, ComputeReachEnvelope(kH, x0, kLim), {64, 10});
+  EXPECT_GT(set.cut, 0);
+  EXPECT_FALSE(set.basins.empty());
+}
+
 TEST(BasinsTest, HugeTimeSpansStillConstrainTheHorizon) {
   // t1 = 1e10 s ("forever") must not overflow the step index and vanish
   const ObstacleSteps os = SampleObstacle(StObstacle::Rectangle("a", 0.5, 1e10, 3.0, 5.0), kH);

@@ -30,6 +30,28 @@ TEST(FallbackPlansTest, EmergencyStopBrakesAtAMinAndComesToRest) {
   EXPECT_LT(b.s[kH.steps], 1.2);
 }
 
+// Issue #12: a start at rest with a < 0 held v = 0 with a < 0 at steps 0 and 1 (the stop
+// ramped a up at j_max), two steps that break the dynamics where the README allows one.
+TEST(FallbackPlansTest, AStartAtRestWithNegativeAccelerationHasOneRestStep) {
+  for (double a0 : {-2.0, -0.1, -3.0}) {
+    const BranchTrajectory b = EmergencyStop({0.0, 0.0, a0}, kH, kLim);
+    int broken = 0;
+    for (int k = 0; k < kH.steps; ++k) {
+      const EgoState next = JerkStep(b.At(k), b.j[k], kH.dt);
+      const bool holds = std::abs(next.s - b.s[k + 1]) < 1e-9 &&
+                         std::abs(next.v - b.v[k + 1]) < 1e-9 && std::abs(next.a - b.a[k + 1]) < 1e-9;
+      broken += holds ? 0 : 1;
+      EXPECT_EQ(b.v[k + 1], 0.0) << k;
+      EXPECT_EQ(b.a[k + 1], 0.0) << "a < 0 held at rest at step " << k + 1;
+      EXPECT_EQ(b.s[k + 1], 0.0);
+    }
+    EXPECT_EQ(broken, 1) << "a0 = " << a0;
+  }
+  // at rest with a = 0 nothing breaks
+  const BranchTrajectory still = EmergencyStop({1.0, 0.0, 0.0}, kH, kLim);
+  for (int k = 0; k < kH.steps; ++k) EXPECT_EQ(JerkStep(still.At(k), still.j[k], kH.dt).v, 0.0);
+}
+
 TEST(FallbackPlansTest, ShiftDropsTheFirstStepAndKeepsDynamics) {
   const BranchTrajectory b = EmergencyStop({0.0, 2.0, 0.0}, kH, kLim);
   const BranchTrajectory s = ShiftOneStep(b, kH, kLim);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -260,6 +261,62 @@ TEST(SpeedPlannerTest, AtRestWhileBrakingIsPlannable) {
   const json plan = Solve(p);
   EXPECT_EQ(plan["status"], "ok");
   ExpectValid(p, plan);
+}
+
+// Issue #12: {"s": 0, "v": 0, "a": -2} at dt = 0.1 has no trajectory that keeps the dynamics
+// and v >= 0 (v_1 <= a_0 dt + j_max dt²/2 = -0.15), so the plan is the emergency stop; it held
+// v = 0 with a < 0 at steps 0 and 1. Now step 0 → 1 is the one rest step, and the next cycle,
+// from the plan's step 1, plans normally.
+TEST(SpeedPlannerTest, AStartAtRestWithNegativeAccelerationHasOneRestStep) {
+  json p = Base(0.0);
+  p["ego"]["a"] = -2.0;
+  p["futures"] =
+      json::array({json{{"name", "free"}, {"probability", 1.0}, {"obstacles", json::array()}}});
+  SpeedPlanner planner;
+  const Plan plan = planner.MakePlan(ProblemFromJson(p));
+  EXPECT_EQ(plan.status, PlanStatus::kEmergency);
+  const BranchTrajectory& t = plan.branches[0].trajectory;
+  int at_rest_braking = 0;
+  for (int k = 0; k <= 50; ++k) at_rest_braking += (t.v[k] == 0.0 && t.a[k] < 0.0) ? 1 : 0;
+  EXPECT_EQ(at_rest_braking, 1);  // the measured step 0 only
+  EXPECT_EQ(t.a[1], 0.0);
+  p["ego"]["a"] = t.a[1];
+  const json next = Solve(p);
+  EXPECT_EQ(next["status"], "ok");
+  ExpectValid(p, next);
+}
+
+// A node budget that runs out still plans from the basins it found (basins_cut says so).
+TEST(SpeedPlannerTest, ABudgetCutStillPlans) {
+  json p = Base(2.0);
+  json obs = json::array();
+  for (int i = 0; i < 6; ++i) {
+    const double t = 0.6 + 0.7 * i, s = 1.0 + 2.0 * i;
+    obs.push_back(Rect("a" + std::to_string(i), t, t + 0.1, s, s + 0.05));
+  }
+  p["futures"] = json::array({json{{"name", "frogger"}, {"probability", 1.0}, {"obstacles", obs}}});
+  PlannerOptions opts;
+  opts.basins.node_budget = 10;
+  const json plan = Solve(p, opts);
+  EXPECT_EQ(plan["status"], "ok");
+  EXPECT_GT(plan["stats"]["basins_cut"][0].get<int>(), 0);
+  EXPECT_GT(plan["stats"]["basins"][0].get<int>(), 0);
+  ExpectValid(p, plan);
+}
+
+TEST(SpeedPlannerTest, AnInvalidProblemThrowsTheValidationError) {
+  PlanningProblem problem = ProblemFromJson(TwoFutureProblem());
+  problem.weights.w_j = 0.0;  // what `plan` rejects must be rejected by the library too
+  SpeedPlanner planner;
+  try {
+    planner.MakePlan(problem);
+    ADD_FAILURE() << "planned an invalid problem";
+  } catch (const ValidationError& e) {
+    EXPECT_EQ(e.field(), "weights.w_j");
+  }
+  problem = ProblemFromJson(TwoFutureProblem());
+  problem.futures[0].obstacles[0].samples[0].s_lo = std::nan("");
+  EXPECT_THROW(planner.MakePlan(problem), ValidationError);
 }
 
 // Properties of every plan over random problems, checked by the test-side checker.

@@ -11,7 +11,11 @@
 #include <sstream>
 #include <string>
 
+#include "planner/core/input_limits.h"
+
 namespace {
+
+using namespace ddp::planner;
 
 struct CliRun {
   int status = -1;
@@ -155,6 +159,131 @@ TEST(PlanCliTest, UnsortedSamples) {
   nlohmann::json p = Good();
   p["futures"][1]["obstacles"][1]["samples"][1][0] = 0.0;
   ExpectBadInput(p.dump(), "futures[1].obstacles[1].samples[1]");
+}
+
+// Issue #12: the option was accepted and the 20 % future silently dropped.
+TEST(PlanCliTest, OptionsRejectNanAndInfinityNamingTheOption) {
+  for (const char* bad : {"nan", "inf", "-inf", "1e999"}) {
+    const CliRun r = RunPlan(kGood, std::string("--probability-floor ") + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find("--probability-floor"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_EQ(RunPlan(kGood, "--probability-floor 0").status, 0);
+  EXPECT_EQ(RunPlan(kGood, "--basin-cap 4096").status, 0);
+  const CliRun cap = RunPlan(kGood, "--basin-cap 4097");
+  EXPECT_EQ(cap.status, 2);
+  EXPECT_NE(cap.err.find("--basin-cap"), std::string::npos) << cap.err;
+}
+
+// The library's field paths are mapped back to the document's for both obstacle forms.
+TEST(PlanCliTest, ValidationNamesTheDocumentsField) {
+  nlohmann::json p = Good();
+  p["futures"][1]["obstacles"][1]["samples"][0][2] = 2e12;
+  ExpectBadInput(p.dump(), "futures[1].obstacles[1].samples[0][2]:");
+  p = Good();
+  p["futures"][1]["obstacles"][0]["t0"] = -2e12;
+  ExpectBadInput(p.dump(), "futures[1].obstacles[0].t0:");
+  p = Good();
+  p["weights"] = {{"w_j", 0}};  // what the twin accepted
+  ExpectBadInput(p.dump(), "weights.w_j:");
+  p = Good();
+  p["limits"]["v_max"] = 1e300;
+  ExpectBadInput(p.dump(), "limits.v_max:");
+}
+
+// Size limits (planner/core/input_limits.h): just inside works, just outside exits 2 naming
+// the limit. The library-level limits are in tests/planner/core/problem_validation_test.cc.
+TEST(PlanCliTest, InputBytesAreLimitedBeforeParsing) {
+  std::string inside = kGood;
+  inside.append(kMaxProblemBytes - inside.size(), ' ');
+  const CliRun ok = RunPlan(inside);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  const CliRun big = RunPlan(inside + " ");
+  EXPECT_EQ(big.status, 2);
+  EXPECT_NE(big.err.find("kMaxProblemBytes"), std::string::npos) << big.err;
+  // an endless input is refused after kMaxProblemBytes + 1 bytes (issue #12: 2.6 GB in 5 s)
+  const std::string cmd = std::string(DDPLAN_BIN_DIR) + "/plan /dev/zero 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+}
+
+TEST(PlanCliTest, NestingDepthIsLimitedBeforeParsing) {
+  // the document is level 1; "extra" adds kMaxJsonDepth - 1 levels ("[" in strings do not count)
+  auto nested = [](int levels) {
+    nlohmann::json p = Good();
+    nlohmann::json deep = "[[[";
+    for (int i = 0; i < levels; ++i) deep = nlohmann::json::array({deep});
+    p["extra"] = deep;
+    return p.dump();
+  };
+  const CliRun ok = RunPlan(nested(kMaxJsonDepth - 1));
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  const CliRun deep = RunPlan(nested(kMaxJsonDepth));
+  EXPECT_EQ(deep.status, 2);
+  EXPECT_NE(deep.err.find("kMaxJsonDepth"), std::string::npos) << deep.err;
+}
+
+void ExpectLimit(const nlohmann::json& inside, const nlohmann::json& outside, const char* field,
+                 const char* limit) {
+  const CliRun ok = RunPlan(inside.dump());
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  const CliRun bad = RunPlan(outside.dump());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_TRUE(bad.out.empty());
+  EXPECT_NE(bad.err.find(std::string(field) + ": has"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find(limit), std::string::npos) << bad.err;
+}
+
+TEST(PlanCliTest, FuturesAreLimited) {
+  auto with = [](int m) {
+    nlohmann::json p = Good();
+    nlohmann::json futures = nlohmann::json::array();
+    for (int i = 0; i < m; ++i) {
+      futures.push_back({{"name", "f" + std::to_string(i)}, {"probability", 1.0 / m}});
+    }
+    p["futures"] = futures;
+    return p;
+  };
+  ExpectLimit(with(kMaxFutures), with(kMaxFutures + 1), "futures", "kMaxFutures");
+}
+
+// Issue #12's free road: copies of an obstacle beyond the horizon. Within the limit they cost
+// the basin search nothing (one basin, nothing cut); the issue's 20,000 are over it.
+TEST(PlanCliTest, ObstaclesPerFutureAreLimitedAndIrrelevantOnesCostNothing) {
+  auto with = [](int n) {
+    nlohmann::json p = nlohmann::json::parse(R"({"dt": 0.1, "steps": 50,
+      "ego": {"s": 0, "v": 2, "a": 0},
+      "limits": {"v_max": 3.0, "a_min": -3.0, "a_max": 2.0, "j_min": -10.0, "j_max": 10.0},
+      "futures": [{"name": "free", "probability": 1}]})");
+    const nlohmann::json late = {{"t0", 100}, {"t1", 101}, {"s_lo", 1}, {"s_hi", 2}};
+    p["futures"][0]["obstacles"] = nlohmann::json::array();
+    for (int i = 0; i < n; ++i) p["futures"][0]["obstacles"].push_back(late);
+    return p;
+  };
+  const CliRun r = RunPlan(with(kMaxObstaclesPerFuture).dump());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json plan = nlohmann::json::parse(r.out);
+  EXPECT_EQ(plan["status"], "ok");
+  EXPECT_EQ(plan["stats"]["basins"][0], 1);
+  EXPECT_EQ(plan["stats"]["basins_cut"][0], 0);
+  ExpectLimit(with(kMaxObstaclesPerFuture), with(kMaxObstaclesPerFuture + 1),
+              "futures[0].obstacles", "kMaxObstaclesPerFuture");
+  const CliRun issue = RunPlan(with(20000).dump());
+  EXPECT_EQ(issue.status, 2);
+  EXPECT_NE(issue.err.find("kMaxObstaclesPerFuture"), std::string::npos) << issue.err;
+}
+
+TEST(PlanCliTest, SamplesPerBandAreLimited) {
+  auto with = [](int n) {
+    nlohmann::json p = Good();
+    nlohmann::json samples = nlohmann::json::array();
+    for (int i = 0; i < n; ++i) samples.push_back({0.001 * i, 20.0, 20.6});
+    p["futures"][1]["obstacles"][1]["samples"] = samples;
+    return p;
+  };
+  ExpectLimit(with(kMaxSamplesPerBand), with(kMaxSamplesPerBand + 1),
+              "futures[1].obstacles[1].samples", "kMaxSamplesPerBand");
 }
 
 TEST(PlanCliTest, MissingFileAndBadOptions) {
