@@ -56,6 +56,14 @@ void OutputFiles::Register(Output out) {
   }
   std::error_code ec;
   out.resolved = fs::weakly_canonical(fs::absolute(out.path, ec), ec);
+  // weakly_canonical stops at a link whose target does not exist yet: follow it by hand, so
+  // a link to another output's (future) file is that file (40: the kernel's ELOOP bound)
+  for (int hops = 0; !ec && hops < 40; ++hops) {
+    std::error_code missing;  // a path that does not exist is no link: not an error
+    if (!fs::is_symlink(fs::symlink_status(out.resolved, missing))) break;
+    const fs::path target = fs::read_symlink(out.resolved, ec);
+    if (!ec) out.resolved = fs::weakly_canonical(out.resolved.parent_path() / target, ec);
+  }
   if (ec) throw OutputPathError(name + ": " + ec.message());
   const fs::file_status st = fs::status(out.resolved, ec);
   if (fs::exists(st)) {

@@ -84,17 +84,12 @@ planner::Limits ParseLimits(const std::optional<Field>& f) {
   planner::Limits l;
   if (!f) return l;
   f->CheckKeys({"v_max", "a_min", "a_max", "j_min", "j_max"});
-  if (auto v = f->Find("v_max")) l.v_max = Positive(*v);
-  if (auto v = f->Find("a_max")) l.a_max = Positive(*v);
-  if (auto v = f->Find("j_max")) l.j_max = Positive(*v);
-  if (auto v = f->Find("a_min")) {
-    l.a_min = v->Number();
-    if (!(l.a_min < 0.0)) v->Fail("must be < 0 (a deceleration)");
-  }
-  if (auto v = f->Find("j_min")) {
-    l.j_min = v->Number();
-    if (!(l.j_min < 0.0)) v->Fail("must be < 0");
-  }
+  // ranges: planner::ValidateLimits, the one validation `plan` uses too (CheckScenarioLimits)
+  if (auto v = f->Find("v_max")) l.v_max = v->Number();
+  if (auto v = f->Find("a_max")) l.a_max = v->Number();
+  if (auto v = f->Find("j_max")) l.j_max = v->Number();
+  if (auto v = f->Find("a_min")) l.a_min = v->Number();
+  if (auto v = f->Find("j_min")) l.j_min = v->Number();
   return l;
 }
 
@@ -102,11 +97,12 @@ planner::Weights ParseWeights(const std::optional<Field>& f) {
   planner::Weights w;
   if (!f) return w;
   f->CheckKeys({"v_ref", "w_v", "w_a", "w_j", "w_s"});
-  if (auto v = f->Find("v_ref")) w.v_ref = AtLeast(*v, 0.0);
-  if (auto v = f->Find("w_v")) w.w_v = AtLeast(*v, 0.0);
-  if (auto v = f->Find("w_a")) w.w_a = AtLeast(*v, 0.0);
-  if (auto v = f->Find("w_j")) w.w_j = AtLeast(*v, 0.0);
-  if (auto v = f->Find("w_s")) w.w_s = AtLeast(*v, 0.0);
+  // ranges: planner::ValidateWeights (CheckScenarioLimits)
+  if (auto v = f->Find("v_ref")) w.v_ref = v->Number();
+  if (auto v = f->Find("w_v")) w.w_v = v->Number();
+  if (auto v = f->Find("w_a")) w.w_a = v->Number();
+  if (auto v = f->Find("w_j")) w.w_j = v->Number();
+  if (auto v = f->Find("w_s")) w.w_s = v->Number();
   return w;
 }
 

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "planner/core/problem_validation.h"
+
 namespace ddp::twin {
 namespace {
 
@@ -71,6 +73,25 @@ void CheckAgent(const ScenarioAgent& a, const Field& f) {
   }
 }
 
+// The ego's limits and weights through the planner's own validation (`plan` rejects the same
+// values with the same reason); its field ("w_j") becomes the scenario's ("ego.weights.w_j").
+void CheckEgoParameters(const EgoTask& ego, const Field& f) {
+  const auto check = [&f](const char* block, const auto& validate) {
+    try {
+      validate();
+    } catch (const planner::ValidationError& e) {
+      const std::optional<Field> given = f.Find(block);
+      const std::optional<Field> value = given ? given->Find(e.field()) : std::nullopt;
+      if (value) value->Fail(e.reason());
+      // a default that is invalid cannot happen (planner::Limits and Weights are valid), but
+      // the message must still name the place
+      f.Fail(std::string(block) + "." + e.field() + ": " + e.reason());
+    }
+  };
+  check("limits", [&ego] { planner::ValidateLimits(ego.limits); });
+  check("weights", [&ego] { planner::ValidateWeights(ego.weights); });
+}
+
 }  // namespace
 
 void CheckScenarioLimits(const Scenario& sc, const Field& root) {
@@ -92,6 +113,7 @@ void CheckScenarioLimits(const Scenario& sc, const Field& root) {
   AtMost(root.Get("duration"), sc.duration, lim::kMaxDuration, "s");
 
   const Field ego = root.Get("ego");
+  CheckEgoParameters(sc.ego, ego);
   CheckPath(sc.ego.path, ego.Get("path"));
   InRange(ego.Get("speed"), sc.ego.speed, 0.0, lim::kMaxEgoSpeed, "m/s");
   const double length = sc.ego.path.length();

@@ -6,12 +6,14 @@
 /// ranges for a 1/10-scale car that keep MuJoCo's physics meaningful (sizes, speeds,
 /// coordinates, noise). Each is about ten times the largest value of a shipped scenario
 /// (models/scenarios; five_agents and frogger are the largest) or a physical bound of the car,
-/// whichever is tighter; models/scenarios/README.md lists them. A value outside its range is
-/// an InputError naming the field and the limit: "f.yaml: agents[0].size[1]: must lie in
-/// [0.02, 6] m (scenario limit), got 1e+20".
+/// whichever is tighter; models/scenarios/README.md lists them. The ego's limits and weights
+/// are checked by the planner's own validation (planner/core/problem_validation.h). A value outside
+/// its range is an InputError naming the field and the limit: "f.yaml: agents[0].size[1]: must lie
+/// in [0.02, 6] m (scenario limit), got 1e+20".
 
 #include <cstddef>
 
+#include "planner/core/input_limits.h"
 #include "twin/scenario.h"
 #include "twin/yaml_fields.h"
 
@@ -26,8 +28,9 @@ inline constexpr std::size_t kMaxAgents = 64;
 inline constexpr std::size_t kMaxFuturesPerAgent = 8;
 /// Joint futures: the product of the agents' future counts (five_agents has 4). The planner
 /// plans every joint future every cycle (ARCHITECTURE.md), so time and memory grow with it:
-/// 10 agents of 4 futures (about a million) must be refused, not run.
-inline constexpr std::size_t kMaxJointFutures = 64;
+/// 10 agents of 4 futures (about a million) must be refused, not run. It is the planner's
+/// own limit on the futures of a problem, which every cycle's problem must pass.
+inline constexpr std::size_t kMaxJointFutures = static_cast<std::size_t>(planner::kMaxFutures);
 /// Simulated seconds of a run (shipped: up to 22 s); 300 s is 15 000 tracking ticks.
 inline constexpr double kMaxDuration = 300.0;
 /// Points of one path (ego or agent future; shipped: up to 6).

@@ -26,12 +26,14 @@
 #include <string>
 #include <vector>
 
+#include "planner/io/cli_numbers.h"
 #include "planner/qp/qp_registry.h"
 #include "twin/clip_session.h"
 #include "twin/episode.h"
 #include "twin/model_paths.h"
 #include "twin/mujoco_errors.h"
 #include "twin/output_files.h"
+#include "twin/physics_guard.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
 #include "twin/scenario.h"
@@ -138,10 +140,6 @@ int Run(const std::string& file, const std::string& planner_name,
         bool realtime, const LinkChoice& link, const twin::ClipRequest& clip_request) {
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
   const twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
-  if (!(link.vesc_latency >= 0.0) || !std::isfinite(link.vesc_latency)) {
-    throw BadInput("--vesc-latency " + std::to_string(link.vesc_latency) +
-                   ": must be a finite number >= 0");
-  }
   // every output path before the run: all of them written, or none
   twin::OutputFiles outputs;
   if (!json_out.empty()) outputs.Add("--json", json_out);
@@ -291,7 +289,8 @@ int Main(int argc, char** argv) {
   run->add_flag("--perfect-localisation", link.perfect_localisation,
                 "feed the stack the physics' pose every tick (no noise, no latency)");
   run->add_option("--vesc-latency", link.vesc_latency,
-                  "actuation latency of the emulated VESC (s, default 0)");
+                  "actuation latency of the emulated VESC (s, default 0)")
+      ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
   twin::ClipRequest clip;
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
   run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
@@ -348,6 +347,10 @@ int Main(int argc, char** argv) {
   } catch (const twin::PhysicsWarning& e) {
     return Report(
         "physics went unstable at simulated t = " + Fixed(e.sim_time(), 3) + " s: " + e.what(),
+        kPhysicsUnstable);
+  } catch (const twin::PhysicsUnstable& e) {  // its message names the simulated time
+    return Report(
+        "physics went unstable at simulated t = " + Fixed(e.sim_time(), 3) + " s: " + e.detail(),
         kPhysicsUnstable);
   } catch (const twin::MujocoError& e) {  // World::Step adds the simulated time
     return Report(std::string("physics failed: ") + e.what(), kPhysicsUnstable);

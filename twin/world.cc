@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "twin/mujoco_errors.h"
+#include "twin/physics_guard.h"
 #include "twin/world_xml.h"
 
 namespace ddp::twin {
@@ -308,6 +309,7 @@ StepReport World::Step(int steps) {
                         " s)");
     }
     ThrowOnPhysicsWarning(*d);
+    CheckFreeBody(*m, *d, car_body_, "the car");  // divergence MuJoCo does not flag
     for (const int i : AgentsInContact()) {
       if (!report.first_contact[i]) report.first_contact[i] = d->time;
     }

@@ -94,7 +94,8 @@ class World final {
   void SetAgentMotion(int agent, planner::AgentMotion motion);
 
   /// Advances `steps` physics steps (moving scripted agents first in each). Throws
-  /// PhysicsWarning the step MuJoCo flags a warning (instability, full contact buffer, NaN).
+  /// PhysicsWarning the step MuJoCo flags a warning (instability, full contact buffer, NaN),
+  /// PhysicsUnstable (twin/physics_guard.h) the step the car leaves physical bounds.
   StepReport Step(int steps);
 
   /// The ego's state after the last step.

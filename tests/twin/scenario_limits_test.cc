@@ -10,8 +10,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <string>
 
+#include "planner/core/problem_validation.h"
 #include "twin/model_paths.h"
 #include "twin/scenario.h"
 #include "twin/yaml_fields.h"
@@ -33,8 +35,8 @@ std::string Num(double v) {
 // `points` points, at `speed`, size [length, width].
 std::string Agent(const std::string& name, int futures, double x = 0.0, int points = 2,
                   const std::string& speed = "1.0", double length = 0.3, double width = 0.3) {
-  std::string s = "  - name: " + name + "\n    type: pedestrian\n    size: [" + Num(length) +
-                  ", " + Num(width) + "]\n    futures:\n";
+  std::string s = "  - name: " + name + "\n    type: pedestrian\n    size: [" + Num(length) + ", " +
+                  Num(width) + "]\n    futures:\n";
   for (int j = 0; j < futures; ++j) {
     s += "      - name: f" + std::to_string(j) + "\n";
     if (futures > 1) s += "        probability: " + Num(1.0 / futures) + "\n";
@@ -112,8 +114,8 @@ TEST(ScenarioLimitsTest, PathCoordinatesAndPoints) {
 }
 
 TEST(ScenarioLimitsTest, AgentSizes) {
-  EXPECT_EQ(ErrorOf(Scenario("10.0", "1.5", Agent("a", 1, 0, 2, "1.0", lim::kMaxAgentSize,
-                                                  lim::kMinAgentSize))),
+  EXPECT_EQ(ErrorOf(Scenario("10.0", "1.5",
+                             Agent("a", 1, 0, 2, "1.0", lim::kMaxAgentSize, lim::kMinAgentSize))),
             "");
   EXPECT_THAT(ErrorOf(Scenario("10.0", "1.5", Agent("a", 1, 0, 2, "1.0", 6.01, 0.3))),
               AllOf(Names("agents[0].size[0]"), HasSubstr("[0.02, 6] m")));
@@ -185,20 +187,54 @@ TEST(ScenarioLimitsTest, NoiseAndLocalisation) {
                              "localisation: {rate_hz: 1000, position_noise: 1, heading_noise: 3,"
                              " latency_s: 10}\n")),
             "");
-  for (const char* bad : {"rate_hz: 1001", "position_noise: 2", "heading_noise: 3.2",
-                          "latency_s: 10.5"}) {
+  for (const char* bad :
+       {"rate_hz: 1001", "position_noise: 2", "heading_noise: 3.2", "latency_s: 10.5"}) {
     const std::string field = std::string(bad).substr(0, std::string(bad).find(':'));
     EXPECT_THAT(ErrorOf(Scenario("10.0", "1.5", "", "localisation: {" + std::string(bad) + "}\n")),
                 Names("localisation." + field));
   }
 }
 
+// One validation (issue #12): the ego's limits and weights go through the planner's own
+// ValidateLimits/ValidateWeights, so the twin refuses w_j: 0 and v_max: 1e300 as `plan` does,
+// with the planner's reason, under the scenario's field.
+std::string PlannerReason(const std::function<void()>& validate) {
+  try {
+    validate();
+  } catch (const planner::ValidationError& e) {
+    return e.reason();
+  }
+  return "";
+}
+
+TEST(ScenarioLimitsTest, EgoLimitsAndWeightsAreThePlannersValidation) {
+  const std::string path = "[[-8.0, -0.3], [12.0, -0.3]]";
+  auto with = [&](const std::string& block) {
+    return ErrorOf(Scenario("10.0", "1.5", "", "", path + "\n  " + block));
+  };
+  planner::Limits fast;
+  fast.v_max = 1e300;
+  const std::string v_reason = PlannerReason([&] { planner::ValidateLimits(fast); });
+  ASSERT_NE(v_reason, "");
+  EXPECT_EQ(with("limits: {v_max: 1e300}"), "lim.yaml: ego.limits.v_max: " + v_reason);
+  planner::Weights no_jerk;
+  no_jerk.w_j = 0.0;
+  const std::string j_reason = PlannerReason([&] { planner::ValidateWeights(no_jerk); });
+  ASSERT_NE(j_reason, "");
+  EXPECT_EQ(with("weights: {w_j: 0}"), "lim.yaml: ego.weights.w_j: " + j_reason);
+  EXPECT_THAT(with("limits: {a_min: 1}"), HasSubstr("lim.yaml: ego.limits.a_min: "));
+  EXPECT_THAT(with("weights: {v_ref: -1}"), HasSubstr("lim.yaml: ego.weights.v_ref: "));
+  // just inside the planner's ranges
+  EXPECT_EQ(with("limits: {v_max: " + Num(planner::kMaxSpeed) + "}"), "");
+  EXPECT_EQ(with("weights: {w_j: " + Num(planner::kMinJerkWeight) + "}"), "");
+}
+
 TEST(ScenarioLimitsTest, TheShippedScenariosAreWellInside) {
   // the limits are about ten times the largest shipped values: every shipped file loads
   for (const char* name : {"pedestrian_may_cross", "oncoming_may_turn", "crossing_car_may_yield",
                            "five_agents", "frogger"}) {
-    EXPECT_NO_THROW(LoadScenario(ModelsDir() / "scenarios" / (std::string(name) + ".yaml"),
-                                 ModelsDir()))
+    EXPECT_NO_THROW(
+        LoadScenario(ModelsDir() / "scenarios" / (std::string(name) + ".yaml"), ModelsDir()))
         << name;
   }
 }

@@ -186,12 +186,213 @@ INSTANTIATE_TEST_SUITE_P(
                      "duration: 1.0\nlocalisation: {rate_hz: 0}",
                      kRun,
                      {"{S}: ", "localisation.rate_hz"}},
+        // issue #12: limits, strict YAML and options, each exit 2 naming field and limit
+        BadInputCase{"DurationThatOverflowedTheTickCount",
+                     "duration: 1.0",
+                     "duration: 42949673",
+                     kRun,
+                     {"{S}: ", "duration: must be at most 300 s (scenario limit)"}},
+        BadInputCase{"DurationOf1e9",
+                     "duration: 1.0",
+                     "duration: 1e9",
+                     kRun,
+                     {"{S}: ", "duration", "scenario limit"}},
+        BadInputCase{"DurationOfHoursAndAGoalNeverReached",
+                     "duration: 1.0\nego:\n  path: [[0.9, -0.3], [14.0, -0.3]]\n  speed: 1.5\n"
+                     "  goal: 7.1",
+                     "duration: 42949672\nego:\n  path: [[0.9, -0.3], [14.0, -0.3]]\n"
+                     "  speed: 1.5\n  goal: 1e6",
+                     kRun,
+                     {"{S}: ", "duration", "scenario limit"}},
+        BadInputCase{"GoalBeyondThePath",
+                     "goal: 7.1",
+                     "goal: 1e6",
+                     kRun,
+                     {"{S}: ", "ego.goal", "beyond the end of ego.path"}},
+        BadInputCase{"AgentOf1e8Metres",
+                     "size: [0.3, 0.3]",
+                     "size: [0.3, 1e8]",
+                     kRun,
+                     {"{S}: ", "agents[0].size[1]", "scenario limit"}},
+        BadInputCase{"EgoSpeedOf1e6",
+                     "  speed: 1.5",
+                     "  speed: 1e6",
+                     kRun,
+                     {"{S}: ", "ego.speed", "scenario limit"}},
+        BadInputCase{"PathPointAt1e12",
+                     "[[0.9, -0.3], [14.0, -0.3]]",
+                     "[[0.9, -0.3], [1e12, -0.3]]",
+                     kRun,
+                     {"{S}: ", "ego.path[1][0]", "scenario limit"}},
+        BadInputCase{"NoJerkWeightAsPlanRefusesIt",
+                     "weights: {v_ref: 1.5}",
+                     "weights: {v_ref: 1.5, w_j: 0}",
+                     kRun,
+                     {"{S}: ", "ego.weights.w_j: "}},
+        BadInputCase{"VMaxOf1e300AsPlanRefusesIt",
+                     "v_max: 1.6",
+                     "v_max: 1e300",
+                     kRun,
+                     {"{S}: ", "ego.limits.v_max: "}},
+        BadInputCase{"HexadecimalDuration",
+                     "duration: 1.0",
+                     "duration: 0x10",
+                     kRun,
+                     {"{S}: ", "duration", "'0x10'", "decimal"}},
+        BadInputCase{"OctalLookingDuration",
+                     "duration: 1.0",
+                     "duration: 010",
+                     kRun,
+                     {"{S}: ", "duration", "'010'"}},
+        BadInputCase{"DuplicateKey",
+                     "duration: 1.0",
+                     "duration: 1.0\nduration: 2.0",
+                     kRun,
+                     {"{S}: ", "duration: key 'duration' given twice"}},
+        BadInputCase{"SecondDocument",
+                     "truth: walks_on",
+                     "truth: walks_on\n---\nname: another",
+                     kRun,
+                     {"{S}: ", "a second YAML document"}},
+        BadInputCase{"SceneWithANewlineGivesOneLine",
+                     "scene: street",
+                     "scene: \"street\\n\"",
+                     kRun,
+                     {"{S}: ", "scene", "street\\n"}},
+        BadInputCase{"VescLatencyNan",
+                     "",
+                     "",
+                     "run {S} --json {J} --vesc-latency nan",
+                     {"--vesc-latency", "nan"}},
+        BadInputCase{"VescLatencyInf",
+                     "",
+                     "",
+                     "run {S} --json {J} --vesc-latency inf",
+                     {"--vesc-latency", "inf"}},
+        BadInputCase{"FpsInf", "", "", "run {S} --json {J} --fps inf", {"--fps", "inf"}},
+        BadInputCase{"FpsNan", "", "", "run {S} --json {J} --fps nan", {"--fps", "nan"}},
+        BadInputCase{"SeedNan", "", "", "run {S} --json {J} --seed nan", {"--seed", "nan"}},
+        BadInputCase{"ShardNan", "", "", "sweep {S} --json {J} --shard nan/2", {"--shard nan/2"}},
+        BadInputCase{"JsonAndLogOnOneFile",
+                     "",
+                     "",
+                     "run {S} --json {J} --log {J}",
+                     {"--log {J}: the same file as --json {J}"}},
+        BadInputCase{"JsonAndClipOnOneFile",
+                     "",
+                     "",
+                     "run {S} --json {J}.mp4 --clip {J}.mp4",
+                     {"--clip {J}.mp4: the same file as --json {J}.mp4"}},
         BadInputCase{"MissingScenarioFile",
                      "",
                      "",
                      "run {S}.missing --json {J}",
                      {"{S}.missing: ", "cannot read"}}),
     [](const ::testing::TestParamInfo<BadInputCase>& info) { return info.param.name; });
+
+// The issue's hang: an agent 1e20 m wide in the shipped oncoming_may_turn ran on inside
+// MuJoCo's collision search; now it is refused at load, at once.
+TEST_F(TwinCliTest, AHugeAgentInAShippedScenarioIsRefusedAtLoad) {
+  std::string text =
+      ReadAll(fs::path(DDPLAN_SOURCE_DIR) / "models/scenarios/oncoming_may_turn.yaml");
+  const size_t at = text.find("size: [0.58, 0.31]");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 18, "size: [0.58, 1e20]");
+  const fs::path file = dir_ / "huge.yaml";
+  std::ofstream(file) << text;
+  const CliRun r = Twin("run " + Quote(file));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "twin: " + file.string() +
+                ": agents[0].size[1]: must lie in [0.02, 6] m (scenario limit), got 1e+20\n");
+}
+
+// The names in the test's directory, but the captured stdout and stderr.
+std::set<std::string> Listing(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n != "stdout.txt" && n != "stderr.txt") names.insert(n);
+  }
+  return names;
+}
+
+// Outputs all or nothing (twin/output_files.h): each bad path is found before the run, exits 2
+// with one line naming the option and the path, and leaves the folder as it was.
+TEST_F(TwinCliTest, JsonOnAnExistingDirectoryExits2AndLeavesNoTemporary) {
+  const fs::path scenario = Scenario("s.yaml");
+  fs::create_directories(dir_ / "existing_dir");
+  const CliRun r = Twin("run " + Quote(scenario) + " --json " + Quote(dir_ / "existing_dir"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "twin: --json " + (dir_ / "existing_dir").string() + ": is a directory\n");
+  EXPECT_EQ(Listing(dir_), (std::set<std::string>{"s.yaml", "existing_dir"}));
+  EXPECT_TRUE(fs::is_empty(dir_ / "existing_dir"));
+}
+
+TEST_F(TwinCliTest, ALogInAMissingFolderExits2AndWritesNoMetrics) {
+  const fs::path scenario = Scenario("s.yaml");
+  const CliRun r = Twin("run " + Quote(scenario) + " --json " + Quote(dir_ / "out.json") +
+                        " --log " + Quote(dir_ / "nodir" / "x.jsonl"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--log " + (dir_ / "nodir" / "x.jsonl").string() + ": no directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(Listing(dir_), (std::set<std::string>{"s.yaml"}));
+}
+
+TEST_F(TwinCliTest, AGoodRunLeavesTheUsersTmpFileAlone) {
+  const fs::path scenario = Scenario("s.yaml");
+  std::ofstream(dir_ / "out.json.tmp") << "the user's";
+  const CliRun r = Twin("run " + Quote(scenario) + " --json " + Quote(dir_ / "out.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(ReadAll(dir_ / "out.json.tmp"), "the user's");
+  EXPECT_TRUE(json::parse(ReadAll(dir_ / "out.json")).is_object());
+  EXPECT_EQ(Listing(dir_), (std::set<std::string>{"s.yaml", "out.json", "out.json.tmp"}));
+}
+
+TEST_F(TwinCliTest, SweepChecksItsOutputsBeforeRunning) {
+  const fs::path scenario = Scenario("s.yaml");
+  fs::create_directories(dir_ / "existing_dir");
+  const CliRun r = Twin("sweep " + Quote(scenario) + " --json " + Quote(dir_ / "existing_dir"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.out, "") << "nothing ran";
+  EXPECT_EQ(r.err, "twin: --json " + (dir_ / "existing_dir").string() + ": is a directory\n");
+}
+
+// The physics guard's last line: a run that goes unstable anyway exits 4 with one line that
+// names the simulated time, and writes nothing. Made unstable through the models directory
+// (found beside the binary): a copy of models/ with a scene whose wall, just ahead of the car,
+// has an undamped contact stiffness of 1e9 N/m, far beyond what a 2 ms step integrates: the
+// car bounces off at 1e5 m/s or more, which MuJoCo does not flag (no NaN) but the physics
+// guard does (twin/physics_guard.h).
+TEST_F(TwinCliTest, APhysicsBlowUpExits4NamingTheSimulatedTime) {
+  const fs::path root = dir_ / "tree";
+  fs::create_directories(root / "build" / "bin");
+  fs::copy_file(fs::path(DDPLAN_BIN_DIR) / "twin", root / "build" / "bin" / "twin");
+  fs::copy(fs::path(DDPLAN_SOURCE_DIR) / "models", root / "models", fs::copy_options::recursive);
+  std::string scene = ReadAll(root / "models" / "scenes" / "street.xml");
+  const size_t end = scene.rfind("</worldbody>");
+  ASSERT_NE(end, std::string::npos);
+  scene.insert(end,
+               "<geom name=\"wall\" type=\"box\" pos=\"2.3 -0.3 0.1\" size=\"0.05 0.5 0.1\" "
+               "contype=\"1\" conaffinity=\"6\" solref=\"-1e9 0\"/>\n");
+  std::ofstream(root / "models" / "scenes" / "stiff_wall.xml") << scene;
+  std::string text = kScenario;
+  text.replace(text.find("scene: street"), 13, "scene: stiff_wall");
+  std::ofstream(dir_ / "s.yaml") << text;
+  const fs::path json_file = dir_ / "m.json";
+  const std::string cmd = Quote(root / "build" / "bin" / "twin") + " run " +
+                          Quote(dir_ / "s.yaml") + " --json " + Quote(json_file) + " >" +
+                          Quote(dir_ / "o.txt") + " 2>" + Quote(dir_ / "e.txt");
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 4);
+  const std::string err = ReadAll(dir_ / "e.txt");
+  EXPECT_EQ(err.rfind("twin: physics went unstable at simulated t = ", 0), 0u) << err;
+  EXPECT_NE(err.find(" s: the car moves at "), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(json_file));
+}
 
 bool IsNumberArray(const json& a, size_t n) {
   return a.is_array() && a.size() == n &&
