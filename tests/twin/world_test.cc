@@ -9,6 +9,7 @@
 
 #include "mujoco_test_fixture.h"
 #include "twin/mujoco_errors.h"
+#include "twin/physics_guard.h"
 
 namespace ddp::twin {
 namespace {
@@ -241,6 +242,11 @@ TEST(WorldWarningTest, InstabilityEndsTheRunWithAPhysicsWarning) {
     warned = true;
     EXPECT_EQ(e.kind(), mjWARN_BADQACC);
     EXPECT_NE(std::string(e.what()).find("bad number in qacc"), std::string::npos) << e.what();
+  } catch (const PhysicsUnstable& e) {
+    // the physics guard sees the divergence (thousands of m/s) steps before MuJoCo's NaN
+    warned = true;
+    EXPECT_GT(e.sim_time(), 0.0);
+    EXPECT_NE(e.detail().find("the car moves at"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(warned);
 }
