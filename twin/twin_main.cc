@@ -289,7 +289,7 @@ int Main(int argc, char** argv) {
   run->add_flag("--perfect-localisation", link.perfect_localisation,
                 "feed the stack the physics' pose every tick (no noise, no latency)");
   run->add_option("--vesc-latency", link.vesc_latency,
-                  "actuation latency of the emulated VESC (s, default 0)")
+                  "actuation latency of the emulated VESC (s, in [0, 10], default 0)")
       ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
   twin::ClipRequest clip;
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");

@@ -57,7 +57,7 @@ class TwinCliTest : public ::testing::Test {
       EXPECT_NE(at, std::string::npos) << "the edit '" << from << "' does not apply";
       if (at != std::string::npos) text.replace(at, from.size(), to);
     }
-    const fs::path p = dir_ / file;
+    fs::path p = dir_ / file;
     std::ofstream(p) << text;
     return p;
   }
