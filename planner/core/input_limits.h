@@ -27,6 +27,11 @@ inline constexpr int kMaxSteps = 1000;
 /// the twin caps its joint futures to this (twin side of issue #12).
 inline constexpr int kMaxFutures = 64;
 
+/// Futures × steps: the size of the multi-future QP (one branch of N steps per future), whose
+/// solves dominate the worst case. 64 futures at N = 250, or 16 at N = 1000; the shipped
+/// scenarios need 4 × 50.
+inline constexpr int kMaxFutureSteps = 16000;
+
 /// Obstacles of one future. A shipped future has at most a handful (one band per agent and
 /// crossing of the path); `conservative` merges every kept future's obstacles into one.
 inline constexpr int kMaxObstaclesPerFuture = 1000;

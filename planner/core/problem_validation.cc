@@ -131,6 +131,12 @@ void ValidateProblem(const PlanningProblem& p) {
     Fail("futures", "has " + std::to_string(p.futures.size()) + " futures, at most " +
                         std::to_string(kMaxFutures) + " (kMaxFutures)");
   }
+  const long long size = static_cast<long long>(p.futures.size()) * p.horizon.steps;
+  if (size > kMaxFutureSteps) {
+    Fail("futures", "has " + std::to_string(p.futures.size()) + " futures of " +
+                        std::to_string(p.horizon.steps) + " steps, futures × steps at most " +
+                        std::to_string(kMaxFutureSteps) + " (kMaxFutureSteps)");
+  }
   double total = 0.0;
   std::size_t obstacles = 0;
   for (std::size_t i = 0; i < p.futures.size(); ++i) {

@@ -57,10 +57,11 @@ void ValidateLimits(const Limits& limits);
 void ValidateWeights(const Weights& weights);
 
 /// Everything: dt in [1e-3, 1], steps in 1..kMaxSteps, ego (|s| ≤ 1e12, v in [0, 60],
-/// |a| ≤ 100), limits, weights, the decision rule (times ≥ 0), 1..kMaxFutures futures with
-/// probabilities in [0, 1] summing to 1, and every obstacle (1..kMaxSamplesPerBand samples,
-/// t strictly increasing, s_lo ≤ s_hi, |values| ≤ 1e12; at most kMaxObstaclesPerFuture per
-/// future and kMaxObstaclesTotal in all). Throws ValidationError naming the first bad field.
+/// |a| ≤ 100), limits, weights, the decision rule (times ≥ 0), 1..kMaxFutures futures
+/// (futures × steps ≤ kMaxFutureSteps) with probabilities in [0, 1] summing to 1, and every
+/// obstacle (1..kMaxSamplesPerBand samples, t strictly increasing, s_lo ≤ s_hi, |values| ≤
+/// 1e12; at most kMaxObstaclesPerFuture per future and kMaxObstaclesTotal in all). Throws
+/// ValidationError naming the first bad field.
 void ValidateProblem(const PlanningProblem& problem);
 
 }  // namespace ddp::planner

@@ -185,6 +185,12 @@ TEST(ProblemValidationTest, FuturesAndProbabilities) {
   EXPECT_NO_THROW(ValidateProblem(p));
   p.futures.push_back(p.futures.back());
   ExpectProblemRejected(p, "futures");
+  // the QP's size: futures × steps
+  p.futures.pop_back();
+  p.horizon.steps = kMaxFutureSteps / kMaxFutures;
+  EXPECT_NO_THROW(ValidateProblem(p));
+  p.horizon.steps += 1;
+  ExpectProblemRejected(p, "futures");
 }
 
 TEST(ProblemValidationTest, Obstacles) {
