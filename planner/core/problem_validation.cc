@@ -30,7 +30,8 @@ void Finite(double x, const std::string& field) {
 void InRange(double x, double lo, double hi, bool open_lo, const std::string& field) {
   Finite(x, field);
   const bool ok = (open_lo ? x > lo : x >= lo) && x <= hi;
-  if (!ok) Fail(field, "must be in " + std::string(open_lo ? "(" : "[") + Num(lo) + ", " + Num(hi) + "]");
+  if (!ok)
+    Fail(field, "must be in " + std::string(open_lo ? "(" : "[") + Num(lo) + ", " + Num(hi) + "]");
 }
 
 // lo ≤ x < hi (open above).
@@ -145,23 +146,23 @@ void ValidateProblem(const PlanningProblem& p) {
     InRange(f.probability, 0.0, 1.0, false, fp + ".probability");
     total += f.probability;
     if (f.obstacles.size() > static_cast<std::size_t>(kMaxObstaclesPerFuture)) {
-      Fail(fp + ".obstacles", "has " + std::to_string(f.obstacles.size()) +
-                                  " obstacles, at most " + std::to_string(kMaxObstaclesPerFuture) +
+      Fail(fp + ".obstacles", "has " + std::to_string(f.obstacles.size()) + " obstacles, at most " +
+                                  std::to_string(kMaxObstaclesPerFuture) +
                                   " (kMaxObstaclesPerFuture)");
     }
     obstacles += f.obstacles.size();
     if (obstacles > static_cast<std::size_t>(kMaxObstaclesTotal)) {
-      Fail(fp + ".obstacles", "brings the obstacles of all futures to " + std::to_string(obstacles) +
-                                  ", at most " + std::to_string(kMaxObstaclesTotal) +
-                                  " (kMaxObstaclesTotal)");
+      Fail(fp + ".obstacles", "brings the obstacles of all futures to " +
+                                  std::to_string(obstacles) + ", at most " +
+                                  std::to_string(kMaxObstaclesTotal) + " (kMaxObstaclesTotal)");
     }
     for (std::size_t j = 0; j < f.obstacles.size(); ++j) {
       ValidateObstacle(f.obstacles[j], Index(fp + ".obstacles", j));
     }
   }
   if (std::abs(total - 1.0) > kProbabilitySumTolerance) {
-    Fail("futures", "probabilities sum to " + std::to_string(total) +
-                        ", must sum to 1 within " + Num(kProbabilitySumTolerance));
+    Fail("futures", "probabilities sum to " + std::to_string(total) + ", must sum to 1 within " +
+                        Num(kProbabilitySumTolerance));
   }
 }
 

@@ -34,15 +34,15 @@ class ValidationError : public std::invalid_argument {
 /// Physical ranges (SI units). A 1/10-scale car tops out near 20 m/s, brakes and accelerates
 /// at about 1 g and changes its acceleration within tens of milliseconds; the bounds leave a
 /// wide margin above that and keep every square in the cost finite and well scaled.
-inline constexpr double kMaxSpeed = 30.0;           ///< v_max, v_ref (m/s)
-inline constexpr double kMaxInitialSpeed = 60.0;    ///< measured ego.v (m/s)
-inline constexpr double kMaxAcceleration = 50.0;    ///< |a_min|, a_max (m/s²)
-inline constexpr double kMaxInitialAccel = 100.0;   ///< measured |ego.a| (m/s²)
-inline constexpr double kMaxJerk = 1000.0;          ///< |j_min|, j_max (m/s³)
-inline constexpr double kMinDt = 1e-3;              ///< dt (s)
-inline constexpr double kMaxDt = 1.0;               ///< dt (s)
-inline constexpr double kMaxWeight = 1e4;           ///< w_v, w_a, w_j, w_s
-inline constexpr double kMinJerkWeight = 1e-6;      ///< w_j: keeps the QP strictly convex
+inline constexpr double kMaxSpeed = 30.0;          ///< v_max, v_ref (m/s)
+inline constexpr double kMaxInitialSpeed = 60.0;   ///< measured ego.v (m/s)
+inline constexpr double kMaxAcceleration = 50.0;   ///< |a_min|, a_max (m/s²)
+inline constexpr double kMaxInitialAccel = 100.0;  ///< measured |ego.a| (m/s²)
+inline constexpr double kMaxJerk = 1000.0;         ///< |j_min|, j_max (m/s³)
+inline constexpr double kMinDt = 1e-3;             ///< dt (s)
+inline constexpr double kMaxDt = 1.0;              ///< dt (s)
+inline constexpr double kMaxWeight = 1e4;          ///< w_v, w_a, w_j, w_s
+inline constexpr double kMinJerkWeight = 1e-6;     ///< w_j: keeps the QP strictly convex
 /// Arc lengths and times: no quantity of a 1/10-scale car is this large (the planner solves
 /// relative to the ego, so a large but valid s costs no accuracy).
 inline constexpr double kMaxMagnitude = 1e12;

@@ -2,8 +2,7 @@
 
 namespace ddp::planner {
 
-EgoFrame::EgoFrame(const PlanningProblem& problem)
-    : original_(&problem), offset_(problem.ego.s) {
+EgoFrame::EgoFrame(const PlanningProblem& problem) : original_(&problem), offset_(problem.ego.s) {
   if (offset_ == 0.0) return;
   shifted_ = std::make_unique<PlanningProblem>(problem);
   shifted_->ego.s = 0.0;

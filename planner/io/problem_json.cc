@@ -128,7 +128,10 @@ PlanningProblem Convert(const json& doc) {
   const json& steps = Require(doc, "", "steps");
   if (!steps.is_number_integer()) throw ProblemError("steps", "must be an integer");
   const long long n = steps.get<long long>();
-  if (n < 1 || n > kMaxSteps) throw ProblemError("steps", "must be in 1.." + std::to_string(kMaxSteps));
+  // before the cast to int; ValidateProblem states the same range
+  if (n < 1 || n > kMaxSteps) {
+    throw ProblemError("steps", "must be in 1.." + std::to_string(kMaxSteps));
+  }
   p.horizon.steps = static_cast<int>(n);
 
   const json& ego = RequireObject(doc, "", "ego");

@@ -119,9 +119,8 @@ TEST(BasinsTest, ObstaclesThatConstrainNoStepCostNoBudget) {
   ASSERT_EQ(set.basins[0].decisions.size(), f.obstacles.size());
   EXPECT_EQ(set.basins[0].decisions.back(), Side::kAfter);
   // a tiny budget is not spent on them either
-  const BasinSet tight =
-      EnumerateBasins(f, kH, {0.0, 2.0, 0.0}, ComputeReachEnvelope(kH, {0.0, 2.0, 0.0}, kLim),
-                      {64, 1});
+  const BasinSet tight = EnumerateBasins(f, kH, {0.0, 2.0, 0.0},
+                                         ComputeReachEnvelope(kH, {0.0, 2.0, 0.0}, kLim), {64, 1});
   EXPECT_EQ(tight.basins.size(), 1u);
   EXPECT_EQ(tight.cut, 0);
 }

@@ -93,11 +93,11 @@ TEST(ProblemValidationTest, WeightsInsideAndOutsideTheirRanges) {
     double inside, outside;
   };
   const Case cases[] = {
-      {&Weights::v_ref, "v_ref", 0.0, -1e-9},       {&Weights::v_ref, "v_ref", kMaxSpeed, 31.0},
-      {&Weights::w_v, "w_v", 0.0, -1e-9},           {&Weights::w_v, "w_v", kMaxWeight, 1e4 + 1},
-      {&Weights::w_a, "w_a", 0.0, -1e-9},           {&Weights::w_a, "w_a", kMaxWeight, 1e300},
-      {&Weights::w_j, "w_j", kMinJerkWeight, 0.0},  {&Weights::w_j, "w_j", kMaxWeight, 1e5},
-      {&Weights::w_s, "w_s", 0.0, -0.1},            {&Weights::w_s, "w_s", kMaxWeight, 1e4 + 1},
+      {&Weights::v_ref, "v_ref", 0.0, -1e-9},      {&Weights::v_ref, "v_ref", kMaxSpeed, 31.0},
+      {&Weights::w_v, "w_v", 0.0, -1e-9},          {&Weights::w_v, "w_v", kMaxWeight, 1e4 + 1},
+      {&Weights::w_a, "w_a", 0.0, -1e-9},          {&Weights::w_a, "w_a", kMaxWeight, 1e300},
+      {&Weights::w_j, "w_j", kMinJerkWeight, 0.0}, {&Weights::w_j, "w_j", kMaxWeight, 1e5},
+      {&Weights::w_s, "w_s", 0.0, -0.1},           {&Weights::w_s, "w_s", kMaxWeight, 1e4 + 1},
   };
   for (const Case& c : cases) {
     Weights w;

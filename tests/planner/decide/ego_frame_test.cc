@@ -77,9 +77,8 @@ PlanningProblem RandomProblem(std::mt19937& rng) {
     const int k = static_cast<int>(u(rng) * 3);
     for (int o = 0; o < k; ++o) {
       const double t0 = u(rng) * 4, s0 = 1 + u(rng) * 10;
-      f.obstacles.push_back(StObstacle::Rectangle("a" + std::to_string(o), t0,
-                                                  t0 + 0.3 + u(rng) * 2, s0,
-                                                  s0 + 0.3 + u(rng) * 2));
+      f.obstacles.push_back(StObstacle::Rectangle(
+          "a" + std::to_string(o), t0, t0 + 0.3 + u(rng) * 2, s0, s0 + 0.3 + u(rng) * 2));
     }
     p.futures.push_back(std::move(f));
   }

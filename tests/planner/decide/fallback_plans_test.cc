@@ -39,7 +39,8 @@ TEST(FallbackPlansTest, AStartAtRestWithNegativeAccelerationHasOneRestStep) {
     for (int k = 0; k < kH.steps; ++k) {
       const EgoState next = JerkStep(b.At(k), b.j[k], kH.dt);
       const bool holds = std::abs(next.s - b.s[k + 1]) < 1e-9 &&
-                         std::abs(next.v - b.v[k + 1]) < 1e-9 && std::abs(next.a - b.a[k + 1]) < 1e-9;
+                         std::abs(next.v - b.v[k + 1]) < 1e-9 &&
+                         std::abs(next.a - b.a[k + 1]) < 1e-9;
       broken += holds ? 0 : 1;
       EXPECT_EQ(b.v[k + 1], 0.0) << k;
       EXPECT_EQ(b.a[k + 1], 0.0) << "a < 0 held at rest at step " << k + 1;

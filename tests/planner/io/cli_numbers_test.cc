@@ -13,8 +13,8 @@ namespace {
 TEST(CliNumbersTest, ParsesWholeFiniteNumbersOnly) {
   EXPECT_EQ(ParseFiniteDouble("0.25"), 0.25);
   EXPECT_EQ(ParseFiniteDouble("-1e3"), -1000.0);
-  for (const char* bad : {"nan", "NaN", "-nan", "inf", "-inf", "infinity", "1e999", "0.5x", "",
-                          " ", "0x"}) {
+  for (const char* bad :
+       {"nan", "NaN", "-nan", "inf", "-inf", "infinity", "1e999", "0.5x", "", " ", "0x"}) {
     EXPECT_FALSE(ParseFiniteDouble(bad).has_value()) << bad;
   }
 }
