@@ -61,40 +61,63 @@ struct Search {
   std::vector<Side> decisions;
   Eigen::VectorXd lbm, ubm;  // scratch
 
-  // Remaining subtrees at depth `depth` count as cut once the cap is reached.
-  void Recurse(size_t depth, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub) {
+  // One node of the depth-first search: a partial assignment of the first `depth` obstacles
+  // in `order`, its corridor, and which side of obstacle order[depth] to try next.
+  struct Node {
+    size_t depth;
+    Eigen::VectorXd lb, ub;
+    int next_side = 0;
+  };
+
+  // Visits a node: true when it is to be expanded. Remaining subtrees count as cut once the
+  // cap or the node budget is reached.
+  bool Visit(size_t depth, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub) {
     if (node_budget <= 0) {
       // dead ends can make the tree exponential with no basin at its leaves: bound the work
       ++out->cut;
-      return;
+      return false;
     }
     --node_budget;
     MakeMonotone(lb, ub, &lbm, &ubm);
-    if (!Viable(lbm, ubm, s0, *reach)) return;
+    if (!Viable(lbm, ubm, s0, *reach)) return false;
     if (depth == order.size()) {
       if (static_cast<int>(out->basins.size()) >= cap) {
         ++out->cut;
-        return;
+        return false;
       }
       for (const Basin& b : out->basins) {
-        if (b.lb == lbm && b.ub == ubm) return;  // same corridor through another assignment
+        if (b.lb == lbm && b.ub == ubm) return false;  // same corridor, another assignment
       }
       out->basins.push_back({lbm, ubm, decisions});
-      return;
+      return false;
     }
     if (static_cast<int>(out->basins.size()) >= cap) {
       ++out->cut;
-      return;
+      return false;
     }
-    const int o = order[depth];
-    const ObstacleSteps& os = (*sampled)[o];  // constrains a step, both sides viable alone
-    // yield first: when the cap cuts the search, the corridors kept are the ones that leave
-    // room to stop, the safe response a multi-future trunk most often has to keep open
-    for (Side side : {Side::kAfter, Side::kBefore}) {
-      Eigen::VectorXd lb2 = lb, ub2 = ub;
-      ApplySide(os, side, &lb2, &ub2);
+    return true;
+  }
+
+  // Depth-first from the root corridor, with an explicit stack: the depth is the number of
+  // branched obstacles (up to kMaxObstaclesTotal for `conservative`), too deep for recursion
+  // on a thread's stack, sanitizer builds included.
+  void Run(const Eigen::VectorXd& root_lb, const Eigen::VectorXd& root_ub) {
+    std::vector<Node> stack;
+    if (Visit(0, root_lb, root_ub)) stack.push_back({0, root_lb, root_ub});
+    while (!stack.empty()) {
+      Node& top = stack.back();
+      // yield first: when the cap cuts the search, the corridors kept are the ones that leave
+      // room to stop, the safe response a multi-future trunk most often has to keep open
+      if (top.next_side == 2) {
+        stack.pop_back();
+        continue;
+      }
+      const Side side = top.next_side++ == 0 ? Side::kAfter : Side::kBefore;
+      const int o = order[top.depth];
+      Node child{top.depth + 1, top.lb, top.ub};
+      ApplySide((*sampled)[o], side, &child.lb, &child.ub);
       decisions[o] = side;
-      Recurse(depth + 1, lb2, ub2);
+      if (Visit(child.depth, child.lb, child.ub)) stack.push_back(std::move(child));
     }
   }
 };
@@ -176,7 +199,7 @@ BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const Ego
   search.node_budget = options.node_budget;
   search.out = &out;
   search.decisions.assign(sampled.size(), Side::kAfter);
-  search.Recurse(0, root_lb, root_ub);
+  search.Run(root_lb, root_ub);
   // decisions of the branched obstacles back into input order, beside the decided ones
   for (Basin& b : out.basins) {
     std::vector<Side> all = decisions;
