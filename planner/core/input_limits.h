@@ -16,8 +16,8 @@ namespace ddp::planner {
 /// a few bands of N + 1 samples each) is about 30 kB at N = 50 and 0.6 MB at N = 1000.
 inline constexpr std::size_t kMaxProblemBytes = std::size_t{8} << 20;  // 8 MiB
 
-/// Nesting depth of the JSON document: the format itself needs 6 (document, futures, future,
-/// obstacles, obstacle, samples, sample is 7 levels of brackets counting the document).
+/// Nesting depth of the JSON document (brackets outside strings, the document's own counted):
+/// the format needs 7 (document, futures, future, obstacles, obstacle, samples, sample).
 inline constexpr int kMaxJsonDepth = 64;
 
 /// Steps N of the horizon (interfaces.md §1: 1..1000).
