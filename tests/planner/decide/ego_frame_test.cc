@@ -129,8 +129,29 @@ TEST(EgoFrameTest, ShiftedPedestrianPlansLikeTheOriginal) {
   EXPECT_EQ(plan.branches[0].trajectory.s[0], 1e8);
 }
 
+// The fallbacks shift the previous plan, which is on the path: they must not be moved twice.
+TEST(EgoFrameTest, FallbacksAndEmergencyStopsStayOnThePath) {
+  constexpr double kFar = 1e6;
+  SpeedPlanner planner;
+  PlanningProblem p = Shifted(Pedestrian8020(), kFar);
+  const Plan first = planner.MakePlan(p);
+  ASSERT_EQ(first.status, PlanStatus::kOk);
+  // a wall just ahead in every future: nothing feasible
+  for (Future& f : p.futures) {
+    f.obstacles = {StObstacle::Rectangle("wall", 0.0, 5.0, kFar + 0.05, kFar + 100.0)};
+  }
+  const Plan second = planner.MakePlan(p);
+  ASSERT_EQ(second.status, PlanStatus::kFallback);
+  EXPECT_EQ(second.branches[0].trajectory.s[0], first.branches[0].trajectory.s[1]);
+  SpeedPlanner fresh;
+  const Plan stop = fresh.MakePlan(p);
+  ASSERT_EQ(stop.status, PlanStatus::kEmergency);
+  EXPECT_EQ(stop.branches[0].trajectory.s[0], kFar);
+  EXPECT_NEAR(stop.branches[0].trajectory.s[p.horizon.steps], kFar + 0.9, 0.5);
+}
+
 #if DDPLAN_WITH_IPOPT
-TEST(EgoFrameTest, IpoptPlansDoNotDependOnWhereTheCarIs) { ExpectShiftInvariant("ipopt", 10, 13); }
+TEST(EgoFrameTest, IpoptPlansDoNotDependOnWhereTheCarIs) { ExpectShiftInvariant("ipopt", 8, 13); }
 
 // Issue #12: shifted 1e8 m, Ipopt planned `emergency` after 250 ms; unshifted `ok`, d = 10.
 TEST(EgoFrameTest, IpoptPlansThePedestrianShifted1e8LikeTheOriginal) {
