@@ -16,8 +16,8 @@ namespace ddp::planner {
 /// a few bands of N + 1 samples each) is about 30 kB at N = 50 and 0.6 MB at N = 1000.
 inline constexpr std::size_t kMaxProblemBytes = std::size_t{8} << 20;  // 8 MiB
 
-/// Nesting depth of the JSON document: the format itself needs 6 (document, futures, future,
-/// obstacles, obstacle, samples, sample is 7 levels of brackets counting the document).
+/// Nesting depth of the JSON document (brackets outside strings, the document's own counted):
+/// the format needs 7 (document, futures, future, obstacles, obstacle, samples, sample).
 inline constexpr int kMaxJsonDepth = 64;
 
 /// Steps N of the horizon (interfaces.md §1: 1..1000).
@@ -26,6 +26,11 @@ inline constexpr int kMaxSteps = 1000;
 /// Joint futures m of one problem. The shipped scenarios need at most 4 (five_agents.yaml);
 /// the twin caps its joint futures to this (twin side of issue #12).
 inline constexpr int kMaxFutures = 64;
+
+/// Futures × steps: the size of the multi-future QP (one branch of N steps per future), whose
+/// solves dominate the worst case. 64 futures at N = 250, or 16 at N = 1000; the shipped
+/// scenarios need 4 × 50.
+inline constexpr int kMaxFutureSteps = 16000;
 
 /// Obstacles of one future. A shipped future has at most a handful (one band per agent and
 /// crossing of the path); `conservative` merges every kept future's obstacles into one.

@@ -93,11 +93,11 @@ TEST(ProblemValidationTest, WeightsInsideAndOutsideTheirRanges) {
     double inside, outside;
   };
   const Case cases[] = {
-      {&Weights::v_ref, "v_ref", 0.0, -1e-9},       {&Weights::v_ref, "v_ref", kMaxSpeed, 31.0},
-      {&Weights::w_v, "w_v", 0.0, -1e-9},           {&Weights::w_v, "w_v", kMaxWeight, 1e4 + 1},
-      {&Weights::w_a, "w_a", 0.0, -1e-9},           {&Weights::w_a, "w_a", kMaxWeight, 1e300},
-      {&Weights::w_j, "w_j", kMinJerkWeight, 0.0},  {&Weights::w_j, "w_j", kMaxWeight, 1e5},
-      {&Weights::w_s, "w_s", 0.0, -0.1},            {&Weights::w_s, "w_s", kMaxWeight, 1e4 + 1},
+      {&Weights::v_ref, "v_ref", 0.0, -1e-9},      {&Weights::v_ref, "v_ref", kMaxSpeed, 31.0},
+      {&Weights::w_v, "w_v", 0.0, -1e-9},          {&Weights::w_v, "w_v", kMaxWeight, 1e4 + 1},
+      {&Weights::w_a, "w_a", 0.0, -1e-9},          {&Weights::w_a, "w_a", kMaxWeight, 1e300},
+      {&Weights::w_j, "w_j", kMinJerkWeight, 0.0}, {&Weights::w_j, "w_j", kMaxWeight, 1e5},
+      {&Weights::w_s, "w_s", 0.0, -0.1},           {&Weights::w_s, "w_s", kMaxWeight, 1e4 + 1},
   };
   for (const Case& c : cases) {
     Weights w;
@@ -184,6 +184,12 @@ TEST(ProblemValidationTest, FuturesAndProbabilities) {
   for (Future& f : p.futures) f.probability = 1.0 / kMaxFutures;
   EXPECT_NO_THROW(ValidateProblem(p));
   p.futures.push_back(p.futures.back());
+  ExpectProblemRejected(p, "futures");
+  // the QP's size: futures × steps
+  p.futures.pop_back();
+  p.horizon.steps = kMaxFutureSteps / kMaxFutures;
+  EXPECT_NO_THROW(ValidateProblem(p));
+  p.horizon.steps += 1;
   ExpectProblemRejected(p, "futures");
 }
 
