@@ -25,7 +25,8 @@ void MakeMonotone(const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, Eigen::V
 }
 
 // The corridor of one side of an obstacle (§III): passing before raises the lower bound to
-// s_hi at every constrained step, yielding lowers the upper bound to s_lo.
+// the pass bound at every constrained step, yielding lowers the upper bound to the yield
+// bound (StepIntervals: ±infinity where a step's window misses that side, a no-op here).
 void ApplySide(const ObstacleSteps& os, Side side, Eigen::VectorXd* lb, Eigen::VectorXd* ub) {
   for (size_t i = 0; i < os.steps.size(); ++i) {
     const int k = os.steps[i];
@@ -107,28 +108,12 @@ struct Search {
 
 }  // namespace
 
-ObstacleSteps SampleObstacle(const StObstacle& obstacle, const Horizon& horizon) {
-  ObstacleSteps out;
-  // clamp in double before converting: a span like t1 = 1e10 ("forever") must not overflow
-  const double n = horizon.steps;
-  const double first = std::clamp(std::ceil(obstacle.t_begin() / horizon.dt - 1e-9), 0.0, n + 1);
-  const double last = std::clamp(std::floor(obstacle.t_end() / horizon.dt + 1e-9), -1.0, n);
-  const int k_first = static_cast<int>(first);
-  const int k_last = static_cast<int>(last);
-  for (int k = k_first; k <= k_last; ++k) {
-    const std::optional<SInterval> iv = obstacle.BlockedAt(k * horizon.dt);
-    if (!iv) continue;
-    out.steps.push_back(k);
-    out.intervals.push_back(*iv);
-  }
-  return out;
-}
-
 BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const EgoState& x0,
-                         const ReachEnvelope& reach, const BasinOptions& options) {
+                         const Limits& limits, const ReachEnvelope& reach,
+                         const BasinOptions& options) {
   std::vector<ObstacleSteps> sampled;
   sampled.reserve(future.obstacles.size());
-  for (const StObstacle& o : future.obstacles) sampled.push_back(SampleObstacle(o, horizon));
+  for (const StObstacle& o : future.obstacles) sampled.push_back(StepIntervals(o, horizon, limits));
 
   BasinSet out;
   const Eigen::VectorXd free_lb = Eigen::VectorXd::Constant(horizon.steps + 1, -kInf);

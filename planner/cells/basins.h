@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "planner/cells/obstacle_steps.h"
 #include "planner/cells/reachability.h"
 #include "planner/core/limits.h"
 #include "planner/core/plan.h"
@@ -31,15 +32,6 @@ struct BasinSet {
   int cut = 0;
 };
 
-/// Per-step blocked intervals of one obstacle (std::nullopt where it constrains no step).
-struct ObstacleSteps {
-  std::vector<int> steps;
-  std::vector<SInterval> intervals;
-};
-
-/// The steps k = 0..N with k·dt inside the obstacle's time span and their intervals.
-ObstacleSteps SampleObstacle(const StObstacle& obstacle, const Horizon& horizon);
-
 struct BasinOptions {
   int cap = 64;              ///< at most this many basins per future
   long node_budget = 20000;  ///< at most this many partial assignments visited per future
@@ -47,10 +39,13 @@ struct BasinOptions {
 
 /// Depth-first enumeration of the basins of one future. Obstacles are branched in order of
 /// their first constrained step, which lets pruning cut early, "after" (yield) before
-/// "before", so a capped enumeration keeps the corridors that can stop. Bounds in the result
-/// are monotone: lb is the running max forward, ub the running min backward.
+/// "before", so a capped enumeration keeps the corridors that can stop. Each obstacle bounds
+/// the steps as StepIntervals says (continuous time; `limits` gives its sub-step rollback).
+/// Bounds in the result are monotone: lb is the running max forward, ub the running min
+/// backward.
 BasinSet EnumerateBasins(const Future& future, const Horizon& horizon, const EgoState& x0,
-                         const ReachEnvelope& reach, const BasinOptions& options = {});
+                         const Limits& limits, const ReachEnvelope& reach,
+                         const BasinOptions& options = {});
 
 /// Finite corridor for the approximate profile: the basin clipped to the reach envelope.
 void ClipToReach(const Basin& basin, const ReachEnvelope& reach, Eigen::VectorXd* lb,

@@ -98,7 +98,7 @@ struct FutureBasins {
 
 FutureBasins BasinsOf(const Future& f, const PlanningProblem& p, const ReachEnvelope& reach,
                       const BasinOptions& opts, PlanStats* stats) {
-  BasinSet set = EnumerateBasins(f, p.horizon, p.ego, reach, opts);
+  BasinSet set = EnumerateBasins(f, p.horizon, p.ego, p.limits, reach, opts);
   FutureBasins out;
   for (Basin& b : set.basins) {
     Eigen::VectorXd lb, ub;
@@ -210,8 +210,8 @@ PlanBranch MakeBranch(const Future& f, double prob, std::vector<Side> decisions,
 
 // A branch for future `f` that follows `traj`, its sides classified after the fact.
 PlanBranch ClassifiedBranch(const Future& f, double prob, const BranchTrajectory& traj,
-                            const Horizon& h, bool dropped = false) {
-  return MakeBranch(f, prob, ClassifySides(traj, f, h), traj, dropped);
+                            const PlanningProblem& p, bool dropped = false) {
+  return MakeBranch(f, prob, ClassifySides(traj, f, p.horizon, p.limits), traj, dropped);
 }
 
 double PlanCost(const planner::Plan& plan, const Weights& w) {
@@ -289,7 +289,7 @@ std::vector<PlanBranch> SolvedBranches(const PlanningProblem& p, const Kept& kep
     const int k = KeptPosition(kept, i);
     if (k < 0) {
       const size_t src = p.planner == PlannerKind::kMulti ? best_kept : 0;
-      branches.push_back(ClassifiedBranch(p.futures[i], 0.0, traj[src], p.horizon, true));
+      branches.push_back(ClassifiedBranch(p.futures[i], 0.0, traj[src], p, true));
     } else if (p.planner == PlannerKind::kMulti) {
       branches.push_back(MakeBranch(p.futures[i], kept.prob[k], decisions_of(k), traj[k]));
     } else {
@@ -309,13 +309,12 @@ std::vector<PlanBranch> SharedBranches(const PlanningProblem& p, const Kept& kep
                                        const BranchTrajectory& traj) {
   std::vector<PlanBranch> branches;
   if (p.planner == PlannerKind::kMostLikely) {
-    branches.push_back(ClassifiedBranch(p.futures[planned.most_probable], 1.0, traj, p.horizon));
+    branches.push_back(ClassifiedBranch(p.futures[planned.most_probable], 1.0, traj, p));
     return branches;
   }
   for (size_t i = 0; i < p.futures.size(); ++i) {
     const int k = KeptPosition(kept, i);
-    branches.push_back(
-        ClassifiedBranch(p.futures[i], k < 0 ? 0.0 : kept.prob[k], traj, p.horizon, k < 0));
+    branches.push_back(ClassifiedBranch(p.futures[i], k < 0 ? 0.0 : kept.prob[k], traj, p, k < 0));
   }
   return branches;
 }
@@ -323,11 +322,12 @@ std::vector<PlanBranch> SharedBranches(const PlanningProblem& p, const Kept& kep
 }  // namespace
 
 std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
-                                const Horizon& horizon) {
+                                const Horizon& horizon, const Limits& limits) {
   constexpr double kTol = 1e-4;  // interfaces.md §2 tolerance
   std::vector<Side> sides;
   for (const StObstacle& o : future.obstacles) {
-    const ObstacleSteps os = SampleObstacle(o, horizon);
+    // the same per-step bounds the basins gave the QP (continuous time)
+    const ObstacleSteps os = StepIntervals(o, horizon, limits);
     bool before = true, after = true;
     for (size_t i = 0; i < os.steps.size(); ++i) {
       const double s = trajectory.s[os.steps[i]];

@@ -69,8 +69,9 @@ class SpeedPlanner final {
 };
 
 /// After-the-fact side of every obstacle of `future` for a trajectory (kNone where it meets
-/// the obstacle): used for branches that were not planned to a side.
+/// the obstacle), against the same per-step bounds the planner plans with (StepIntervals):
+/// used for branches that were not planned to a side.
 std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
-                                const Horizon& horizon);
+                                const Horizon& horizon, const Limits& limits);
 
 }  // namespace ddp::planner

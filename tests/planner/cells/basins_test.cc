@@ -11,7 +11,7 @@ const Horizon kH{0.1, 50};
 const Limits kLim{3.0, -3.0, 2.0, -10.0, 10.0};
 
 BasinSet Enumerate(const Future& f, EgoState x0 = {0.0, 1.5, 0.0}, int cap = 64) {
-  return EnumerateBasins(f, kH, x0, ComputeReachEnvelope(kH, x0, kLim), {cap});
+  return EnumerateBasins(f, kH, x0, kLim, ComputeReachEnvelope(kH, x0, kLim), {cap});
 }
 
 TEST(BasinsTest, NoObstacleGivesOneUnboundedBasin) {
@@ -28,13 +28,15 @@ TEST(BasinsTest, ReachableObstacleGivesBeforeAndAfter) {
   ASSERT_EQ(set.basins.size(), 2u);
   EXPECT_EQ(set.basins[0].decisions[0], Side::kAfter);  // yield is enumerated first
   EXPECT_EQ(set.basins[1].decisions[0], Side::kBefore);
-  // "after": s ≤ 3 until t = 3 s, and by monotonicity before it as well
-  EXPECT_DOUBLE_EQ(set.basins[0].ub[0], 3.0);
-  EXPECT_DOUBLE_EQ(set.basins[0].ub[30], 3.0);
+  // "after": s ≤ 3 until t = 3 s, and by monotonicity before it as well; tightened by the
+  // sub-step rollback δ (obstacle_steps.h) so that s(t) holds between the steps too
+  const double delta = SubStepRollback(kH, kLim);
+  EXPECT_DOUBLE_EQ(set.basins[0].ub[0], 3.0 - delta);
+  EXPECT_DOUBLE_EQ(set.basins[0].ub[30], 3.0 - delta);
   EXPECT_TRUE(std::isinf(set.basins[0].ub[31]));
   // "before": s ≥ 4 from t = 2 s on, by monotonicity also after the obstacle is gone
-  EXPECT_DOUBLE_EQ(set.basins[1].lb[20], 4.0);
-  EXPECT_DOUBLE_EQ(set.basins[1].lb[50], 4.0);
+  EXPECT_DOUBLE_EQ(set.basins[1].lb[20], 4.0 + delta);
+  EXPECT_DOUBLE_EQ(set.basins[1].lb[50], 4.0 + delta);
 }
 
 TEST(BasinsTest, UnreachableSidesArePruned) {
@@ -104,23 +106,6 @@ TEST(BasinsTest, DeadEndsAreBoundedByTheNodeBudget) {
   const BasinSet none = Enumerate(f, {0.0, 1.5, 0.0}, 64);
   EXPECT_TRUE(none.basins.empty());
   EXPECT_EQ(none.cut, 0);
-}
-
-TEST(BasinsTest, HugeTimeSpansStillConstrainTheHorizon) {
-  // t1 = 1e10 s ("forever") must not overflow the step index and vanish
-  const ObstacleSteps os = SampleObstacle(StObstacle::Rectangle("a", 0.5, 1e10, 3.0, 5.0), kH);
-  ASSERT_FALSE(os.steps.empty());
-  EXPECT_EQ(os.steps.front(), 5);
-  EXPECT_EQ(os.steps.back(), kH.steps);
-  EXPECT_TRUE(SampleObstacle(StObstacle::Rectangle("a", -1e10, -1e9, 3.0, 5.0), kH).steps.empty());
-}
-
-TEST(BasinsTest, SampleObstacleCoversStepsInItsSpanInclusive) {
-  const ObstacleSteps os = SampleObstacle(StObstacle::Rectangle("a", 0.3, 0.5, 1.0, 2.0), kH);
-  ASSERT_EQ(os.steps.size(), 3u);
-  EXPECT_EQ(os.steps.front(), 3);
-  EXPECT_EQ(os.steps.back(), 5);
-  EXPECT_TRUE(SampleObstacle(StObstacle::Rectangle("a", 9.0, 9.5, 1.0, 2.0), kH).steps.empty());
 }
 
 }  // namespace
