@@ -16,17 +16,20 @@ namespace ddp::planner {
 enum class Side {
   kBefore,  ///< the ego passes first: s_k ≥ s_hi at every constrained step
   kAfter,   ///< the ego yields: s_k ≤ s_lo at every constrained step
-  kNone,    ///< neither holds: only in fallback, emergency and dropped branches, which are
-            ///< classified after the fact rather than planned to a side
+  kNone,    ///< neither holds: only in branches classified after the fact rather than
+            ///< planned to a side (emergency, dropped, and a rest wait whose car stands
+            ///< inside an obstacle it cannot leave; a fallback never has one)
 };
 
 /// "before", "after", "none".
 const char* ToString(Side side);
 
 enum class PlanStatus {
-  kOk,         ///< a solved plan
-  kFallback,   ///< the previous plan's most probable branch, shifted one step
-  kEmergency,  ///< a jerk-limited stop at a_min: nothing feasible was found
+  kOk,         ///< a solved plan, or waiting at rest where moving is infeasible (stats.rest_wait)
+  kFallback,   ///< a branch of the previous plan, shifted one step, that still avoids the
+               ///< current obstacles of the revealed (most probable) future
+  kEmergency,  ///< a jerk-limited stop at a_min: nothing feasible was found and no branch of
+               ///< the previous plan still serves the revealed future
 };
 
 /// "ok", "fallback", "emergency".
@@ -52,6 +55,7 @@ struct PlanStats {
   std::vector<std::string> dropped_futures;  ///< below the probability floor
   std::string solver;                        ///< QP backend used
   int reveal_step = 0;                       ///< the step nearest the reveal time (search mode)
+  bool rest_wait = false;  ///< an ok plan that holds the car at rest: no QP was feasible from rest
 };
 
 struct Plan {

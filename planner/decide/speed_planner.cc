@@ -265,6 +265,13 @@ int KeptPosition(const Kept& kept, size_t i) {
   return it == kept.index.end() ? -1 : static_cast<int>(it - kept.index.begin());
 }
 
+// The future a fallback must still serve: the most probable kept one (for conservative, the
+// union it plans for), the future the beliefs take as revealed.
+const Future& RevealedFuture(const PlanningProblem& p, const PlannedFutures& planned) {
+  return p.planner == PlannerKind::kConservative ? planned.futures.front()
+                                                 : p.futures[planned.most_probable];
+}
+
 // The branches of a solved plan: most_likely's one branch, or one per input future in input
 // order (multi: each kept future its own branch; conservative: all share the one trajectory,
 // each with the sides of its own obstacles; dropped futures follow the most probable branch).
@@ -377,10 +384,19 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& p) {
     plan.decision_step = planned.futures.size() == 1 ? p.horizon.steps : best->result.decision_step;
     plan.branches = SolvedBranches(p, kept, planned, fb, *best);
     consecutive_fallbacks_ = 0;
-  } else {
-    plan.status = PlanStatus::kEmergency;
+  } else if (p.ego.v <= options_.rest_speed && p.ego.a <= options_.rest_accel) {
+    // at rest and moving is infeasible: holding still is the plan (the car cannot reverse,
+    // and standing is what braking would end in), a valid `ok` plan rather than a fallback
+    // or an emergency; its sides are classified after the fact
+    plan.status = PlanStatus::kOk;
+    plan.stats.rest_wait = true;
     plan.decision_step = p.horizon.steps;
-    plan.branches = SharedBranches(p, kept, planned, FallbackTrajectory(p, &plan.status));
+    plan.branches = SharedBranches(p, kept, planned, EmergencyStop(p.ego, p.horizon, p.limits));
+    consecutive_fallbacks_ = 0;
+  } else {
+    plan.decision_step = p.horizon.steps;
+    const BranchTrajectory traj = FallbackTrajectory(p, RevealedFuture(p, planned), &plan.status);
+    plan.branches = SharedBranches(p, kept, planned, traj);
   }
   plan.cost = PlanCost(plan, p.weights);
   plan.stats.solve_ms =
@@ -389,23 +405,38 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& p) {
   return plan;
 }
 
-BranchTrajectory SpeedPlanner::FallbackTrajectory(const PlanningProblem& p, PlanStatus* status) {
-  // nothing feasible: the previous plan's most probable branch shifted, else brake
+BranchTrajectory SpeedPlanner::FallbackTrajectory(const PlanningProblem& p, const Future& revealed,
+                                                  PlanStatus* status) {
+  // the paper's backup plan (§IV-A: "the previous most probable solution"), but only while
+  // it is still safe: a branch of the previous plan, shifted to now, is used only if it
+  // avoids every current obstacle of the revealed future over the whole horizon (the same
+  // continuous-time test the planner plans with); the previous plan's branch for that future
+  // first, then the others by probability. None: brake at once.
   const bool can_shift = previous_ && previous_->status != PlanStatus::kEmergency &&
                          previous_->horizon.steps == p.horizon.steps &&
                          previous_->horizon.dt == p.horizon.dt &&
                          consecutive_fallbacks_ < options_.max_consecutive_fallbacks;
-  if (!can_shift) {
-    *status = PlanStatus::kEmergency;
-    return EmergencyStop(p.ego, p.horizon, p.limits);
+  if (can_shift) {
+    std::vector<const PlanBranch*> order;
+    for (const PlanBranch& b : previous_->branches) {
+      if (!b.dropped) order.push_back(&b);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](const PlanBranch* a, const PlanBranch* b) {
+      const bool ra = a->future == revealed.name, rb = b->future == revealed.name;
+      if (ra != rb) return ra;
+      return a->probability > b->probability;
+    });
+    for (const PlanBranch* b : order) {
+      BranchTrajectory shifted = ShiftOneStep(b->trajectory, p.horizon, p.limits);
+      const std::vector<Side> sides = ClassifySides(shifted, revealed, p.horizon, p.limits);
+      if (std::find(sides.begin(), sides.end(), Side::kNone) != sides.end()) continue;
+      *status = PlanStatus::kFallback;
+      ++consecutive_fallbacks_;
+      return shifted;
+    }
   }
-  const PlanBranch* src = &previous_->branches.front();
-  for (const PlanBranch& b : previous_->branches) {
-    if (!b.dropped && b.probability > src->probability) src = &b;
-  }
-  *status = PlanStatus::kFallback;
-  ++consecutive_fallbacks_;
-  return ShiftOneStep(src->trajectory, p.horizon, p.limits);
+  *status = PlanStatus::kEmergency;
+  return EmergencyStop(p.ego, p.horizon, p.limits);
 }
 
 }  // namespace ddp::planner

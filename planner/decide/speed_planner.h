@@ -34,6 +34,10 @@ struct PlannerOptions {
   int max_problems = 16;
   /// After this many fallbacks in a row the planner brakes (the shifted plan runs out).
   int max_consecutive_fallbacks = 10;
+  /// The car counts as at rest (a rest wait instead of a fallback or an emergency when nothing
+  /// is feasible) at a speed and an acceleration no larger than these.
+  double rest_speed = 0.01;  ///< m/s
+  double rest_accel = 0.01;  ///< m/s²
 };
 
 /// Stateful only in what the world makes stateful: the previous plan (for the fallback) and
@@ -59,8 +63,11 @@ class SpeedPlanner final {
   const PlannerOptions& options() const { return options_; }
 
  private:
-  // The trajectory when no QP is feasible; sets *status to kFallback or kEmergency.
-  BranchTrajectory FallbackTrajectory(const PlanningProblem& problem, PlanStatus* status);
+  // The trajectory when no QP is feasible and the car is moving: a branch of the previous
+  // plan, shifted, that avoids every current obstacle of `revealed` (kFallback), else the
+  // jerk-limited stop (kEmergency). Sets *status.
+  BranchTrajectory FallbackTrajectory(const PlanningProblem& problem, const Future& revealed,
+                                      PlanStatus* status);
 
   PlannerOptions options_;
   std::unique_ptr<QpSolver> solver_;

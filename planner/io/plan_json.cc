@@ -30,6 +30,7 @@ nlohmann::json PlanToJson(const Plan& plan) {
   stats["solver"] = plan.stats.solver;
   stats["reveal_step"] = plan.stats.reveal_step;
   stats["dropped_futures"] = plan.stats.dropped_futures;
+  stats["rest_wait"] = plan.stats.rest_wait;
   j["stats"] = stats;
   nlohmann::json branches = nlohmann::json::array();
   for (const PlanBranch& b : plan.branches) {

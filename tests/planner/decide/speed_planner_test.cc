@@ -211,19 +211,90 @@ TEST(SpeedPlannerTest, FuturesBelowTheFloorAreDroppedAndSaidSo) {
   ExpectValid(p, plan);
 }
 
-TEST(SpeedPlannerTest, FallbackShiftsThePreviousPlanThenEmergencyBrakes) {
+// A fallback is the previous plan shifted only while it still avoids the current obstacles:
+// here the measured state jumped into an obstacle (no basin holds s_0) that the previous
+// plan's own path stays clear of.
+TEST(SpeedPlannerTest, FallbackShiftsThePreviousPlanWhileItStillAvoidsTheObstacles) {
   SpeedPlanner planner;
   const PlanningProblem ok = ProblemFromJson(PedestrianProblem());
   const Plan first = planner.MakePlan(ok);
   ASSERT_EQ(first.status, PlanStatus::kOk);
-  json blocked = PedestrianProblem();
-  blocked["futures"][0]["obstacles"] = {Rect("wall", 0.0, 5.0, 0.05, 100.0)};
-  const PlanningProblem bad = ProblemFromJson(blocked);
+  json jumped = PedestrianProblem();
+  jumped["ego"]["s"] = 8.0;
+  jumped["futures"][0]["obstacles"] = {Rect("a", 0.0, 0.3, 7.9, 8.1)};
+  const PlanningProblem bad = ProblemFromJson(jumped);
   const Plan second = planner.MakePlan(bad);
   EXPECT_EQ(second.status, PlanStatus::kFallback);
   EXPECT_DOUBLE_EQ(second.branches[0].trajectory.s[0], first.branches[0].trajectory.s[1]);
+  EXPECT_EQ(second.branches[0].decisions[0], Side::kAfter);
   SpeedPlanner fresh;
   EXPECT_EQ(fresh.MakePlan(bad).status, PlanStatus::kEmergency);
+}
+
+// Issue #9: an obstacle appears across the previous plan (here most_likely's full-speed plan
+// for "walks_on", and then the pedestrian crosses right ahead): braking starts in that very
+// cycle; the stale plan is not replayed.
+TEST(SpeedPlannerTest, AnObstacleAcrossThePreviousPlanBrakesInThatCycle) {
+  for (const char* kind : {"most_likely", "multi", "conservative"}) {
+    SpeedPlanner planner;
+    json p = PedestrianProblem();
+    p["planner"] = kind;
+    p["futures"][1]["obstacles"] = json::array();  // nothing to yield to yet
+    const Plan first = planner.MakePlan(ProblemFromJson(p));
+    ASSERT_EQ(first.status, PlanStatus::kOk) << kind;
+    const BranchTrajectory& went = first.branches[0].trajectory;
+    ASSERT_GT(went.v[1], 1.9) << kind;
+    // next cycle: the car is where the plan said; a pedestrian is on the road 0.4 m ahead,
+    // closer than any stop from 2 m/s, and the crossing is now the likely future
+    json q = p;
+    q["ego"] = {{"s", went.s[1]}, {"v", went.v[1]}, {"a", went.a[1]}};
+    q["futures"][0]["probability"] = 0.1;
+    q["futures"][1]["probability"] = 0.9;
+    q["futures"][1]["obstacles"] = {Rect("ped", 0.0, 3.0, went.s[1] + 0.4, went.s[1] + 1.0)};
+    const Plan second = planner.MakePlan(ProblemFromJson(q));
+    EXPECT_EQ(second.status, PlanStatus::kEmergency) << kind;
+    const BranchTrajectory& brake = second.branches[0].trajectory;
+    EXPECT_DOUBLE_EQ(brake.s[0], went.s[1]) << kind;  // from the measured state, not stale
+    EXPECT_LT(brake.j[0], 0.0) << kind;               // braking from the first step
+    EXPECT_LT(brake.a[1], went.a[1]) << kind;
+    for (int k = 1; k <= second.horizon.steps; ++k) EXPECT_LE(brake.v[k], brake.v[k - 1]);
+  }
+}
+
+// Issue #9: a car standing still inside an obstacle (an agent within the margin) cannot move
+// and need not: holding still is an `ok` plan, cycle after cycle, until the way is free.
+TEST(SpeedPlannerTest, WaitingAtRestWhereMovingIsInfeasibleIsAnOkPlan) {
+  for (const char* kind : {"multi", "most_likely", "conservative"}) {
+    SpeedPlanner planner;
+    json p = PedestrianProblem();
+    p["planner"] = kind;
+    p["ego"] = {{"s", 3.0}, {"v", 0.0}, {"a", 0.0}};
+    p["futures"][0]["obstacles"] = {Rect("ped", 0.0, 1.5, 2.8, 3.6)};
+    p["futures"][1]["obstacles"] = {Rect("ped", 0.0, 2.5, 2.8, 3.6)};
+    for (int cycle = 0; cycle < 3; ++cycle) {
+      const Plan plan = planner.MakePlan(ProblemFromJson(p));
+      EXPECT_EQ(plan.status, PlanStatus::kOk) << kind;
+      EXPECT_TRUE(plan.stats.rest_wait) << kind;
+      for (const PlanBranch& b : plan.branches) {
+        EXPECT_EQ(b.trajectory.s.maxCoeff(), 3.0) << kind;
+        EXPECT_EQ(b.trajectory.v.maxCoeff(), 0.0) << kind;
+        EXPECT_EQ(b.decisions[0], Side::kNone) << kind;  // it stands inside: said so
+      }
+    }
+    // the way is free: the plan moves again
+    p["futures"][0]["obstacles"] = json::array();
+    p["futures"][1]["obstacles"] = json::array();
+    const Plan go = planner.MakePlan(ProblemFromJson(p));
+    EXPECT_EQ(go.status, PlanStatus::kOk) << kind;
+    EXPECT_FALSE(go.stats.rest_wait) << kind;
+    EXPECT_GT(go.branches[0].trajectory.v[10], 0.5) << kind;
+  }
+  // moving (not at rest) into the same obstacle is an emergency, not a wait
+  json moving = PedestrianProblem();
+  moving["ego"] = {{"s", 3.0}, {"v", 0.5}, {"a", 0.0}};
+  moving["futures"][0]["obstacles"] = {Rect("ped", 0.0, 1.5, 2.8, 3.6)};
+  SpeedPlanner planner;
+  EXPECT_EQ(planner.MakePlan(ProblemFromJson(moving)).status, PlanStatus::kEmergency);
 }
 
 // Found in review: a reveal time beyond int range collapsed the trunk to d = 0.
@@ -309,6 +380,7 @@ TEST(SpeedPlannerTest, RandomProblemsGiveValidPlans) {
       EXPECT_EQ(plan["status"], "emergency");  // a fresh planner has no plan to fall back on
       continue;
     }
+    if (plan["stats"]["rest_wait"].get<bool>()) continue;  // sides after the fact, by design
     ++ok;
     const auto errors = testing::CheckPlan(p, plan);
     ASSERT_TRUE(errors.empty()) << "case " << c << ": " << errors.front() << "\n" << p.dump();
