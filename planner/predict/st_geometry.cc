@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -109,7 +110,8 @@ bool PieceInterval(const Piece& piece, const EgoShape& e, const AgentBox& a, dou
   return *s_lo <= *s_hi;
 }
 
-// Per-pose work shared by BlockedInterval and ObstaclesFromTrajectory over a set of pieces.
+// Per-pose work shared by BlockedInterval, SweptInterval and ObstaclesFromTrajectory over a
+// set of pieces.
 class PoseTester {
  public:
   PoseTester(const Footprint& ego, const Footprint& agent, double margin)
@@ -123,23 +125,57 @@ class PoseTester {
   // Largest distance between the ego's reference point and the agent's pose at any contact.
   double reach() const { return reach_; }
 
-  std::optional<SInterval> Blocked(const std::vector<Piece>& pieces, const Pose2& pose) const {
-    const Eigen::Vector2d q(pose.x, pose.y);
-    bool have_box = false;
+  // The inflated agent rectangle at one pose.
+  AgentBox BoxAt(const Pose2& pose) const {
     AgentBox box;
+    box.v = Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading));
+    box.w = Eigen::Vector2d(-box.v.y(), box.v.x());
+    box.center = Eigen::Vector2d(pose.x, pose.y) + agent_offset_ * box.v;
+    box.half_length = agent_half_length_;
+    box.half_width = agent_half_width_;
+    return box;
+  }
+
+  // A rectangle that holds the inflated agent at every instant between poses a and b, when
+  // between them its centre moves along a route that turns one way by the heading change
+  // θ = |b − a| (< 150°) and its heading stays between theirs: the centre stays within
+  // (c/2)·tan(θ/2) of the chord c between the two centres (the apex of the triangle the
+  // tangents at both ends make with the chord), and turning by at most θ/2 from the middle
+  // heading widens the rectangle by its other half extent times θ/2 (sin x ≤ x, cos x ≤ 1).
+  AgentBox SweptBox(const Pose2& a, const Pose2& b) const {
+    const AgentBox ba = BoxAt(a), bb = BoxAt(b);
+    const double dh = std::remainder(b.heading - a.heading, 2 * std::numbers::pi);
+    const double phi = std::abs(dh) / 2;
+    const Pose2 mid{0, 0, a.heading + dh / 2};
+    AgentBox box = BoxAt(mid);
+    box.center = 0.5 * (ba.center + bb.center);
+    const Eigen::Vector2d d = bb.center - ba.center;
+    const double dev =
+        0.5 * d.norm() * std::tan(std::min(phi, kMaxHalfTurn)) + std::abs(agent_offset_) * phi;
+    box.half_length =
+        agent_half_length_ + agent_half_width_ * phi + 0.5 * std::abs(d.dot(box.v)) + dev;
+    box.half_width =
+        agent_half_width_ + agent_half_length_ * phi + 0.5 * std::abs(d.dot(box.w)) + dev;
+    return box;
+  }
+
+  // Largest distance between the ego's reference point and `box`'s centre at any contact.
+  double ReachOf(const AgentBox& box) const {
+    return ego_.reach + std::hypot(box.half_length, box.half_width) + 4 * kSlack;
+  }
+
+  std::optional<SInterval> Blocked(const std::vector<Piece>& pieces, const Pose2& pose) const {
+    return Blocked(pieces, BoxAt(pose));
+  }
+
+  std::optional<SInterval> Blocked(const std::vector<Piece>& pieces, const AgentBox& box) const {
+    const Eigen::Vector2d& q = box.center;
+    const double reach = ReachOf(box);
     double lo = kInf, hi = -kInf;
     for (const Piece& piece : pieces) {
-      // bounding-circle rejection: closest reference point of the piece to the pose
+      // bounding-circle rejection: closest reference point of the piece to the box's centre
       const double s = std::clamp(piece.c + (q - piece.p).dot(piece.u), piece.s_min, piece.s_max);
-      if ((piece.p + (s - piece.c) * piece.u - q).squaredNorm() > reach_ * reach_) continue;
-      if (!have_box) {
-        box.v = Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading));
-        box.w = Eigen::Vector2d(-box.v.y(), box.v.x());
-        box.center = q + agent_offset_ * box.v;
-        box.half_length = agent_half_length_;
-        box.half_width = agent_half_width_;
-        have_box = true;
-      }
+      if ((piece.p + (s - piece.c) * piece.u - q).squaredNorm() > reach * reach) continue;
       double a, b;
       if (PieceInterval(piece, ego_, box, &a, &b)) {
         lo = std::min(lo, a);  // hull of the pieces' intervals
@@ -151,12 +187,29 @@ class PoseTester {
   }
 
  private:
+  // beyond a turn of 150° between two samples the chord bound is capped (see SweptBox)
+  static constexpr double kMaxHalfTurn = 75.0 * std::numbers::pi / 180.0;
+
   EgoShape ego_;
   double agent_half_length_;
   double agent_half_width_;
   double agent_offset_;
   double reach_;
 };
+
+std::optional<SInterval> Hull(const std::optional<SInterval>& a,
+                              const std::optional<SInterval>& b) {
+  if (!a) return b;
+  if (!b) return a;
+  return SInterval{std::min(a->lo, b->lo), std::max(a->hi, b->hi)};
+}
+
+std::vector<Piece> AllPieces(const Path& path) {
+  std::vector<Piece> pieces;
+  pieces.reserve(PieceCount(path));
+  for (int i = 0; i < PieceCount(path); ++i) pieces.push_back(MakePiece(path, i));
+  return pieces;
+}
 
 void RequireFootprint(const Footprint& f, const std::string& name) {
   if (!(std::isfinite(f.length) && f.length > 0)) {
@@ -190,10 +243,16 @@ std::optional<SInterval> BlockedInterval(const Path& ego_path, const Footprint& 
   RequireCommon(ego, agent_footprint, margin);
   if (!PoseFinite(agent)) throw std::invalid_argument("agent pose is not finite");
   const PoseTester tester(ego, agent_footprint, margin);
-  std::vector<Piece> pieces;
-  pieces.reserve(PieceCount(ego_path));
-  for (int i = 0; i < PieceCount(ego_path); ++i) pieces.push_back(MakePiece(ego_path, i));
-  return tester.Blocked(pieces, agent);
+  return tester.Blocked(AllPieces(ego_path), agent);
+}
+
+std::optional<SInterval> SweptInterval(const Path& ego_path, const Footprint& ego, const Pose2& a,
+                                       const Pose2& b, const Footprint& agent_footprint,
+                                       double margin) {
+  RequireCommon(ego, agent_footprint, margin);
+  if (!PoseFinite(a) || !PoseFinite(b)) throw std::invalid_argument("agent pose is not finite");
+  const PoseTester tester(ego, agent_footprint, margin);
+  return tester.Blocked(AllPieces(ego_path), tester.SweptBox(a, b));
 }
 
 std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Footprint& ego,
@@ -201,7 +260,6 @@ std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Foot
                                                 const Footprint& agent_footprint, double margin,
                                                 const std::string& agent_name) {
   RequireCommon(ego, agent_footprint, margin);
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf), hi = Eigen::Vector2d::Constant(-kInf);
   for (size_t j = 0; j < agent.size(); ++j) {
     const TimedPose& tp = agent[j];
     const auto fail = [j](const char* what) {
@@ -210,61 +268,55 @@ std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Foot
     if (!std::isfinite(tp.t)) fail(".t is not finite");
     if (j > 0 && !(tp.t > agent[j - 1].t)) fail(".t is not after the previous sample");
     if (!PoseFinite(tp.pose)) fail(".pose is not finite");
-    lo = lo.cwiseMin(Eigen::Vector2d(tp.pose.x, tp.pose.y));
-    hi = hi.cwiseMax(Eigen::Vector2d(tp.pose.x, tp.pose.y));
   }
   std::vector<StObstacle> out;
   if (agent.empty()) return out;
 
-  // keep only the pieces of the path that come within reach of the trajectory's bounding box,
-  // then, per run of kChunk samples, those within reach of that run's box
+  // the rectangle that holds the agent over each step between samples; with one sample, the
+  // instant itself
   const PoseTester tester(ego, agent_footprint, margin);
-  const double reach = tester.reach();
-  struct Near {
-    Piece piece;
-    Eigen::Vector2d lo, hi;
-  };
-  std::vector<Near> near;
+  std::vector<AgentBox> boxes;
+  if (agent.size() == 1) boxes.push_back(tester.BoxAt(agent[0].pose));
+  for (size_t j = 0; j + 1 < agent.size(); ++j) {
+    boxes.push_back(tester.SweptBox(agent[j].pose, agent[j + 1].pose));
+  }
+  // keep only the pieces of the path that come within reach of some box
+  Eigen::Vector2d blo = Eigen::Vector2d::Constant(kInf), bhi = Eigen::Vector2d::Constant(-kInf);
+  double reach = 0.0;
+  for (const AgentBox& box : boxes) {
+    blo = blo.cwiseMin(box.center);
+    bhi = bhi.cwiseMax(box.center);
+    reach = std::max(reach, tester.ReachOf(box));
+  }
+  std::vector<Piece> pieces;
   for (int i = 0; i < PieceCount(ego_path); ++i) {
     Eigen::Vector2d plo, phi;
     PieceBox(ego_path, i, &plo, &phi);
-    if ((plo.array() <= hi.array() + reach).all() && (phi.array() >= lo.array() - reach).all()) {
-      near.push_back({MakePiece(ego_path, i), plo, phi});
+    if ((plo.array() <= bhi.array() + reach).all() && (phi.array() >= blo.array() - reach).all()) {
+      pieces.push_back(MakePiece(ego_path, i));
     }
   }
-  if (near.empty()) return out;
+  if (pieces.empty()) return out;
+  std::vector<std::optional<SInterval>> swept(boxes.size());
+  for (size_t j = 0; j < boxes.size(); ++j) swept[j] = tester.Blocked(pieces, boxes[j]);
 
-  constexpr size_t kChunk = 8;
-  std::vector<Piece> pieces;
-  pieces.reserve(near.size());
+  // sample j holds the hull of the steps on either side of it, so the band, linear between
+  // samples, holds the agent at every instant of both (interfaces.md §1 semantics)
   bool open = false;  // the last sample was blocked: extend its obstacle
-  for (size_t start = 0; start < agent.size(); start += kChunk) {
-    const size_t end = std::min(agent.size(), start + kChunk);
-    Eigen::Vector2d clo = Eigen::Vector2d::Constant(kInf), chi = Eigen::Vector2d::Constant(-kInf);
-    for (size_t j = start; j < end; ++j) {
-      clo = clo.cwiseMin(Eigen::Vector2d(agent[j].pose.x, agent[j].pose.y));
-      chi = chi.cwiseMax(Eigen::Vector2d(agent[j].pose.x, agent[j].pose.y));
+  for (size_t j = 0; j < agent.size(); ++j) {
+    const std::optional<SInterval> blocked =
+        agent.size() == 1 ? swept[0]
+                          : Hull(j > 0 ? swept[j - 1] : std::nullopt,
+                                 j + 1 < agent.size() ? swept[j] : std::nullopt);
+    if (!blocked) {
+      open = false;
+      continue;
     }
-    pieces.clear();
-    for (const Near& c : near) {
-      if ((c.lo.array() <= chi.array() + reach).all() &&
-          (c.hi.array() >= clo.array() - reach).all()) {
-        pieces.push_back(c.piece);
-      }
+    if (!open) {
+      out.push_back(StObstacle{agent_name, {}});
+      open = true;
     }
-    for (size_t j = start; j < end; ++j) {
-      const std::optional<SInterval> blocked =
-          pieces.empty() ? std::nullopt : tester.Blocked(pieces, agent[j].pose);
-      if (!blocked) {
-        open = false;
-        continue;
-      }
-      if (!open) {
-        out.push_back(StObstacle{agent_name, {}});
-        open = true;
-      }
-      out.back().samples.push_back({agent[j].t, blocked->lo, blocked->hi});
-    }
+    out.back().samples.push_back({agent[j].t, blocked->lo, blocked->hi});
   }
   return out;
 }

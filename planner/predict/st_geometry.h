@@ -14,7 +14,11 @@
 /// (a (length + 2·margin) × (width + 2·margin) rectangle), which exceeds the set of points
 /// within `margin` of it only near its corners, by at most (√2 − 1)·margin; (2) the blocked
 /// set at one instant is reported as its hull [min, max] (it is one interval unless the path
-/// comes back near the agent); (3) between samples the band is linear (StObstacle).
+/// comes back near the agent); (3) the agent's motion between two samples is covered by one
+/// rectangle (SweptInterval), and each band sample holds the steps on both sides of it, so the
+/// band, linear between samples, holds the agent at every instant: it over-covers by up to one
+/// step of the agent's motion (a sampled band left the motion between samples out: an agent
+/// entering the path between two samples was absent until the next one).
 
 #include <optional>
 #include <string>
@@ -45,9 +49,20 @@ std::optional<SInterval> BlockedInterval(const Path& ego_path, const Footprint& 
                                          const Pose2& agent, const Footprint& agent_footprint,
                                          double margin);
 
-/// The agent's obstacles on the ego path: one band sample per trajectory sample that blocks
-/// some s (BlockedInterval at that pose); consecutive blocked samples form one StObstacle, and
-/// an unblocked sample in between (the agent leaves the path and comes back) starts another.
+/// The arc lengths at which the ego footprint overlaps or touches the agent, inflated by
+/// `margin`, at some instant while it moves from pose `a` to pose `b` (consecutive samples):
+/// the placements blocked by one rectangle that holds the agent throughout, assuming that
+/// between the samples its centre follows a route that turns one way, by the heading change
+/// from a to b (less than 150°), and its heading stays between theirs; exact for a straight
+/// leg. Throws as BlockedInterval does.
+std::optional<SInterval> SweptInterval(const Path& ego_path, const Footprint& ego, const Pose2& a,
+                                       const Pose2& b, const Footprint& agent_footprint,
+                                       double margin);
+
+/// The agent's obstacles on the ego path, holding its continuous motion: sample j carries the
+/// hull of SweptInterval over the steps before and after it (a single sample: BlockedInterval
+/// at its pose); consecutive blocked samples form one StObstacle, and an unblocked sample in
+/// between (the agent leaves the path and comes back) starts another.
 /// Throws std::invalid_argument naming the field when a footprint dimension is not positive
 /// and finite, an offset or pose is not finite, margin is negative or not finite, or the
 /// sample times are not finite and strictly increasing.

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "planner/io/plan_json.h"
 #include "planner/io/problem_json.h"
@@ -31,7 +32,7 @@ json Rect(const std::string& agent, double t0, double t1, double s_lo, double s_
 }
 
 json Solve(const json& problem, PlannerOptions opts = {}) {
-  SpeedPlanner planner(opts);
+  SpeedPlanner planner(std::move(opts));
   return PlanToJson(planner.MakePlan(ProblemFromJson(problem)));
 }
 

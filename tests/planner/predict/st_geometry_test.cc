@@ -73,17 +73,19 @@ Quad AgentInflated(const Pose2& p, const Footprint& f, double margin) {
 
 TEST(StGeometryTest, PedestrianCrossingGivesHandComputedBand) {
   // ego along +x; the pedestrian walks +y at 1 m/s along x = 10 from y = −3.05. It blocks the
-  // path while |y| ≤ 0.15 + 0.25 + 0.2 = 0.6, i.e. t ∈ [2.45, 3.65] → samples t = 2.5 … 3.6;
-  // there |s + 0.15 − 10| ≤ 0.25 + 0.25 + 0.2 → s ∈ [9.15, 10.55].
+  // path while |y| ≤ 0.15 + 0.25 + 0.2 = 0.6, i.e. t ∈ [2.45, 3.65]; the steps that hold part of
+  // that are [2.4, 2.5] … [3.6, 3.7], so the band spans the samples t = 2.4 … 3.7 (a sampled
+  // band began at 2.5 and missed the entry at 2.45); there |s + 0.15 − 10| ≤ 0.25 + 0.25 + 0.2
+  // → s ∈ [9.15, 10.55] (the walk is across the path: it widens nothing along it).
   const Path ego_path({{0, 0}, {20, 0}});
   const AgentMotion ped(Path({{10, -3.05}, {10, 5}}), SpeedProfile::Constant(1.0));
   const auto traj = SampleTrajectory(ped, 0.0, 0.1, 60);
   const auto obs = ObstaclesFromTrajectory(ego_path, kEgo, traj, kPed, kMargin, "ped");
   ASSERT_EQ(obs.size(), 1u);
   EXPECT_EQ(obs[0].agent, "ped");
-  ASSERT_EQ(obs[0].samples.size(), 12u);
-  EXPECT_NEAR(obs[0].t_begin(), 2.5, 1e-9);
-  EXPECT_NEAR(obs[0].t_end(), 3.6, 1e-9);
+  ASSERT_EQ(obs[0].samples.size(), 14u);
+  EXPECT_NEAR(obs[0].t_begin(), 2.4, 1e-9);
+  EXPECT_NEAR(obs[0].t_end(), 3.7, 1e-9);
   for (const BandSample& b : obs[0].samples) {
     EXPECT_NEAR(b.s_lo, 9.15, 1e-6);
     EXPECT_NEAR(b.s_hi, 10.55, 1e-6);
@@ -105,7 +107,9 @@ TEST(StGeometryTest, CarInTheOtherLaneDoesNotBlock) {
 }
 
 TEST(StGeometryTest, LeadCarGivesBandMovingWithIt) {
-  // lead car centre x_a = 5 + t: |s + 0.15 − x_a| ≤ 0.25 + 0.275 + 0.2
+  // lead car centre x_a = 5 + t: |s + 0.15 − x_a| ≤ 0.25 + 0.275 + 0.2; each sample holds the
+  // steps on both sides of it, where x_a runs over [5 + t − 0.1, 5 + t + 0.1] (clipped to the
+  // trajectory's ends)
   const Path ego_path({{0, 0}, {30, 0}});
   const AgentMotion lead(Path({{5, 0}, {40, 0}}), SpeedProfile::Constant(1.0));
   const auto obs = ObstaclesFromTrajectory(ego_path, kEgo, SampleTrajectory(lead, 0.0, 0.1, 50),
@@ -113,8 +117,8 @@ TEST(StGeometryTest, LeadCarGivesBandMovingWithIt) {
   ASSERT_EQ(obs.size(), 1u);
   ASSERT_EQ(obs[0].samples.size(), 51u);
   for (const BandSample& b : obs[0].samples) {
-    EXPECT_NEAR(b.s_lo, 5 + b.t - 0.15 - 0.725, 1e-6);
-    EXPECT_NEAR(b.s_hi, 5 + b.t - 0.15 + 0.725, 1e-6);
+    EXPECT_NEAR(b.s_lo, 5 + std::max(b.t - 0.1, 0.0) - 0.15 - 0.725, 1e-6);
+    EXPECT_NEAR(b.s_hi, 5 + std::min(b.t + 0.1, 5.0) - 0.15 + 0.725, 1e-6);
   }
 }
 
@@ -158,9 +162,12 @@ TEST(StGeometryTest, AgentThatLeavesAndComesBackGivesTwoObstacles) {
   ASSERT_EQ(obs.size(), 2u);
   EXPECT_LT(obs[0].t_end(), 1.5);
   EXPECT_GT(obs[1].t_begin(), 2.5);
+  // every band sample is on the path itself or next to a sample that is (the step between
+  // them holds part of the contact)
+  auto on_path = [](double t) { return std::abs(1.55 * std::cos(M_PI * t / 2)) <= 0.6 + 1e-9; };
   for (const StObstacle& o : obs) {
     for (const BandSample& b : o.samples) {
-      EXPECT_LE(std::abs(1.55 * std::cos(M_PI * b.t / 2)), 0.6 + 1e-9);
+      EXPECT_TRUE(on_path(b.t) || on_path(b.t - 0.1) || on_path(b.t + 0.1)) << b.t;
     }
   }
 }
@@ -252,8 +259,9 @@ TEST(StGeometryTest, BruteForceNeverMissesAContactAndIsTight) {
   EXPECT_GT(empty, 10);        // and misses
 }
 
-TEST(StGeometryTest, TrajectoryBandsEqualPerPoseIntervals) {
-  // the trajectory-level and per-run pruning must not change any sample
+TEST(StGeometryTest, TrajectoryBandsAreTheHullsOfTheSweptSteps) {
+  // the pruning of path pieces must not change any sample: each is the hull of the steps on
+  // both sides of it
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int blocked_samples = 0;
@@ -277,7 +285,14 @@ TEST(StGeometryTest, TrajectoryBandsEqualPerPoseIntervals) {
       }
     }
     for (size_t k = 0; k < traj.size(); ++k) {
-      const auto want = BlockedInterval(path, kEgo, traj[k].pose, kCar, 0.1);
+      std::optional<SInterval> want;
+      for (size_t j : {k - 1, k}) {
+        if (k == 0 && j == k - 1) continue;
+        if (j + 1 >= traj.size()) continue;
+        const auto sw = SweptInterval(path, kEgo, traj[j].pose, traj[j + 1].pose, kCar, 0.1);
+        if (!sw) continue;
+        want = want ? SInterval{std::min(want->lo, sw->lo), std::max(want->hi, sw->hi)} : *sw;
+      }
       ASSERT_EQ(got[k].has_value(), want.has_value()) << "trial " << trial << " k " << k;
       if (!want) continue;
       ++blocked_samples;
@@ -291,6 +306,47 @@ TEST(StGeometryTest, TrajectoryBandsEqualPerPoseIntervals) {
     }
   }
   EXPECT_GT(blocked_samples, 500);
+}
+
+// Issue #9: the band holds the agent's continuous motion, not only its samples. Agents follow
+// random routes (corners up to 92°, legs longer than a step's travel) at up to 2 m/s, sampled
+// at 0.1 s as the stack samples them; at every millisecond the exact blocked interval of the
+// agent's true pose lies inside the band there.
+TEST(StGeometryTest, BandsHoldTheMotionBetweenTheSamples) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int contacts = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const Path path = RandomPath(rng);
+    const Path route = RandomPath(rng);
+    // start near the ego path, rotated randomly
+    const double rot = 2 * M_PI * u(rng);
+    const Eigen::Vector2d origin =
+        path.PointAt(path.length() * u(rng)) + Eigen::Vector2d(2 * u(rng) - 1, 2 * u(rng) - 1);
+    std::vector<Point2> pts;
+    for (const Point2& q : route.points()) {
+      pts.push_back(origin + Eigen::Rotation2Dd(rot) * (q - route.points().front()));
+    }
+    const AgentMotion agent(Path(pts), SpeedProfile::Constant(0.3 + 1.7 * u(rng)));
+    const Footprint fp = trial % 2 ? kCar : kPed;
+    const double margin = 0.1 * u(rng);
+    const auto obs =
+        ObstaclesFromTrajectory(path, kEgo, SampleTrajectory(agent, 0.0, 0.1, 40), fp, margin, "a");
+    for (int m = 0; m <= 4000; ++m) {
+      const double t = m * 1e-3;
+      const auto exact = BlockedInterval(path, kEgo, agent.PoseAt(t), fp, margin);
+      if (!exact) continue;
+      ++contacts;
+      std::optional<SInterval> band;
+      for (const StObstacle& o : obs) {
+        if (const auto iv = o.BlockedAt(t)) band = iv;
+      }
+      ASSERT_TRUE(band.has_value()) << "trial " << trial << " t=" << t;
+      ASSERT_LE(band->lo, exact->lo + 1e-9) << "trial " << trial << " t=" << t;
+      ASSERT_GE(band->hi, exact->hi - 1e-9) << "trial " << trial << " t=" << t;
+    }
+  }
+  EXPECT_GT(contacts, 20000);
 }
 
 }  // namespace
