@@ -18,7 +18,8 @@ enum class Side {
   kAfter,   ///< the ego yields: s_k ≤ s_lo at every constrained step
   kNone,    ///< neither holds: only in branches classified after the fact rather than
             ///< planned to a side (emergency, dropped, and a rest wait whose car stands
-            ///< inside an obstacle it cannot leave; a fallback never has one)
+            ///< inside an obstacle it cannot leave; a fallback only for futures other
+            ///< than the revealed one)
 };
 
 /// "before", "after", "none".
