@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -136,26 +135,31 @@ class PoseTester {
     return box;
   }
 
-  // A rectangle that holds the inflated agent at every instant between poses a and b, when
-  // between them its centre moves along a route that turns one way by the heading change
-  // θ = |b − a| (< 150°) and its heading stays between theirs: the centre stays within
+  // A rectangle that holds the inflated agent at every instant between its rectangles a and b
+  // at two consecutive samples, when between them its route turns one way by the heading
+  // change θ (< 150°) and its heading stays between theirs: the centre stays within
   // (c/2)·tan(θ/2) of the chord c between the two centres (the apex of the triangle the
-  // tangents at both ends make with the chord), and turning by at most θ/2 from the middle
-  // heading widens the rectangle by its other half extent times θ/2 (sin x ≤ x, cos x ≤ 1).
-  AgentBox SweptBox(const Pose2& a, const Pose2& b) const {
-    const AgentBox ba = BoxAt(a), bb = BoxAt(b);
-    const double dh = std::remainder(b.heading - a.heading, 2 * std::numbers::pi);
-    const double phi = std::abs(dh) / 2;
-    const Pose2 mid{0, 0, a.heading + dh / 2};
-    AgentBox box = BoxAt(mid);
-    box.center = 0.5 * (ba.center + bb.center);
-    const Eigen::Vector2d d = bb.center - ba.center;
-    const double dev =
-        0.5 * d.norm() * std::tan(std::min(phi, kMaxHalfTurn)) + std::abs(agent_offset_) * phi;
+  // tangents at both ends make with the chord; plus |offset|·tan(θ/2) for a centre ahead of
+  // the pose), and turning by at most θ/2 from the middle heading widens the rectangle by its
+  // other half extent times tan(θ/2) ≥ sin(θ/2) (cos ≤ 1).
+  AgentBox SweptBox(const AgentBox& a, const AgentBox& b) const {
+    // the middle heading is the bisector of the two; t = tan(θ/2) = sin θ / (1 + cos θ), which
+    // also bounds the half turn θ/2 itself (x ≤ tan x), so no trigonometry per step
+    const double cos_t = a.v.dot(b.v);
+    const double sin_t = std::abs(a.v.x() * b.v.y() - a.v.y() * b.v.x());
+    const double t =
+        cos_t > -kMaxTurnCos ? std::min(sin_t / (1 + cos_t), kMaxHalfTurnTan) : kMaxHalfTurnTan;
+    AgentBox box;
+    const Eigen::Vector2d bis = a.v + b.v;
+    box.v = bis.norm() > 1e-9 ? Eigen::Vector2d(bis.normalized()) : a.w;
+    box.w = Eigen::Vector2d(-box.v.y(), box.v.x());
+    box.center = 0.5 * (a.center + b.center);
+    const Eigen::Vector2d d = b.center - a.center;
+    const double dev = 0.5 * d.norm() * t + std::abs(agent_offset_) * t;
     box.half_length =
-        agent_half_length_ + agent_half_width_ * phi + 0.5 * std::abs(d.dot(box.v)) + dev;
+        agent_half_length_ + agent_half_width_ * t + 0.5 * std::abs(d.dot(box.v)) + dev;
     box.half_width =
-        agent_half_width_ + agent_half_length_ * phi + 0.5 * std::abs(d.dot(box.w)) + dev;
+        agent_half_width_ + agent_half_length_ * t + 0.5 * std::abs(d.dot(box.w)) + dev;
     return box;
   }
 
@@ -187,8 +191,10 @@ class PoseTester {
   }
 
  private:
-  // beyond a turn of 150° between two samples the chord bound is capped (see SweptBox)
-  static constexpr double kMaxHalfTurn = 75.0 * std::numbers::pi / 180.0;
+  // beyond a turn of 150° between two samples the chord bound is capped (see SweptBox):
+  // tan 75° and cos 150° = −cos 30°
+  static constexpr double kMaxHalfTurnTan = 3.7320508075688772;
+  static constexpr double kMaxTurnCos = 0.86602540378443865;
 
   EgoShape ego_;
   double agent_half_length_;
@@ -252,7 +258,7 @@ std::optional<SInterval> SweptInterval(const Path& ego_path, const Footprint& eg
   RequireCommon(ego, agent_footprint, margin);
   if (!PoseFinite(a) || !PoseFinite(b)) throw std::invalid_argument("agent pose is not finite");
   const PoseTester tester(ego, agent_footprint, margin);
-  return tester.Blocked(AllPieces(ego_path), tester.SweptBox(a, b));
+  return tester.Blocked(AllPieces(ego_path), tester.SweptBox(tester.BoxAt(a), tester.BoxAt(b)));
 }
 
 std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Footprint& ego,
@@ -275,30 +281,61 @@ std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Foot
   // the rectangle that holds the agent over each step between samples; with one sample, the
   // instant itself
   const PoseTester tester(ego, agent_footprint, margin);
+  std::vector<AgentBox> at;
+  at.reserve(agent.size());
+  for (const TimedPose& tp : agent) at.push_back(tester.BoxAt(tp.pose));
   std::vector<AgentBox> boxes;
-  if (agent.size() == 1) boxes.push_back(tester.BoxAt(agent[0].pose));
-  for (size_t j = 0; j + 1 < agent.size(); ++j) {
-    boxes.push_back(tester.SweptBox(agent[j].pose, agent[j + 1].pose));
-  }
-  // keep only the pieces of the path that come within reach of some box
-  Eigen::Vector2d blo = Eigen::Vector2d::Constant(kInf), bhi = Eigen::Vector2d::Constant(-kInf);
-  double reach = 0.0;
-  for (const AgentBox& box : boxes) {
-    blo = blo.cwiseMin(box.center);
-    bhi = bhi.cwiseMax(box.center);
-    reach = std::max(reach, tester.ReachOf(box));
-  }
-  std::vector<Piece> pieces;
-  for (int i = 0; i < PieceCount(ego_path); ++i) {
-    Eigen::Vector2d plo, phi;
-    PieceBox(ego_path, i, &plo, &phi);
-    if ((plo.array() <= bhi.array() + reach).all() && (phi.array() >= blo.array() - reach).all()) {
-      pieces.push_back(MakePiece(ego_path, i));
+  if (agent.size() == 1) boxes.push_back(at[0]);
+  for (size_t j = 0; j + 1 < agent.size(); ++j) boxes.push_back(tester.SweptBox(at[j], at[j + 1]));
+
+  // keep only the pieces of the path that come within reach of some box, then, per run of
+  // kChunk boxes, those within reach of that run
+  auto extent = [&](size_t from, size_t to, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
+    *lo = Eigen::Vector2d::Constant(kInf);
+    *hi = Eigen::Vector2d::Constant(-kInf);
+    double reach = 0.0;
+    for (size_t j = from; j < to; ++j) {
+      *lo = lo->cwiseMin(boxes[j].center);
+      *hi = hi->cwiseMax(boxes[j].center);
+      reach = std::max(reach, tester.ReachOf(boxes[j]));
+    }
+    return reach;
+  };
+  struct Near {
+    Piece piece;
+    Eigen::Vector2d lo, hi;
+  };
+  std::vector<Near> near;
+  {
+    Eigen::Vector2d lo, hi;
+    const double reach = extent(0, boxes.size(), &lo, &hi);
+    for (int i = 0; i < PieceCount(ego_path); ++i) {
+      Eigen::Vector2d plo, phi;
+      PieceBox(ego_path, i, &plo, &phi);
+      if ((plo.array() <= hi.array() + reach).all() && (phi.array() >= lo.array() - reach).all()) {
+        near.push_back({MakePiece(ego_path, i), plo, phi});
+      }
     }
   }
-  if (pieces.empty()) return out;
+  if (near.empty()) return out;
+  constexpr size_t kChunk = 8;
   std::vector<std::optional<SInterval>> swept(boxes.size());
-  for (size_t j = 0; j < boxes.size(); ++j) swept[j] = tester.Blocked(pieces, boxes[j]);
+  std::vector<Piece> pieces;
+  pieces.reserve(near.size());
+  for (size_t start = 0; start < boxes.size(); start += kChunk) {
+    const size_t end = std::min(boxes.size(), start + kChunk);
+    Eigen::Vector2d lo, hi;
+    const double reach = extent(start, end, &lo, &hi);
+    pieces.clear();
+    for (const Near& c : near) {
+      if ((c.lo.array() <= hi.array() + reach).all() &&
+          (c.hi.array() >= lo.array() - reach).all()) {
+        pieces.push_back(c.piece);
+      }
+    }
+    if (pieces.empty()) continue;
+    for (size_t j = start; j < end; ++j) swept[j] = tester.Blocked(pieces, boxes[j]);
+  }
 
   // sample j holds the hull of the steps on either side of it, so the band, linear between
   // samples, holds the agent at every instant of both (interfaces.md §1 semantics)
