@@ -22,6 +22,11 @@ void EgoFrame::ToPath(BranchTrajectory* trajectory) const {
   trajectory->s.array() += offset_;
 }
 
+void EgoFrame::ToEgo(BranchTrajectory* trajectory) const {
+  if (offset_ == 0.0) return;
+  trajectory->s.array() -= offset_;
+}
+
 void EgoFrame::ToPath(std::vector<PlanBranch>* branches) const {
   for (PlanBranch& b : *branches) ToPath(&b.trajectory);
 }

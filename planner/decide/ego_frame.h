@@ -32,6 +32,8 @@ class EgoFrame {
   /// Back on the path: s += offset() at every step (v, a, j do not depend on the origin).
   void ToPath(BranchTrajectory* trajectory) const;
   void ToPath(std::vector<PlanBranch>* branches) const;
+  /// Into the frame: s −= offset() (a trajectory on the path, e.g. the previous plan's).
+  void ToEgo(BranchTrajectory* trajectory) const;
 
  private:
   const PlanningProblem* original_;

@@ -100,7 +100,7 @@ struct FutureBasins {
 
 FutureBasins BasinsOf(const Future& f, const PlanningProblem& p, const ReachEnvelope& reach,
                       const BasinOptions& opts, PlanStats* stats) {
-  BasinSet set = EnumerateBasins(f, p.horizon, p.ego, reach, opts);
+  BasinSet set = EnumerateBasins(f, p.horizon, p.ego, p.limits, reach, opts);
   FutureBasins out;
   for (Basin& b : set.basins) {
     Eigen::VectorXd lb, ub;
@@ -212,8 +212,8 @@ PlanBranch MakeBranch(const Future& f, double prob, std::vector<Side> decisions,
 
 // A branch for future `f` that follows `traj`, its sides classified after the fact.
 PlanBranch ClassifiedBranch(const Future& f, double prob, const BranchTrajectory& traj,
-                            const Horizon& h, bool dropped = false) {
-  return MakeBranch(f, prob, ClassifySides(traj, f, h), traj, dropped);
+                            const PlanningProblem& p, bool dropped = false) {
+  return MakeBranch(f, prob, ClassifySides(traj, f, p.horizon, p.limits), traj, dropped);
 }
 
 double PlanCost(const planner::Plan& plan, const Weights& w) {
@@ -267,6 +267,13 @@ int KeptPosition(const Kept& kept, size_t i) {
   return it == kept.index.end() ? -1 : static_cast<int>(it - kept.index.begin());
 }
 
+// The future a fallback must still serve: the most probable kept one (for conservative, the
+// union it plans for), the future the beliefs take as revealed.
+const Future& RevealedFuture(const PlanningProblem& p, const PlannedFutures& planned) {
+  return p.planner == PlannerKind::kConservative ? planned.futures.front()
+                                                 : p.futures[planned.most_probable];
+}
+
 // The branches of a solved plan: most_likely's one branch, or one per input future in input
 // order (multi: each kept future its own branch; conservative: all share the one trajectory,
 // each with the sides of its own obstacles; dropped futures follow the most probable branch).
@@ -291,7 +298,7 @@ std::vector<PlanBranch> SolvedBranches(const PlanningProblem& p, const Kept& kep
     const int k = KeptPosition(kept, i);
     if (k < 0) {
       const size_t src = p.planner == PlannerKind::kMulti ? best_kept : 0;
-      branches.push_back(ClassifiedBranch(p.futures[i], 0.0, traj[src], p.horizon, true));
+      branches.push_back(ClassifiedBranch(p.futures[i], 0.0, traj[src], p, true));
     } else if (p.planner == PlannerKind::kMulti) {
       branches.push_back(MakeBranch(p.futures[i], kept.prob[k], decisions_of(k), traj[k]));
     } else {
@@ -311,13 +318,12 @@ std::vector<PlanBranch> SharedBranches(const PlanningProblem& p, const Kept& kep
                                        const BranchTrajectory& traj) {
   std::vector<PlanBranch> branches;
   if (p.planner == PlannerKind::kMostLikely) {
-    branches.push_back(ClassifiedBranch(p.futures[planned.most_probable], 1.0, traj, p.horizon));
+    branches.push_back(ClassifiedBranch(p.futures[planned.most_probable], 1.0, traj, p));
     return branches;
   }
   for (size_t i = 0; i < p.futures.size(); ++i) {
     const int k = KeptPosition(kept, i);
-    branches.push_back(
-        ClassifiedBranch(p.futures[i], k < 0 ? 0.0 : kept.prob[k], traj, p.horizon, k < 0));
+    branches.push_back(ClassifiedBranch(p.futures[i], k < 0 ? 0.0 : kept.prob[k], traj, p, k < 0));
   }
   return branches;
 }
@@ -325,11 +331,12 @@ std::vector<PlanBranch> SharedBranches(const PlanningProblem& p, const Kept& kep
 }  // namespace
 
 std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
-                                const Horizon& horizon) {
+                                const Horizon& horizon, const Limits& limits) {
   constexpr double kTol = 1e-4;  // interfaces.md §2 tolerance
   std::vector<Side> sides;
   for (const StObstacle& o : future.obstacles) {
-    const ObstacleSteps os = SampleObstacle(o, horizon);
+    // the same per-step bounds the basins gave the QP (continuous time)
+    const ObstacleSteps os = StepIntervals(o, horizon, limits);
     bool before = true, after = true;
     for (size_t i = 0; i < os.steps.size(); ++i) {
       const double s = trajectory.s[os.steps[i]];
@@ -359,8 +366,8 @@ void SpeedPlanner::Reset() {
 Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
   ValidateProblem(problem);  // the same check as `plan` and the twin: throws ValidationError
   const auto t_start = std::chrono::steady_clock::now();
-  // solved with the ego at s = 0 (ego_frame.h); the fallbacks shift the previous plan, which
-  // is on the path, so they work on the problem as given
+  // solved with the ego at s = 0 (ego_frame.h); the previous plan, kept on the path, is moved
+  // into this frame before a fallback checks it
   const EgoFrame frame(problem);
   const PlanningProblem& p = frame.problem();
   planner::Plan plan;
@@ -385,12 +392,23 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
     plan.branches = SolvedBranches(p, kept, planned, fb, *best);
     frame.ToPath(&plan.branches);
     consecutive_fallbacks_ = 0;
-  } else {
-    plan.status = PlanStatus::kEmergency;
+  } else if (p.ego.v <= options_.rest_speed && p.ego.a <= options_.rest_accel) {
+    // at rest and moving is infeasible: holding still is the plan (the car cannot reverse,
+    // and standing is what braking would end in), a valid `ok` plan rather than a fallback
+    // or an emergency; its sides are classified after the fact
+    plan.status = PlanStatus::kOk;
+    plan.stats.rest_wait = true;
     plan.decision_step = p.horizon.steps;
-    plan.branches =
-        SharedBranches(problem, kept, planned, FallbackTrajectory(problem, &plan.status));
+    plan.branches = SharedBranches(p, kept, planned, EmergencyStop(p.ego, p.horizon, p.limits));
+    consecutive_fallbacks_ = 0;
+  } else {
+    plan.decision_step = p.horizon.steps;
+    const BranchTrajectory traj =
+        FallbackTrajectory(p, RevealedFuture(p, planned), frame, &plan.status);
+    plan.branches = SharedBranches(p, kept, planned, traj);
   }
+  // every branch was made in the ego frame (the fallbacks' previous plan moved into it)
+  if (!best) frame.ToPath(&plan.branches);
   plan.cost = PlanCost(plan, p.weights);
   plan.stats.solve_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
@@ -398,23 +416,39 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
   return plan;
 }
 
-BranchTrajectory SpeedPlanner::FallbackTrajectory(const PlanningProblem& p, PlanStatus* status) {
-  // nothing feasible: the previous plan's most probable branch shifted, else brake
+BranchTrajectory SpeedPlanner::FallbackTrajectory(const PlanningProblem& p, const Future& revealed,
+                                                  const EgoFrame& frame, PlanStatus* status) {
+  // the paper's backup plan (§IV-A: "the previous most probable solution"), but only while
+  // it is still safe: a branch of the previous plan, shifted to now, is used only if it
+  // avoids every current obstacle of the revealed future over the whole horizon (the same
+  // continuous-time test the planner plans with); the previous plan's branch for that future
+  // first, then the others by probability. None: brake at once.
   const bool can_shift = previous_ && previous_->status != PlanStatus::kEmergency &&
                          previous_->horizon.steps == p.horizon.steps &&
                          previous_->horizon.dt == p.horizon.dt &&
                          consecutive_fallbacks_ < options_.max_consecutive_fallbacks;
-  if (!can_shift) {
-    *status = PlanStatus::kEmergency;
-    return EmergencyStop(p.ego, p.horizon, p.limits);
+  if (can_shift) {
+    std::vector<const PlanBranch*> order;
+    for (const PlanBranch& b : previous_->branches) {
+      if (!b.dropped) order.push_back(&b);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](const PlanBranch* a, const PlanBranch* b) {
+      const bool ra = a->future == revealed.name, rb = b->future == revealed.name;
+      if (ra != rb) return ra;
+      return a->probability > b->probability;
+    });
+    for (const PlanBranch* b : order) {
+      BranchTrajectory shifted = ShiftOneStep(b->trajectory, p.horizon, p.limits);
+      frame.ToEgo(&shifted);  // p and revealed are in the ego frame; the previous plan is not
+      const std::vector<Side> sides = ClassifySides(shifted, revealed, p.horizon, p.limits);
+      if (std::find(sides.begin(), sides.end(), Side::kNone) != sides.end()) continue;
+      *status = PlanStatus::kFallback;
+      ++consecutive_fallbacks_;
+      return shifted;
+    }
   }
-  const PlanBranch* src = &previous_->branches.front();
-  for (const PlanBranch& b : previous_->branches) {
-    if (!b.dropped && b.probability > src->probability) src = &b;
-  }
-  *status = PlanStatus::kFallback;
-  ++consecutive_fallbacks_;
-  return ShiftOneStep(src->trajectory, p.horizon, p.limits);
+  *status = PlanStatus::kEmergency;
+  return EmergencyStop(p.ego, p.horizon, p.limits);
 }
 
 }  // namespace ddp::planner

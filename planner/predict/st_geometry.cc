@@ -109,7 +109,8 @@ bool PieceInterval(const Piece& piece, const EgoShape& e, const AgentBox& a, dou
   return *s_lo <= *s_hi;
 }
 
-// Per-pose work shared by BlockedInterval and ObstaclesFromTrajectory over a set of pieces.
+// Per-pose work shared by BlockedInterval, SweptInterval and ObstaclesFromTrajectory over a
+// set of pieces.
 class PoseTester {
  public:
   PoseTester(const Footprint& ego, const Footprint& agent, double margin)
@@ -123,23 +124,62 @@ class PoseTester {
   // Largest distance between the ego's reference point and the agent's pose at any contact.
   double reach() const { return reach_; }
 
-  std::optional<SInterval> Blocked(const std::vector<Piece>& pieces, const Pose2& pose) const {
-    const Eigen::Vector2d q(pose.x, pose.y);
-    bool have_box = false;
+  // The inflated agent rectangle at one pose.
+  AgentBox BoxAt(const Pose2& pose) const {
     AgentBox box;
+    box.v = Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading));
+    box.w = Eigen::Vector2d(-box.v.y(), box.v.x());
+    box.center = Eigen::Vector2d(pose.x, pose.y) + agent_offset_ * box.v;
+    box.half_length = agent_half_length_;
+    box.half_width = agent_half_width_;
+    return box;
+  }
+
+  // A rectangle that holds the inflated agent at every instant between its rectangles a and b
+  // at two consecutive samples, when between them its route turns one way by the heading
+  // change θ (< 150°) and its heading stays between theirs: the centre stays within
+  // (c/2)·tan(θ/2) of the chord c between the two centres (the apex of the triangle the
+  // tangents at both ends make with the chord; plus |offset|·tan(θ/2) for a centre ahead of
+  // the pose), and turning by at most θ/2 from the middle heading widens the rectangle by its
+  // other half extent times tan(θ/2) ≥ sin(θ/2) (cos ≤ 1).
+  AgentBox SweptBox(const AgentBox& a, const AgentBox& b) const {
+    // the middle heading is the bisector of the two; t = tan(θ/2) = sin θ / (1 + cos θ), which
+    // also bounds the half turn θ/2 itself (x ≤ tan x), so no trigonometry per step
+    const double cos_t = a.v.dot(b.v);
+    const double sin_t = std::abs(a.v.x() * b.v.y() - a.v.y() * b.v.x());
+    const double t =
+        cos_t > -kMaxTurnCos ? std::min(sin_t / (1 + cos_t), kMaxHalfTurnTan) : kMaxHalfTurnTan;
+    AgentBox box;
+    const Eigen::Vector2d bis = a.v + b.v;
+    box.v = bis.norm() > 1e-9 ? Eigen::Vector2d(bis.normalized()) : a.w;
+    box.w = Eigen::Vector2d(-box.v.y(), box.v.x());
+    box.center = 0.5 * (a.center + b.center);
+    const Eigen::Vector2d d = b.center - a.center;
+    const double dev = 0.5 * d.norm() * t + std::abs(agent_offset_) * t;
+    box.half_length =
+        agent_half_length_ + agent_half_width_ * t + 0.5 * std::abs(d.dot(box.v)) + dev;
+    box.half_width =
+        agent_half_width_ + agent_half_length_ * t + 0.5 * std::abs(d.dot(box.w)) + dev;
+    return box;
+  }
+
+  // Largest distance between the ego's reference point and `box`'s centre at any contact.
+  double ReachOf(const AgentBox& box) const {
+    return ego_.reach + std::hypot(box.half_length, box.half_width) + 4 * kSlack;
+  }
+
+  std::optional<SInterval> Blocked(const std::vector<Piece>& pieces, const Pose2& pose) const {
+    return Blocked(pieces, BoxAt(pose));
+  }
+
+  std::optional<SInterval> Blocked(const std::vector<Piece>& pieces, const AgentBox& box) const {
+    const Eigen::Vector2d& q = box.center;
+    const double reach = ReachOf(box);
     double lo = kInf, hi = -kInf;
     for (const Piece& piece : pieces) {
-      // bounding-circle rejection: closest reference point of the piece to the pose
+      // bounding-circle rejection: closest reference point of the piece to the box's centre
       const double s = std::clamp(piece.c + (q - piece.p).dot(piece.u), piece.s_min, piece.s_max);
-      if ((piece.p + (s - piece.c) * piece.u - q).squaredNorm() > reach_ * reach_) continue;
-      if (!have_box) {
-        box.v = Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading));
-        box.w = Eigen::Vector2d(-box.v.y(), box.v.x());
-        box.center = q + agent_offset_ * box.v;
-        box.half_length = agent_half_length_;
-        box.half_width = agent_half_width_;
-        have_box = true;
-      }
+      if ((piece.p + (s - piece.c) * piece.u - q).squaredNorm() > reach * reach) continue;
       double a, b;
       if (PieceInterval(piece, ego_, box, &a, &b)) {
         lo = std::min(lo, a);  // hull of the pieces' intervals
@@ -151,12 +191,31 @@ class PoseTester {
   }
 
  private:
+  // beyond a turn of 150° between two samples the chord bound is capped (see SweptBox):
+  // tan 75° and cos 150° = −cos 30°
+  static constexpr double kMaxHalfTurnTan = 3.7320508075688772;
+  static constexpr double kMaxTurnCos = 0.86602540378443865;
+
   EgoShape ego_;
   double agent_half_length_;
   double agent_half_width_;
   double agent_offset_;
   double reach_;
 };
+
+std::optional<SInterval> Hull(const std::optional<SInterval>& a,
+                              const std::optional<SInterval>& b) {
+  if (!a) return b;
+  if (!b) return a;
+  return SInterval{std::min(a->lo, b->lo), std::max(a->hi, b->hi)};
+}
+
+std::vector<Piece> AllPieces(const Path& path) {
+  std::vector<Piece> pieces;
+  pieces.reserve(PieceCount(path));
+  for (int i = 0; i < PieceCount(path); ++i) pieces.push_back(MakePiece(path, i));
+  return pieces;
+}
 
 void RequireFootprint(const Footprint& f, const std::string& name) {
   if (!(std::isfinite(f.length) && f.length > 0)) {
@@ -190,10 +249,16 @@ std::optional<SInterval> BlockedInterval(const Path& ego_path, const Footprint& 
   RequireCommon(ego, agent_footprint, margin);
   if (!PoseFinite(agent)) throw std::invalid_argument("agent pose is not finite");
   const PoseTester tester(ego, agent_footprint, margin);
-  std::vector<Piece> pieces;
-  pieces.reserve(PieceCount(ego_path));
-  for (int i = 0; i < PieceCount(ego_path); ++i) pieces.push_back(MakePiece(ego_path, i));
-  return tester.Blocked(pieces, agent);
+  return tester.Blocked(AllPieces(ego_path), agent);
+}
+
+std::optional<SInterval> SweptInterval(const Path& ego_path, const Footprint& ego, const Pose2& a,
+                                       const Pose2& b, const Footprint& agent_footprint,
+                                       double margin) {
+  RequireCommon(ego, agent_footprint, margin);
+  if (!PoseFinite(a) || !PoseFinite(b)) throw std::invalid_argument("agent pose is not finite");
+  const PoseTester tester(ego, agent_footprint, margin);
+  return tester.Blocked(AllPieces(ego_path), tester.SweptBox(tester.BoxAt(a), tester.BoxAt(b)));
 }
 
 std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Footprint& ego,
@@ -201,7 +266,6 @@ std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Foot
                                                 const Footprint& agent_footprint, double margin,
                                                 const std::string& agent_name) {
   RequireCommon(ego, agent_footprint, margin);
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf), hi = Eigen::Vector2d::Constant(-kInf);
   for (size_t j = 0; j < agent.size(); ++j) {
     const TimedPose& tp = agent[j];
     const auto fail = [j](const char* what) {
@@ -210,61 +274,86 @@ std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Foot
     if (!std::isfinite(tp.t)) fail(".t is not finite");
     if (j > 0 && !(tp.t > agent[j - 1].t)) fail(".t is not after the previous sample");
     if (!PoseFinite(tp.pose)) fail(".pose is not finite");
-    lo = lo.cwiseMin(Eigen::Vector2d(tp.pose.x, tp.pose.y));
-    hi = hi.cwiseMax(Eigen::Vector2d(tp.pose.x, tp.pose.y));
   }
   std::vector<StObstacle> out;
   if (agent.empty()) return out;
 
-  // keep only the pieces of the path that come within reach of the trajectory's bounding box,
-  // then, per run of kChunk samples, those within reach of that run's box
+  // the rectangle that holds the agent over each step between samples; with one sample, the
+  // instant itself
   const PoseTester tester(ego, agent_footprint, margin);
-  const double reach = tester.reach();
+  std::vector<AgentBox> at;
+  at.reserve(agent.size());
+  for (const TimedPose& tp : agent) at.push_back(tester.BoxAt(tp.pose));
+  std::vector<AgentBox> boxes;
+  if (agent.size() == 1) boxes.push_back(at[0]);
+  for (size_t j = 0; j + 1 < agent.size(); ++j) boxes.push_back(tester.SweptBox(at[j], at[j + 1]));
+
+  // keep only the pieces of the path that come within reach of some box, then, per run of
+  // kChunk boxes, those within reach of that run
+  auto extent = [&](size_t from, size_t to, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
+    *lo = Eigen::Vector2d::Constant(kInf);
+    *hi = Eigen::Vector2d::Constant(-kInf);
+    double reach = 0.0;
+    for (size_t j = from; j < to; ++j) {
+      *lo = lo->cwiseMin(boxes[j].center);
+      *hi = hi->cwiseMax(boxes[j].center);
+      reach = std::max(reach, tester.ReachOf(boxes[j]));
+    }
+    return reach;
+  };
   struct Near {
     Piece piece;
     Eigen::Vector2d lo, hi;
   };
   std::vector<Near> near;
-  for (int i = 0; i < PieceCount(ego_path); ++i) {
-    Eigen::Vector2d plo, phi;
-    PieceBox(ego_path, i, &plo, &phi);
-    if ((plo.array() <= hi.array() + reach).all() && (phi.array() >= lo.array() - reach).all()) {
-      near.push_back({MakePiece(ego_path, i), plo, phi});
+  {
+    Eigen::Vector2d lo, hi;
+    const double reach = extent(0, boxes.size(), &lo, &hi);
+    for (int i = 0; i < PieceCount(ego_path); ++i) {
+      Eigen::Vector2d plo, phi;
+      PieceBox(ego_path, i, &plo, &phi);
+      if ((plo.array() <= hi.array() + reach).all() && (phi.array() >= lo.array() - reach).all()) {
+        near.push_back({MakePiece(ego_path, i), plo, phi});
+      }
     }
   }
   if (near.empty()) return out;
-
   constexpr size_t kChunk = 8;
+  std::vector<std::optional<SInterval>> swept(boxes.size());
   std::vector<Piece> pieces;
   pieces.reserve(near.size());
-  bool open = false;  // the last sample was blocked: extend its obstacle
-  for (size_t start = 0; start < agent.size(); start += kChunk) {
-    const size_t end = std::min(agent.size(), start + kChunk);
-    Eigen::Vector2d clo = Eigen::Vector2d::Constant(kInf), chi = Eigen::Vector2d::Constant(-kInf);
-    for (size_t j = start; j < end; ++j) {
-      clo = clo.cwiseMin(Eigen::Vector2d(agent[j].pose.x, agent[j].pose.y));
-      chi = chi.cwiseMax(Eigen::Vector2d(agent[j].pose.x, agent[j].pose.y));
-    }
+  for (size_t start = 0; start < boxes.size(); start += kChunk) {
+    const size_t end = std::min(boxes.size(), start + kChunk);
+    Eigen::Vector2d lo, hi;
+    const double reach = extent(start, end, &lo, &hi);
     pieces.clear();
     for (const Near& c : near) {
-      if ((c.lo.array() <= chi.array() + reach).all() &&
-          (c.hi.array() >= clo.array() - reach).all()) {
+      if ((c.lo.array() <= hi.array() + reach).all() &&
+          (c.hi.array() >= lo.array() - reach).all()) {
         pieces.push_back(c.piece);
       }
     }
-    for (size_t j = start; j < end; ++j) {
-      const std::optional<SInterval> blocked =
-          pieces.empty() ? std::nullopt : tester.Blocked(pieces, agent[j].pose);
-      if (!blocked) {
-        open = false;
-        continue;
-      }
-      if (!open) {
-        out.push_back(StObstacle{agent_name, {}});
-        open = true;
-      }
-      out.back().samples.push_back({agent[j].t, blocked->lo, blocked->hi});
+    if (pieces.empty()) continue;
+    for (size_t j = start; j < end; ++j) swept[j] = tester.Blocked(pieces, boxes[j]);
+  }
+
+  // sample j holds the hull of the steps on either side of it, so the band, linear between
+  // samples, holds the agent at every instant of both (interfaces.md §1 semantics)
+  bool open = false;  // the last sample was blocked: extend its obstacle
+  for (size_t j = 0; j < agent.size(); ++j) {
+    const std::optional<SInterval> blocked =
+        agent.size() == 1 ? swept[0]
+                          : Hull(j > 0 ? swept[j - 1] : std::nullopt,
+                                 j + 1 < agent.size() ? swept[j] : std::nullopt);
+    if (!blocked) {
+      open = false;
+      continue;
     }
+    if (!open) {
+      out.push_back(StObstacle{agent_name, {}});
+      open = true;
+    }
+    out.back().samples.push_back({agent[j].t, blocked->lo, blocked->hi});
   }
   return out;
 }

@@ -11,7 +11,7 @@ const Horizon kH{0.1, 50};
 const Limits kLim{3.0, -3.0, 2.0, -10.0, 10.0};
 
 BasinSet Enumerate(const Future& f, EgoState x0 = {0.0, 1.5, 0.0}, int cap = 64) {
-  return EnumerateBasins(f, kH, x0, ComputeReachEnvelope(kH, x0, kLim), {cap});
+  return EnumerateBasins(f, kH, x0, kLim, ComputeReachEnvelope(kH, x0, kLim), {cap});
 }
 
 TEST(BasinsTest, NoObstacleGivesOneUnboundedBasin) {
@@ -28,13 +28,15 @@ TEST(BasinsTest, ReachableObstacleGivesBeforeAndAfter) {
   ASSERT_EQ(set.basins.size(), 2u);
   EXPECT_EQ(set.basins[0].decisions[0], Side::kAfter);  // yield is enumerated first
   EXPECT_EQ(set.basins[1].decisions[0], Side::kBefore);
-  // "after": s ≤ 3 until t = 3 s, and by monotonicity before it as well
-  EXPECT_DOUBLE_EQ(set.basins[0].ub[0], 3.0);
-  EXPECT_DOUBLE_EQ(set.basins[0].ub[30], 3.0);
+  // "after": s ≤ 3 until t = 3 s, and by monotonicity before it as well; tightened by the
+  // sub-step rollback δ (obstacle_steps.h) so that s(t) holds between the steps too
+  const double delta = SubStepRollback(kH, kLim);
+  EXPECT_DOUBLE_EQ(set.basins[0].ub[0], 3.0 - delta);
+  EXPECT_DOUBLE_EQ(set.basins[0].ub[30], 3.0 - delta);
   EXPECT_TRUE(std::isinf(set.basins[0].ub[31]));
   // "before": s ≥ 4 from t = 2 s on, by monotonicity also after the obstacle is gone
-  EXPECT_DOUBLE_EQ(set.basins[1].lb[20], 4.0);
-  EXPECT_DOUBLE_EQ(set.basins[1].lb[50], 4.0);
+  EXPECT_DOUBLE_EQ(set.basins[1].lb[20], 4.0 + delta);
+  EXPECT_DOUBLE_EQ(set.basins[1].lb[50], 4.0 + delta);
 }
 
 TEST(BasinsTest, UnreachableSidesArePruned) {
@@ -119,7 +121,7 @@ TEST(BasinsTest, ObstaclesThatConstrainNoStepCostNoBudget) {
   ASSERT_EQ(set.basins[0].decisions.size(), f.obstacles.size());
   EXPECT_EQ(set.basins[0].decisions.back(), Side::kAfter);
   // a tiny budget is not spent on them either
-  const BasinSet tight = EnumerateBasins(f, kH, {0.0, 2.0, 0.0},
+  const BasinSet tight = EnumerateBasins(f, kH, {0.0, 2.0, 0.0}, kLim,
                                          ComputeReachEnvelope(kH, {0.0, 2.0, 0.0}, kLim), {64, 1});
   EXPECT_EQ(tight.basins.size(), 1u);
   EXPECT_EQ(tight.cut, 0);
@@ -134,7 +136,7 @@ TEST(BasinsTest, ObstaclesBehindOrBeyondReachAreDecidedWithoutBranching) {
     f.obstacles.push_back(StObstacle::Rectangle("beyond", 0.5, 5.0, 100.0, 101.0));
   }
   f.obstacles.push_back(StObstacle::Rectangle("real", 2.0, 3.0, 3.0, 4.0));  // both sides
-  const BasinSet set = EnumerateBasins(f, kH, x0, ComputeReachEnvelope(kH, x0, kLim), {64, 3});
+  const BasinSet set = EnumerateBasins(f, kH, x0, kLim, ComputeReachEnvelope(kH, x0, kLim), {64, 3});
   ASSERT_EQ(set.basins.size(), 2u);  // the one real choice, within a budget of 3 nodes
   EXPECT_EQ(set.cut, 0);
   for (const Basin& b : set.basins) {
@@ -144,8 +146,10 @@ TEST(BasinsTest, ObstaclesBehindOrBeyondReachAreDecidedWithoutBranching) {
   EXPECT_EQ(set.basins[0].decisions.back(), Side::kAfter);
   EXPECT_EQ(set.basins[1].decisions.back(), Side::kBefore);
   // the decided sides still bound the corridors as branching on them would
-  EXPECT_DOUBLE_EQ(set.basins[0].lb[0], -9.0);
-  EXPECT_DOUBLE_EQ(set.basins[0].ub[kH.steps], 100.0);
+  // (tightened by the sub-step rollback δ of obstacle_steps.h)
+  const double delta = SubStepRollback(kH, kLim);
+  EXPECT_DOUBLE_EQ(set.basins[0].lb[0], -9.0 + delta);
+  EXPECT_DOUBLE_EQ(set.basins[0].ub[kH.steps], 100.0 - delta);
 }
 
 // A budget that runs out keeps what it found: the plan is made from those basins.
@@ -156,26 +160,9 @@ TEST(BasinsTest, ABudgetThatRunsOutKeepsTheBasinsFound) {
     f.obstacles.push_back(StObstacle::Rectangle("a" + std::to_string(i), t, t + 0.1, s, s + 0.05));
   }
   const EgoState x0{0.0, 2.0, 0.0};
-  const BasinSet set = EnumerateBasins(f, kH, x0, ComputeReachEnvelope(kH, x0, kLim), {64, 10});
+  const BasinSet set = EnumerateBasins(f, kH, x0, kLim, ComputeReachEnvelope(kH, x0, kLim), {64, 10});
   EXPECT_GT(set.cut, 0);
   EXPECT_FALSE(set.basins.empty());
-}
-
-TEST(BasinsTest, HugeTimeSpansStillConstrainTheHorizon) {
-  // t1 = 1e10 s ("forever") must not overflow the step index and vanish
-  const ObstacleSteps os = SampleObstacle(StObstacle::Rectangle("a", 0.5, 1e10, 3.0, 5.0), kH);
-  ASSERT_FALSE(os.steps.empty());
-  EXPECT_EQ(os.steps.front(), 5);
-  EXPECT_EQ(os.steps.back(), kH.steps);
-  EXPECT_TRUE(SampleObstacle(StObstacle::Rectangle("a", -1e10, -1e9, 3.0, 5.0), kH).steps.empty());
-}
-
-TEST(BasinsTest, SampleObstacleCoversStepsInItsSpanInclusive) {
-  const ObstacleSteps os = SampleObstacle(StObstacle::Rectangle("a", 0.3, 0.5, 1.0, 2.0), kH);
-  ASSERT_EQ(os.steps.size(), 3u);
-  EXPECT_EQ(os.steps.front(), 3);
-  EXPECT_EQ(os.steps.back(), 5);
-  EXPECT_TRUE(SampleObstacle(StObstacle::Rectangle("a", 9.0, 9.5, 1.0, 2.0), kH).steps.empty());
 }
 
 }  // namespace
