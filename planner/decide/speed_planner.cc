@@ -366,8 +366,8 @@ void SpeedPlanner::Reset() {
 Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
   ValidateProblem(problem);  // the same check as `plan` and the twin: throws ValidationError
   const auto t_start = std::chrono::steady_clock::now();
-  // solved with the ego at s = 0 (ego_frame.h); the previous plan, kept on the path, is moved
-  // into this frame before a fallback checks it
+  // solved with the ego at s = 0 (ego_frame.h); the fallbacks and the stop are made on the
+  // path (the previous plan is kept there), checked against the revealed future in the frame
   const EgoFrame frame(problem);
   const PlanningProblem& p = frame.problem();
   planner::Plan plan;
@@ -399,16 +399,15 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
     plan.status = PlanStatus::kOk;
     plan.stats.rest_wait = true;
     plan.decision_step = p.horizon.steps;
-    plan.branches = SharedBranches(p, kept, planned, EmergencyStop(p.ego, p.horizon, p.limits));
+    plan.branches =
+        SharedBranches(problem, kept, planned, EmergencyStop(problem.ego, p.horizon, p.limits));
     consecutive_fallbacks_ = 0;
   } else {
     plan.decision_step = p.horizon.steps;
     const BranchTrajectory traj =
-        FallbackTrajectory(p, RevealedFuture(p, planned), frame, &plan.status);
-    plan.branches = SharedBranches(p, kept, planned, traj);
+        FallbackTrajectory(problem, RevealedFuture(p, planned), frame, &plan.status);
+    plan.branches = SharedBranches(problem, kept, planned, traj);
   }
-  // every branch was made in the ego frame (the fallbacks' previous plan moved into it)
-  if (!best) frame.ToPath(&plan.branches);
   plan.cost = PlanCost(plan, p.weights);
   plan.stats.solve_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
@@ -439,8 +438,9 @@ BranchTrajectory SpeedPlanner::FallbackTrajectory(const PlanningProblem& p, cons
     });
     for (const PlanBranch* b : order) {
       BranchTrajectory shifted = ShiftOneStep(b->trajectory, p.horizon, p.limits);
-      frame.ToEgo(&shifted);  // p and revealed are in the ego frame; the previous plan is not
-      const std::vector<Side> sides = ClassifySides(shifted, revealed, p.horizon, p.limits);
+      BranchTrajectory in_frame = shifted;  // revealed is in the ego frame, the plan on the path
+      frame.ToEgo(&in_frame);
+      const std::vector<Side> sides = ClassifySides(in_frame, revealed, p.horizon, p.limits);
       if (std::find(sides.begin(), sides.end(), Side::kNone) != sides.end()) continue;
       *status = PlanStatus::kFallback;
       ++consecutive_fallbacks_;

@@ -66,8 +66,8 @@ class SpeedPlanner final {
  private:
   // The trajectory when no QP is feasible and the car is moving: a branch of the previous
   // plan, shifted, that avoids every current obstacle of `revealed` (kFallback), else the
-  // jerk-limited stop (kEmergency). `problem` and `revealed` are in `frame` (the ego at
-  // s = 0); the previous plan, kept on the path, is moved into it. Sets *status.
+  // jerk-limited stop (kEmergency), on the path like `problem`; `revealed` is in `frame` (the
+  // ego at s = 0), where each candidate is checked. Sets *status.
   BranchTrajectory FallbackTrajectory(const PlanningProblem& problem, const Future& revealed,
                                       const EgoFrame& frame, PlanStatus* status);
 

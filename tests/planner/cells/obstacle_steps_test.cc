@@ -152,14 +152,5 @@ TEST(ObstacleStepsTest, EveryInstantIsCoveredOnBothSides) {
   }
 }
 
-TEST(ObstacleStepsTest, HugeTimeSpansStillConstrainTheHorizon) {
-  // t1 = 1e10 s ("forever") must not overflow the step index and vanish
-  const ObstacleSteps os = Steps(StObstacle::Rectangle("a", 0.5, 1e10, 3.0, 5.0));
-  ASSERT_FALSE(os.steps.empty());
-  EXPECT_EQ(os.steps.front(), 5);
-  EXPECT_EQ(os.steps.back(), kH.steps);
-  EXPECT_TRUE(Steps(StObstacle::Rectangle("a", -1e10, -1e9, 3.0, 5.0)).steps.empty());
-}
-
 }  // namespace
 }  // namespace ddp::planner

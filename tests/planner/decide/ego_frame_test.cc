@@ -129,25 +129,27 @@ TEST(EgoFrameTest, ShiftedPedestrianPlansLikeTheOriginal) {
   EXPECT_EQ(plan.branches[0].trajectory.s[0], 1e8);
 }
 
-// The fallbacks shift the previous plan, which is on the path: they must not be moved twice.
+// The fallbacks shift the previous plan, which is on the path: they must not be moved twice,
+// and their check against the current obstacles happens in the ego frame. As in
+// SpeedPlannerTest.FallbackShiftsThePreviousPlanWhileItStillAvoidsTheObstacles, the measured
+// state jumps into an obstacle (no basin holds s_0) that the previous plan stays clear of.
 TEST(EgoFrameTest, FallbacksAndEmergencyStopsStayOnThePath) {
   constexpr double kFar = 1e6;
   SpeedPlanner planner;
   PlanningProblem p = Shifted(Pedestrian8020(), kFar);
   const Plan first = planner.MakePlan(p);
   ASSERT_EQ(first.status, PlanStatus::kOk);
-  // a wall just ahead in every future: nothing feasible
-  for (Future& f : p.futures) {
-    f.obstacles = {StObstacle::Rectangle("wall", 0.0, 5.0, kFar + 0.05, kFar + 100.0)};
-  }
+  p.ego.s = kFar + 8.0;
+  p.futures[0].obstacles = {StObstacle::Rectangle("a", 0.0, 0.3, kFar + 7.9, kFar + 8.1)};
   const Plan second = planner.MakePlan(p);
   ASSERT_EQ(second.status, PlanStatus::kFallback);
   EXPECT_EQ(second.branches[0].trajectory.s[0], first.branches[0].trajectory.s[1]);
+  EXPECT_EQ(second.branches[0].decisions[0], Side::kAfter);
   SpeedPlanner fresh;
   const Plan stop = fresh.MakePlan(p);
   ASSERT_EQ(stop.status, PlanStatus::kEmergency);
-  EXPECT_EQ(stop.branches[0].trajectory.s[0], kFar);
-  EXPECT_NEAR(stop.branches[0].trajectory.s[p.horizon.steps], kFar + 0.9, 0.5);
+  EXPECT_EQ(stop.branches[0].trajectory.s[0], kFar + 8.0);
+  EXPECT_GT(stop.branches[0].trajectory.s[p.horizon.steps], kFar + 8.0);
 }
 
 #if DDPLAN_WITH_IPOPT

@@ -336,9 +336,10 @@ TEST(SpeedPlannerTest, AtRestWhileBrakingIsPlannable) {
 }
 
 // Issue #12: {"s": 0, "v": 0, "a": -2} at dt = 0.1 has no trajectory that keeps the dynamics
-// and v >= 0 (v_1 <= a_0 dt + j_max dt²/2 = -0.15), so the plan is the emergency stop; it held
-// v = 0 with a < 0 at steps 0 and 1. Now step 0 → 1 is the one rest step, and the next cycle,
-// from the plan's step 1, plans normally.
+// and v >= 0 (v_1 <= a_0 dt + j_max dt²/2 = -0.15): the car is at rest and nothing moving is
+// feasible, so the plan holds it still (rest wait, README rule 7); it held v = 0 with a < 0 at
+// steps 0 and 1. Now step 0 → 1 is the one rest step, and the next cycle, from the plan's
+// step 1, plans normally.
 TEST(SpeedPlannerTest, AStartAtRestWithNegativeAccelerationHasOneRestStep) {
   json p = Base(0.0);
   p["ego"]["a"] = -2.0;
@@ -346,7 +347,8 @@ TEST(SpeedPlannerTest, AStartAtRestWithNegativeAccelerationHasOneRestStep) {
       json::array({json{{"name", "free"}, {"probability", 1.0}, {"obstacles", json::array()}}});
   SpeedPlanner planner;
   const Plan plan = planner.MakePlan(ProblemFromJson(p));
-  EXPECT_EQ(plan.status, PlanStatus::kEmergency);
+  EXPECT_EQ(plan.status, PlanStatus::kOk);
+  EXPECT_TRUE(plan.stats.rest_wait);
   const BranchTrajectory& t = plan.branches[0].trajectory;
   int at_rest_braking = 0;
   for (int k = 0; k <= 50; ++k) at_rest_braking += (t.v[k] == 0.0 && t.a[k] < 0.0) ? 1 : 0;
