@@ -43,7 +43,7 @@ planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
   c.ego_footprint = {car.geometry.footprint_length, car.geometry.footprint_width,
                      car.geometry.rear_axle_to_centre};
   for (const ScenarioAgent& a : sc.agents) {
-    planner::AgentModel model{a.name, {}, {a.length, a.width, 0.0}};
+    planner::AgentModel model{a.name, {}, {a.length, a.width, 0.0}, a.margin};
     for (const AgentFuture& f : a.futures) {
       model.hypotheses.push_back({f.name, f.probability, f.Motion()});
     }
@@ -59,7 +59,6 @@ planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
   c.plan_rate_hz = opt.plan_rate_hz;
   c.track_rate_hz = opt.track_rate_hz;
   c.horizon_s = opt.horizon_s;
-  c.planning_margin_m = opt.planning_margin_m;
   const planner::Point2 p0 = sc.ego.path.PointAt(0.0);
   c.start.pose = {p0.x(), p0.y(), sc.ego.path.HeadingAt(0.0)};
   c.start.speed = sc.ego.speed;
@@ -79,6 +78,7 @@ RunMetrics RunIdentity(const Scenario& sc, const EpisodeOptions& opt, std::uint6
   // a real car has no twin truth to localise from: odometry from the surveyed start pose
   id.estimate = opt.bridge.real_car() ? "odometry from the start pose"
                                       : "odometry + localisation (" + localisation.Describe() + ")";
+  for (const ScenarioAgent& a : sc.agents) id.margins_m[a.name] = a.margin;
   return id;
 }
 
@@ -102,12 +102,13 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   StepsPer(opt.plan_rate_hz, 1.0 / opt.track_rate_hz, "plan rate");
   const bool real_car = opt.bridge.real_car();
 
-  // the world: ego at the start of its path, agents on their true scripts
+  // the world: agents on their true scripts from t = 0 (the first observation sees them
+  // there), the ego at the start of its path
   planner::StackConfig config = MakeStackConfig(sc, car, opt);
-  world.Reset(config.start.pose, sc.ego.speed);
   for (int i = 0; i < static_cast<int>(sc.agents.size()); ++i) {
     world.SetAgentMotion(i, sc.agents[i].Truth().Motion());
   }
+  world.Reset(config.start.pose, sc.ego.speed);
   // the car: VESC frames to the emulator (or the real car), the bridge, the autonomy stack.
   // Lock-step runs keep the link on simulated time, so they stay deterministic.
   CarLink car_link(opt.bridge, car, world, LinkClock(opt.realtime, world, wall_start), opt.vesc);
@@ -160,7 +161,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
     car_link.AfterSend();
     if (stack.watch().planned) {
       const planner::StackWatch& w = stack.watch();
-      metrics.OnPlan(w.plan, w.problem.futures.size(), truth.speed);
+      metrics.OnPlan(w.plan, now, truth.speed);
       if (opt.on_plan) opt.on_plan(planner::PlanToJson(w.plan), now);
     }
     // a real car: the world shows it where the stack believes it is, among virtual agents

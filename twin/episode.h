@@ -37,7 +37,6 @@ struct EpisodeOptions {
   double plan_rate_hz = 10.0;      ///< planning cycles per simulated second
   double track_rate_hz = 50.0;     ///< tracking ticks per simulated second
   double horizon_s = 5.0;          ///< planning horizon (50 steps of 0.1 s)
-  double planning_margin_m = 0.1;  ///< safety margin around agent footprints (ST obstacles)
   /// Called after every planning cycle with the plan JSON (interfaces.md §2) and sim time.
   std::function<void(const nlohmann::json& plan, double t)> on_plan;
   /// Called after every tracking tick (50 Hz), once that tick's physics steps are done, with

@@ -14,16 +14,22 @@ MetricsRecorder::MetricsRecorder(RunMetrics identity, double plan_rate_hz)
   m_.min_decision_time_s = std::numeric_limits<double>::infinity();
 }
 
-void MetricsRecorder::OnPlan(const planner::Plan& plan, size_t futures, double true_speed) {
+void MetricsRecorder::OnPlan(const planner::Plan& plan, double t, double true_speed) {
   plan_ms_.push_back(plan.stats.solve_ms);
   ++m_.cycles;
   m_.fallbacks += plan.status == planner::PlanStatus::kFallback;
   m_.emergencies += plan.status == planner::PlanStatus::kEmergency;
-  if (plan.planner == planner::PlannerKind::kMulti && futures > 1 &&
-      plan.status == planner::PlanStatus::kOk) {
+  // a decision counts while there is one to delay: two or more futures planned (a dropped
+  // one is decided already) and their reveal still ahead (at reveal step 0 the futures are
+  // told apart now, so t_d = 0 is no choice of the planner's)
+  const auto planned = std::count_if(plan.branches.begin(), plan.branches.end(),
+                                     [](const planner::PlanBranch& b) { return !b.dropped; });
+  if (plan.planner == planner::PlannerKind::kMulti && planned > 1 &&
+      plan.status == planner::PlanStatus::kOk && plan.stats.reveal_step > 0) {
     m_.min_decision_time_s = std::min(m_.min_decision_time_s, plan.decision_step * plan.horizon.dt);
   }
   speeds_at_plans_.push_back(true_speed);
+  plan_times_.push_back(t);
 }
 
 void MetricsRecorder::OnStep(const StepReport& rep) {
@@ -58,7 +64,12 @@ RunMetrics MetricsRecorder::Finish(double progress_m, double sim_time_s, double 
   if (!std::isfinite(m.min_decision_time_s)) m.min_decision_time_s = horizon_s;
   const std::vector<double>& v = speeds_at_plans_;
   for (size_t k = 1; k < v.size(); ++k) {
-    m.max_decel_mps2 = std::max(m.max_decel_mps2, (v[k - 1] - v[k]) * plan_rate_hz_);
+    const double decel = (v[k - 1] - v[k]) * plan_rate_hz_;
+    m.max_decel_mps2 = std::max(m.max_decel_mps2, decel);
+    // braking: the intervals that end before the first contact (the impact is not braking)
+    if (!m.first_collision_s || plan_times_[k] < *m.first_collision_s) {
+      m.max_brake_decel_mps2 = std::max(m.max_brake_decel_mps2, decel);
+    }
   }
   double jerk2 = 0.0;
   int nj = 0;

@@ -19,8 +19,8 @@ class MetricsRecorder final {
   /// `plan_rate_hz` converts the 10 Hz speed samples into decelerations and jerks.
   MetricsRecorder(RunMetrics identity, double plan_rate_hz);
 
-  /// After a planning cycle: its plan, how many futures it planned for, and the true speed.
-  void OnPlan(const planner::Plan& plan, size_t futures, double true_speed);
+  /// After the planning cycle at sim time t: its plan and the true speed then.
+  void OnPlan(const planner::Plan& plan, double t, double true_speed);
   /// After each physics step.
   void OnStep(const StepReport& report);
   /// After each tracking tick, with the true ego speed.
@@ -40,6 +40,7 @@ class MetricsRecorder final {
   double plan_rate_hz_;
   std::vector<double> plan_ms_;
   std::vector<double> speeds_at_plans_;
+  std::vector<double> plan_times_;
 };
 
 }  // namespace ddp::twin

@@ -56,6 +56,8 @@ nlohmann::json ToJson(const RunMetrics& m) {
   j["bridge"] = m.bridge;
   j["estimate"] = m.estimate;
   j["link_lost"] = OrNull(m.link_lost);
+  j["max_brake_decel_mps2"] = m.max_brake_decel_mps2;
+  j["margins_m"] = m.margins_m;
   return j;
 }
 

@@ -40,10 +40,19 @@ struct RunMetrics {
   // additive fields
   std::string solver;
   std::optional<std::uint64_t> seed;
-  double min_decision_time_s = 0.0;      ///< smallest t_d the planner locked while uncertain
+  /// Smallest t_d (s) the delayed-decision planner locked while the futures were still to be
+  /// told apart: over `multi`'s ok cycles that planned two or more futures (after the
+  /// probability floor) with the reveal still ahead (reveal step > 0). The horizon when no
+  /// cycle was such (another planner, a certain scene, or the reveal never ahead).
+  double min_decision_time_s = 0.0;
   std::string bridge = "memory";         ///< the --bridge the frames went through
   std::string estimate;                  ///< how the ego was estimated (localisation + odometry)
   std::optional<std::string> link_lost;  ///< why the link to the car was lost, if it was
+  /// Largest deceleration (m/s², 10 Hz speed differences like max_decel_mps2) over the
+  /// intervals that end before the first contact: the braking, apart from the impact.
+  double max_brake_decel_mps2 = 0.0;
+  /// The safety margin (m) the planner kept around each agent (scenario, default or --margin).
+  std::map<std::string, double> margins_m;
 };
 
 /// The JSON object of interfaces.md §4 (null for absent optionals), plus additive fields.

@@ -129,7 +129,7 @@ AgentFuture ParseFuture(const Field& f, bool only_future) {
 }
 
 ScenarioAgent ParseAgent(const Field& f) {
-  f.CheckKeys({"name", "type", "size", "futures", "truth"});
+  f.CheckKeys({"name", "type", "size", "futures", "truth", "margin"});
   ScenarioAgent a;
   a.name = NonEmptyString(f.Get("name"));
   const Field type = f.Get("type");
@@ -140,6 +140,8 @@ ScenarioAgent ParseAgent(const Field& f) {
   if (!size.IsSequence() || size.Size() != 2) size.Fail("expected [length, width] (m)");
   a.length = Positive(size.At(0));
   a.width = Positive(size.At(1));
+  const std::optional<Field> margin = f.Find("margin");
+  a.margin = margin ? AtLeast(*margin, 0.0) : DefaultMargin(a.kind);
 
   const Field futures = f.Get("futures");
   if (!futures.IsSequence() || futures.Size() == 0) futures.Fail("needs at least one future");
@@ -197,9 +199,62 @@ LocalisationSettings ParseLocalisation(const std::optional<Field>& f) {
   return l;
 }
 
+TimeToGoalVs ParseTimeToGoalVs(const Field& f) {
+  f.CheckKeys({"planner", "at_most_ratio"});
+  TimeToGoalVs vs;
+  const Field p = f.Get("planner");
+  vs.planner = p.String();
+  if (!planner::PlannerKindFromString(vs.planner)) {
+    p.Fail("must be multi, most_likely or conservative, got '" + vs.planner + "'");
+  }
+  vs.at_most_ratio = Positive(f.Get("at_most_ratio"));
+  return vs;
+}
+
+// The checks of an expectation (everything but which runs it applies to); true if any.
+bool ParseChecks(const Field& f, Expectation* e) {
+  if (auto v = f.Find("collided")) e->collided = v->Bool();
+  if (auto v = f.Find("reached_goal")) e->reached_goal = v->Bool();
+  if (auto v = f.Find("min_clearance_m")) e->min_clearance_m = AtLeast(*v, 0.0);
+  if (auto v = f.Find("max_time_to_goal_s")) e->max_time_to_goal_s = Positive(*v);
+  if (auto v = f.Find("min_speed_at_least_mps")) e->min_speed_at_least_mps = AtLeast(*v, 0.0);
+  if (auto v = f.Find("stopped")) e->stopped = v->Bool();
+  if (auto v = f.Find("max_brake_decel_at_most_mps2")) {
+    e->max_brake_decel_at_most_mps2 = AtLeast(*v, 0.0);
+  }
+  if (auto v = f.Find("max_brake_decel_at_least_mps2")) {
+    e->max_brake_decel_at_least_mps2 = AtLeast(*v, 0.0);
+  }
+  if (auto v = f.Find("time_to_goal_vs")) {
+    if (!v->IsMap()) v->Fail("expected {planner: P, at_most_ratio: R}");
+    e->time_to_goal_vs = ParseTimeToGoalVs(*v);
+  }
+  if (auto list = f.Find("any_of")) {
+    if (!list->IsSequence() || list->Size() == 0) list->Fail("expected a non-empty list of checks");
+    for (size_t i = 0; i < list->Size(); ++i) {
+      const Field item = list->At(i);
+      if (!item.IsMap()) item.Fail("expected a mapping of checks");
+      item.CheckKeys({"collided", "reached_goal", "min_clearance_m", "max_time_to_goal_s",
+                      "min_speed_at_least_mps", "stopped", "max_brake_decel_at_most_mps2",
+                      "max_brake_decel_at_least_mps2", "time_to_goal_vs", "any_of"});
+      for (const char* scope : {"planner", "truth"}) {
+        if (item.Find(scope)) item.Get(scope).Fail("belongs to the expectation, not to any_of");
+      }
+      Expectation sub;
+      if (!ParseChecks(item, &sub)) item.Fail("checks nothing");
+      e->any_of.push_back(std::move(sub));
+    }
+  }
+  return e->collided || e->reached_goal || e->min_clearance_m || e->max_time_to_goal_s ||
+         e->min_speed_at_least_mps || e->stopped || e->max_brake_decel_at_most_mps2 ||
+         e->max_brake_decel_at_least_mps2 || e->time_to_goal_vs || !e->any_of.empty();
+}
+
 Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& agents) {
-  f.CheckKeys(
-      {"planner", "truth", "collided", "reached_goal", "min_clearance_m", "max_time_to_goal_s"});
+  f.CheckKeys({"planner", "truth", "collided", "reached_goal", "min_clearance_m",
+               "max_time_to_goal_s", "min_speed_at_least_mps", "stopped",
+               "max_brake_decel_at_most_mps2", "max_brake_decel_at_least_mps2", "time_to_goal_vs",
+               "any_of"});
   Expectation e;
   if (auto p = f.Find("planner")) {
     const std::string name = p->String();
@@ -232,12 +287,14 @@ Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& a
       e.truth = std::move(truth);
     }
   }
-  if (auto v = f.Find("collided")) e.collided = v->Bool();
-  if (auto v = f.Find("reached_goal")) e.reached_goal = v->Bool();
-  if (auto v = f.Find("min_clearance_m")) e.min_clearance_m = AtLeast(*v, 0.0);
-  if (auto v = f.Find("max_time_to_goal_s")) e.max_time_to_goal_s = Positive(*v);
-  if (!e.collided && !e.reached_goal && !e.min_clearance_m && !e.max_time_to_goal_s) {
-    f.Fail("checks nothing: give collided, reached_goal, min_clearance_m or max_time_to_goal_s");
+  if (!ParseChecks(f, &e)) {
+    f.Fail(
+        "checks nothing: give collided, reached_goal, min_clearance_m, max_time_to_goal_s, "
+        "min_speed_at_least_mps, stopped, max_brake_decel_at_most_mps2, "
+        "max_brake_decel_at_least_mps2, time_to_goal_vs or any_of");
+  }
+  if (e.time_to_goal_vs && e.planner && *e.planner == e.time_to_goal_vs->planner) {
+    f.Get("time_to_goal_vs").Get("planner").Fail("compares the planner with itself");
   }
   return e;
 }
@@ -341,6 +398,19 @@ Scenario LoadScenario(const std::filesystem::path& file, const std::filesystem::
   Scenario s = ParseScenario(text.str(), file.string(), models_dir);
   s.source = file;
   return s;
+}
+
+double DefaultMargin(AgentKind kind) {
+  // models/scenarios/README.md, "Margins": sensing (ego and agent, 95 %) plus the agent's
+  // own freedom (a pedestrian sidesteps and swings its arms; a car's box is its body)
+  return kind == AgentKind::kPedestrian ? 0.15 : 0.10;
+}
+
+void OverrideMargins(Scenario& scenario, double margin) {
+  if (!(std::isfinite(margin) && margin >= 0.0)) {
+    throw std::invalid_argument("margin must be a finite number >= 0");
+  }
+  for (auto& a : scenario.agents) a.margin = margin;
 }
 
 void OverrideTruth(Scenario& scenario, const std::string& agent, const std::string& future) {

@@ -40,6 +40,9 @@ struct ScenarioAgent {
   double width = 0.0;                ///< m, > 0
   std::vector<AgentFuture> futures;  ///< at least one; the same start point
   int truth = 0;                     ///< index into futures of what the agent really does
+  /// Safety margin (m, ≥ 0) the planner keeps around this agent's footprint: the scenario's
+  /// `margin`, else DefaultMargin(kind); `twin run/sweep --margin` overrides it.
+  double margin = 0.0;
   /// Its physical body in the twin.
   AgentBody Body() const { return {name, kind, length, width}; }
   /// The future it really follows.
@@ -63,6 +66,16 @@ struct ObservationNoise {
   double heading = 0.0;   ///< rad
 };
 
+/// A run's minimum speed at or below this (m/s) counts as having stopped (`stopped`).
+inline constexpr double kStoppedSpeedMps = 0.05;
+
+/// "This run reaches the goal at most `at_most_ratio` times as late as `planner` does on the
+/// same truth and seed" (a relative expectation: the sweep must hold that other run).
+struct TimeToGoalVs {
+  std::string planner;         ///< multi, most_likely or conservative
+  double at_most_ratio = 1.0;  ///< > 0
+};
+
 /// What a run of this scenario should produce, for `twin sweep`.
 struct Expectation {
   /// The planner it applies to (multi, most_likely, conservative); nullopt: any planner.
@@ -73,6 +86,15 @@ struct Expectation {
   std::optional<bool> reached_goal;          ///< the run's `reached_goal` must equal this
   std::optional<double> min_clearance_m;     ///< the run's min_clearance_m must be ≥ this
   std::optional<double> max_time_to_goal_s;  ///< the run must reach the goal within this
+  std::optional<double> min_speed_at_least_mps;  ///< min_speed_mps ≥ this: slowed, never stopped
+  /// true: min_speed_mps ≤ kStoppedSpeedMps (the car came to rest); false: it never did.
+  std::optional<bool> stopped;
+  std::optional<double> max_brake_decel_at_most_mps2;   ///< max_brake_decel_mps2 ≤ this
+  std::optional<double> max_brake_decel_at_least_mps2;  ///< max_brake_decel_mps2 ≥ this
+  std::optional<TimeToGoalVs> time_to_goal_vs;          ///< relative to another planner's run
+  /// At least one of these (checks only, no planner or truth of their own) must hold, e.g.
+  /// "collides or brakes at its limit".
+  std::vector<Expectation> any_of;
   /// Whether it applies to a run with this planner and truth (agent → future).
   bool AppliesTo(const std::string& run_planner,
                  const std::map<std::string, std::string>& run_truth) const;
@@ -98,6 +120,15 @@ struct Scenario {
   /// The agents' bodies, in order.
   std::vector<AgentBody> Bodies() const;
 };
+
+/// The margin (m) a 1/10-scale car with ~5 cm localisation error keeps around an agent of
+/// this kind when the scenario gives none: 0.15 for a pedestrian, 0.10 for a car (the
+/// reasoning is in models/scenarios/README.md, "Margins").
+double DefaultMargin(AgentKind kind);
+
+/// Sets every agent's margin to `margin` (the CLI's --margin); std::invalid_argument unless
+/// it is finite and ≥ 0.
+void OverrideMargins(Scenario& scenario, double margin);
 
 /// Reads and validates a scenario file; scenes are looked up in models_dir/scenes. Throws
 /// InputError "file: field: problem".

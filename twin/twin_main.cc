@@ -1,10 +1,11 @@
 // twin — runs scenarios of the MuJoCo twin with the planner in the loop.
 //   twin run SCENARIO.yaml [--planner P] [--truth AGENT=FUTURE]... [--seed N] [--json FILE]
-//            [--log FILE] [--solver NAME] [--realtime]
+//            [--log FILE] [--solver NAME] [--realtime] [--margin M]
 //            [--bridge memory|pty|serial:DEVICE] [--perfect-localisation] [--vesc-latency S]
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
+//              [--margin M]
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or the
 // physics went wrong; 2 bad input or usage (one line naming the file and field, or the
 // --bridge that cannot be opened or does not answer); 3 the link to the car was lost during
@@ -84,6 +85,12 @@ std::string TruthText(const std::map<std::string, std::string>& truth) {
   return s.empty() ? "-" : s;
 }
 
+std::string MarginText(const std::map<std::string, double>& margins) {
+  std::string s;
+  for (const auto& [a, v] : margins) s += (s.empty() ? "" : ", ") + a + " " + Fixed(v) + " m";
+  return s.empty() ? "-" : s;
+}
+
 void PrintSummary(const twin::RunMetrics& m) {
   std::cout << "scenario      " << m.scenario << "\n"
             << "planner       " << m.planner << " (QP backend " << m.solver << ")\n"
@@ -96,7 +103,10 @@ void PrintSummary(const twin::RunMetrics& m) {
             << (m.reached_goal ? "reached at " + Fixed(*m.time_to_goal_s) + " s" : "not reached")
             << " (progress " << Fixed(m.progress_m) << " m)\n"
             << "speed         min " << Fixed(m.min_speed_mps) << " m/s, max decel "
-            << Fixed(m.max_decel_mps2) << " m/s², rms jerk " << Fixed(m.rms_jerk_mps3) << " m/s³\n"
+            << Fixed(m.max_decel_mps2) << " m/s² (braking before contact "
+            << Fixed(m.max_brake_decel_mps2) << "), rms jerk " << Fixed(m.rms_jerk_mps3)
+            << " m/s³\n"
+            << "margins       " << MarginText(m.margins_m) << "\n"
             << "planning      " << m.cycles << " cycles, median " << Fixed(m.plan_ms.median, 3)
             << " ms, p95 " << Fixed(m.plan_ms.p95, 3) << " ms, max " << Fixed(m.plan_ms.max, 3)
             << " ms; " << m.fallbacks << " fallbacks, " << m.emergencies << " emergencies\n"
@@ -131,18 +141,39 @@ std::unique_ptr<twin::SweepMedia> MakeSweepMedia(const std::string& dir) {
   return std::make_unique<twin::SweepMedia>(dir, base);
 }
 
-twin::Scenario Load(const std::string& file, const std::filesystem::path& models) {
-  return twin::LoadScenario(file, models);
+// --margin M: one safety margin (m) for every agent instead of the scenario's; "" keeps them.
+std::optional<double> ParseMargin(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  double v = 0.0;
+  size_t used = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v) || v < 0.0) {
+    throw BadInput("--margin " + text + ": must be a finite number >= 0 (m)");
+  }
+  return v;
+}
+
+twin::Scenario Load(const std::string& file, const std::filesystem::path& models,
+                    std::optional<double> margin) {
+  twin::Scenario sc = twin::LoadScenario(file, models);
+  if (margin) twin::OverrideMargins(sc, *margin);
+  return sc;
 }
 
 int Run(const std::string& file, const std::string& planner_name,
         const std::vector<std::string>& truths, std::optional<std::uint64_t> seed,
         const std::string& json_out, const std::string& log_out, const std::string& solver,
-        bool realtime, const LinkChoice& link, const twin::ClipRequest& clip_request) {
+        bool realtime, const LinkChoice& link, const twin::ClipRequest& clip_request,
+        const std::string& margin_text) {
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
+  const std::optional<double> margin = ParseMargin(margin_text);
   const twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
   const std::filesystem::path models = twin::ModelsDir();
-  twin::Scenario sc = Load(file, models);
+  twin::Scenario sc = Load(file, models, margin);
   for (const std::string& t : truths) {
     const size_t eq = t.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {
@@ -195,7 +226,8 @@ int Run(const std::string& file, const std::string& planner_name,
 }
 
 int Sweep(const std::vector<std::string>& files, const std::string& json_out,
-          const std::string& shard_spec, const std::string& solver, const std::string& media_dir) {
+          const std::string& shard_spec, const std::string& solver, const std::string& media_dir,
+          const std::string& margin_text) {
   int shard = 0, n = 1;
   if (!shard_spec.empty()) {
     char slash = 0;
@@ -205,14 +237,26 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
       throw BadInput("--shard " + shard_spec + ": expected I/N with 0 <= I < N");
     }
   }
+  const std::optional<double> margin = ParseMargin(margin_text);
   const std::filesystem::path models = twin::ModelsDir();
   std::vector<twin::Scenario> scenarios;
-  for (const std::string& f : files) scenarios.push_back(Load(f, models));
+  for (const std::string& f : files) scenarios.push_back(Load(f, models, margin));
   const std::vector<twin::SweepCase> cases = twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
   std::unique_ptr<twin::SweepMedia> media;
   if (!media_dir.empty()) media = MakeSweepMedia(media_dir);
+  // every run first: a relative expectation (time_to_goal_vs) compares with another run
+  std::vector<twin::RunMetrics> runs;
+  for (const twin::SweepCase& c : cases) {
+    twin::EpisodeOptions opt;
+    opt.planner = c.planner;
+    opt.solver = solver;
+    std::unique_ptr<twin::ClipSession> clip;
+    if (media) (clip = media->Begin(c))->Attach(&opt);
+    runs.push_back(twin::RunEpisode(c.scenario, models, opt));
+    if (media) media->End(c, *clip);
+  }
   nlohmann::json all = nlohmann::json::array();
-  int failed = 0;
+  int failed = 0, unchecked = 0;
   // the truth column is as wide as the widest truth of this sweep
   size_t truth_w = 6;
   for (const twin::SweepCase& c : cases) {
@@ -221,30 +265,34 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
   const int tw = static_cast<int>(truth_w);
   std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
             << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(8) << "goal"
-            << std::setw(10) << "clear_m" << std::setw(9) << "t_goal"
+            << std::setw(10) << "clear_m" << std::setw(9) << "t_goal" << std::setw(8) << "v_min"
+            << std::setw(8) << "brake"
             << "result\n";
-  for (const twin::SweepCase& c : cases) {
-    twin::EpisodeOptions opt;
-    opt.planner = c.planner;
-    opt.solver = solver;
-    std::unique_ptr<twin::ClipSession> clip;
-    if (media) (clip = media->Begin(c))->Attach(&opt);
-    const twin::RunMetrics m = twin::RunEpisode(c.scenario, models, opt);
-    if (media) media->End(c, *clip);
-    const std::vector<std::string> why = twin::FailedExpectations(c.scenario, m);
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const twin::RunMetrics& m = runs[i];
+    const twin::ExpectationReport check = twin::CheckExpectations(cases[i].scenario, m, runs);
+    const std::vector<std::string>& why = check.failed;
     failed += !why.empty();
+    unchecked += !check.unchecked.empty();
     nlohmann::json j = twin::ToJson(m);
     j["expectations_failed"] = why;
+    j["expectations_unchecked"] = check.unchecked;
     all.push_back(j);
     std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
               << std::setw(tw) << TruthText(m.truth) << std::setw(9) << (m.collided ? "YES" : "no")
               << std::setw(8) << (m.reached_goal ? "yes" : "no") << std::setw(10)
               << Fixed(m.min_clearance_m) << std::setw(9)
-              << (m.time_to_goal_s ? Fixed(*m.time_to_goal_s) : std::string("-"))
+              << (m.time_to_goal_s ? Fixed(*m.time_to_goal_s) : std::string("-")) << std::setw(8)
+              << Fixed(m.min_speed_mps) << std::setw(8) << Fixed(m.max_brake_decel_mps2)
               << (why.empty() ? "ok" : "FAIL: " + why.front()) << "\n";
-    for (size_t i = 1; i < why.size(); ++i) std::cout << std::setw(tw + 74) << "" << why[i] << "\n";
+    for (size_t k = 1; k < why.size(); ++k) std::cout << std::setw(tw + 90) << "" << why[k] << "\n";
   }
-  std::cout << cases.size() - failed << " passed, " << failed << " failed\n";
+  std::cout << cases.size() - failed << " passed, " << failed << " failed";
+  if (unchecked > 0) {
+    std::cout << " (" << unchecked << " with relative expectations unchecked: their other run "
+              << "is in another shard)";
+  }
+  std::cout << "\n";
   if (!json_out.empty()) WriteAtomically(json_out, all.dump(2) + "\n");
   return failed ? 1 : 0;
 }
@@ -275,6 +323,9 @@ int Main(int argc, char** argv) {
                   "serial:DEVICE (a real car's VESC)");
   run->add_flag("--perfect-localisation", link.perfect_localisation,
                 "feed the stack the physics' pose every tick (no noise, no latency)");
+  std::string margin;
+  CLI::Option* run_margin = run->add_option("--margin", margin,
+                  "safety margin (m) around every agent, instead of the scenario's per agent");
   run->add_option("--vesc-latency", link.vesc_latency,
                   "actuation latency of the emulated VESC (s, default 0)");
   twin::ClipRequest clip;
@@ -298,6 +349,7 @@ int Main(int argc, char** argv) {
   sweep->add_option("--solver", solver, "QP backend");
   std::string media_dir;
   sweep->add_option("--media", media_dir, "write a clip and sheet per case, comparison sheets");
+  CLI::Option* sweep_margin = sweep->add_option("--margin", margin, "safety margin (m) around every agent of every scenario");
 
   try {
     app.parse(argc, argv);
@@ -315,13 +367,16 @@ int Main(int argc, char** argv) {
         throw BadInput(std::string("--solver: ") + e.what());
       }
     }
+    if ((*run_margin || *sweep_margin) && margin.empty()) {
+      throw BadInput("--margin: must be a finite number >= 0 (m)");
+    }
     if (*run) {
       std::optional<std::uint64_t> seed;
       if (*seed_opt) seed = seed_value;
       return Run(file, planner_name, truths, seed, json_out, log_out, solver, realtime, link,
-                 clip);
+                 clip, margin);
     }
-    return Sweep(files, sweep_json, shard, solver, media_dir);
+    return Sweep(files, sweep_json, shard, solver, media_dir, margin);
   } catch (const twin::InputError& e) {
     std::cerr << "twin: " << e.what() << "\n";
     return kBadInput;

@@ -284,6 +284,11 @@ void World::SetAgentPose(int agent, const planner::Pose2& pose) {
 void World::SetAgentMotion(int agent, planner::AgentMotion motion) {
   CheckAgent(agent);
   motions_[agent] = std::move(motion);
+  // the agent is on its script from this moment, not only from the next physics step: an
+  // observation or clearance read before that step must see it where the script has it
+  PlaceAgent(agent, motions_[agent]->PoseAt(data_->time));
+  mj_step1(model_.get(), data_.get());
+  ThrowOnPhysicsWarning(*data_);
 }
 
 StepReport World::Step(int steps) {

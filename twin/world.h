@@ -90,7 +90,9 @@ class World final {
   /// Poses agent i now (footprint centre and heading). Throws std::out_of_range for a bad i.
   void SetAgentPose(int agent, const planner::Pose2& pose);
 
-  /// From now on, Step poses agent i at motion.PoseAt(t) before each physics step.
+  /// Agent i follows motion: it is posed at motion.PoseAt(time()) at once (so it is never
+  /// seen anywhere but on its script), then at motion.PoseAt(t) before each physics step and
+  /// at PoseAt(0) by Reset.
   void SetAgentMotion(int agent, planner::AgentMotion motion);
 
   /// Advances `steps` physics steps (moving scripted agents first in each). Throws

@@ -43,7 +43,13 @@ AutonomyStack::AutonomyStack(StackConfig config)
       beliefs_(MakeBeliefs(config_)),
       planner_(config_.planner_options),
       tracker_(config_.path, config_.tracking) {
-  for (const AgentModel& a : config_.agents) agent_footprints_.push_back(a.footprint);
+  for (const AgentModel& a : config_.agents) {
+    if (!(std::isfinite(a.margin) && a.margin >= 0.0)) {
+      throw std::invalid_argument("stack agents[" + a.name + "].margin must be >= 0 and finite");
+    }
+    agent_footprints_.push_back(a.footprint);
+    agent_margins_.push_back(a.margin);
+  }
   // until the first plan, hold the start speed
   speed_plan_.dt = horizon_.dt;
   speed_plan_.v = Eigen::VectorXd::Constant(horizon_.steps + 1, config_.start.speed);
@@ -68,8 +74,8 @@ void AutonomyStack::PlanCycle(const TickInput& in) {
   }
   // ST obstacles per agent and hypothesis → joint futures → one problem
   watch_.obstacles =
-      PredictObstacles(beliefs_, agent_footprints_, config_.path, config_.ego_footprint,
-                       config_.planning_margin_m, in.now, horizon_);
+      PredictObstacles(beliefs_, agent_footprints_, agent_margins_, config_.path,
+                       config_.ego_footprint, in.now, horizon_);
   ProblemFrame frame;
   frame.horizon = horizon_;
   frame.ego = {watch_.ego_s, std::max(0.0, watch_.ego.speed),

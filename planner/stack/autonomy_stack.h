@@ -31,11 +31,15 @@
 namespace ddp::planner {
 
 /// An agent as the stack knows it before the run: its name, the hypotheses a prediction
-/// module offers for it (with priors), and its footprint around its observed pose.
+/// module offers for it (with priors), its footprint around its observed pose, and the
+/// safety margin (m) its ST obstacles keep around that footprint: what localisation and
+/// perception errors and the agent's own freedom of motion need (per agent type, see
+/// models/scenarios/README.md; 0.1 m unless the caller says otherwise).
 struct AgentModel {
   std::string name;
   std::vector<Hypothesis> hypotheses;
   Footprint footprint;
+  double margin = 0.1;
 };
 
 /// Everything fixed for a run.
@@ -54,7 +58,6 @@ struct StackConfig {
   double plan_rate_hz = 10.0;      ///< planning cycles per second
   double track_rate_hz = 50.0;     ///< ticks per second (one Tick call each)
   double horizon_s = 5.0;          ///< planning horizon (s)
-  double planning_margin_m = 0.1;  ///< safety margin around agent footprints (ST obstacles)
   EgoEstimate start;               ///< the ego's known start pose and speed
 };
 
@@ -118,6 +121,7 @@ class AutonomyStack final {
   EgoEstimator estimator_;
   std::vector<AgentBelief> beliefs_;
   std::vector<Footprint> agent_footprints_;
+  std::vector<double> agent_margins_;
   SpeedPlanner planner_;
   TrackingController tracker_;
   SpeedPlan speed_plan_;

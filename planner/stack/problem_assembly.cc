@@ -1,19 +1,25 @@
 #include "planner/stack/problem_assembly.h"
 
+#include <stdexcept>
 #include <utility>
 
 namespace ddp::planner {
 
 HypothesisObstacles PredictObstacles(const std::vector<AgentBelief>& beliefs,
                                      const std::vector<Footprint>& agent_footprints,
+                                     const std::vector<double>& agent_margins,
                                      const Path& ego_path, const Footprint& ego_footprint,
-                                     double margin, double now, const Horizon& horizon) {
+                                     double now, const Horizon& horizon) {
+  if (agent_footprints.size() != beliefs.size() || agent_margins.size() != beliefs.size()) {
+    throw std::invalid_argument("PredictObstacles: one footprint and one margin per agent");
+  }
   HypothesisObstacles obs(beliefs.size());
   for (size_t i = 0; i < beliefs.size(); ++i) {
     for (int h = 0; h < static_cast<int>(beliefs[i].hypotheses().size()); ++h) {
       obs[i].push_back(ObstaclesFromTrajectory(ego_path, ego_footprint,
                                                beliefs[i].Predict(h, now, horizon),
-                                               agent_footprints[i], margin, beliefs[i].agent()));
+                                               agent_footprints[i], agent_margins[i],
+                                               beliefs[i].agent()));
     }
   }
   return obs;

@@ -19,12 +19,15 @@ namespace ddp::planner {
 using HypothesisObstacles = std::vector<std::vector<std::vector<StObstacle>>>;
 
 /// Predicts every hypothesis of every agent from its last observation and turns each
-/// prediction into obstacles on `ego_path` (ObstaclesFromTrajectory with `margin`).
-/// `agent_footprints` is in belief order.
+/// prediction into obstacles on `ego_path` (ObstaclesFromTrajectory with that agent's
+/// margin: a pedestrian and a car need different ones, models/scenarios/README.md).
+/// `agent_footprints` and `agent_margins` (m, each >= 0 and finite) are in belief order;
+/// throws std::invalid_argument when either is not one per belief.
 HypothesisObstacles PredictObstacles(const std::vector<AgentBelief>& beliefs,
                                      const std::vector<Footprint>& agent_footprints,
+                                     const std::vector<double>& agent_margins,
                                      const Path& ego_path, const Footprint& ego_footprint,
-                                     double margin, double now, const Horizon& horizon);
+                                     double now, const Horizon& horizon);
 
 /// What the problem is made of besides the futures.
 struct ProblemFrame {

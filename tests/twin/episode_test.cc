@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -125,6 +126,52 @@ TEST_F(EpisodeTest, DelayingTheDecisionBeatsConservativeWhenNobodyCrosses) {
   // conservative yields to the crosser that never comes; multi, once it sees, drives on
   EXPECT_GT(multi.progress_m, conservative.progress_m + 0.2);
   EXPECT_GT(multi.min_speed_mps, conservative.min_speed_mps);
+}
+
+// Two agents (a crosser and a car that sets off at 0.5 s) observed at every planning cycle.
+std::string TwoAgents(const std::string& noise) {
+  std::string s = kMayCross;
+  s.replace(s.find("duration: 4.0"), 13, "duration: 1.5");
+  return s + R"(  - name: car
+    type: car
+    size: [0.58, 0.31]
+    futures:
+      - name: drives
+        path: [[9.0, 0.3], [-5.0, 0.3]]
+        speed: [[0.5, 0.0], [1.0, 1.0]]
+observation_noise: {position: )" +
+         noise + "}\nseed: 3\n";
+}
+
+TEST_F(EpisodeTest, EveryObservationOfEveryAgentIsOnItsScript) {
+  // exact observations must be the script's pose at their time; noisy ones within 6 σ of it
+  for (const double noise : {0.0, 0.02}) {
+    const Scenario sc = Parse(TwoAgents(std::to_string(noise)));
+    EpisodeOptions opt;
+    int checked = 0;
+    double worst = 0.0;
+    opt.on_stack = [&](const planner::AutonomyStack& stack, double t) {
+      if (!stack.watch().planned) return;
+      for (size_t i = 0; i < sc.agents.size(); ++i) {
+        const std::optional<planner::AgentObservation>& o = stack.beliefs()[i].last_observation();
+        ASSERT_TRUE(o.has_value()) << sc.agents[i].name << " at " << t;
+        ASSERT_DOUBLE_EQ(o->t, t);
+        const planner::Pose2 script = sc.agents[i].Truth().Motion().PoseAt(o->t);
+        const double off = std::hypot(o->x - script.x, o->y - script.y);
+        worst = std::max(worst, off);
+        EXPECT_LE(off, noise == 0.0 ? 1e-12 : 6.0 * noise)
+            << sc.agents[i].name << " observed at (" << o->x << ", " << o->y << ") at t = " << t
+            << ", its script has it at (" << script.x << ", " << script.y << ")";
+        ++checked;
+      }
+    };
+    const RunMetrics m = RunEpisode(sc, Models(), opt);
+    EXPECT_EQ(checked, 2 * m.cycles);  // every cycle, both agents, the first included
+    EXPECT_GE(m.cycles, 15);
+    if (noise > 0.0) {
+      EXPECT_GT(worst, 0.0);  // the noise is there
+    }
+  }
 }
 
 TEST_F(EpisodeTest, TheGoalEndsTheRun) {

@@ -178,6 +178,23 @@ TEST_F(WorldTest, ScriptedAgentFollowsItsMotion) {
   EXPECT_NEAR(w.data().xpos[3 * body + 1], 0.2, 1e-9);
 }
 
+TEST_F(WorldTest, AnAgentIsOnItsScriptTheMomentItGetsOne) {
+  World w(Models(), Scene("street"), {Pedestrian(), Pedestrian("late")});
+  w.Reset({-5.0, -0.3, 0.0}, 0.0);
+  const AgentMotion motion(Path({{0.0, 1.2}, {4.0, 1.2}}), SpeedProfile::Constant(1.0));
+  // before any physics step: the pose, the MuJoCo body and the clearance are the script's
+  w.SetAgentMotion(0, motion);
+  EXPECT_NEAR(w.AgentPose(0).x, 0.0, 1e-12);
+  EXPECT_NEAR(w.AgentPose(0).y, 1.2, 1e-12);
+  const int body = mj_name2id(&w.model(), mjOBJ_BODY, "agent0");
+  EXPECT_NEAR(w.data().xpos[3 * body], 0.0, 1e-9);
+  EXPECT_LT(w.Clearance(0), 5.0);  // not parked kilometres away
+  // a script given later starts at that time's pose
+  w.Step(Steps(w, 1.0));
+  w.SetAgentMotion(1, motion);
+  EXPECT_NEAR(w.AgentPose(1).x, motion.PoseAt(w.time()).x, 1e-12);
+}
+
 TEST_F(WorldTest, CrossingPedestrianHitsTheCarAndTheReportSaysWhen) {
   World w(Models(), Scene("street"), {Pedestrian()});
   // walks across the ego lane at x = 2 reaching y = −0.3 at t = 1.5 s; the car arrives then too

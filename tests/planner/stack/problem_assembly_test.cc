@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <vector>
 
 namespace ddp::planner {
 namespace {
@@ -28,7 +31,7 @@ std::vector<AgentBelief> Beliefs() {
 TEST(ProblemAssembly, ObstaclesPerAgentAndHypothesis) {
   const std::vector<AgentBelief> beliefs = Beliefs();
   const HypothesisObstacles obs = PredictObstacles(beliefs, {{0.3, 0.3, 0.0}, {0.58, 0.31, 0.0}},
-                                                   kEgoPath, kEgo, 0.1, 0.0, {0.1, 50});
+                                                   {0.1, 0.1}, kEgoPath, kEgo, 0.0, {0.1, 50});
   ASSERT_EQ(obs.size(), 2u);
   ASSERT_EQ(obs[0].size(), 2u);
   ASSERT_EQ(obs[1].size(), 1u);
@@ -38,10 +41,33 @@ TEST(ProblemAssembly, ObstaclesPerAgentAndHypothesis) {
   EXPECT_TRUE(obs[1][0].empty());
 }
 
+TEST(ProblemAssembly, EachAgentKeepsItsOwnMargin) {
+  const std::vector<AgentBelief> beliefs = Beliefs();
+  const std::vector<Footprint> shapes = {{0.3, 0.3, 0.0}, {0.58, 0.31, 0.0}};
+  const Horizon h{0.1, 50};
+  const HypothesisObstacles narrow = PredictObstacles(beliefs, shapes, {0.05, 0.3}, kEgoPath, kEgo,
+                                                      0.0, h);
+  const HypothesisObstacles wide = PredictObstacles(beliefs, shapes, {0.25, 0.0}, kEgoPath, kEgo,
+                                                    0.0, h);
+  ASSERT_EQ(narrow[0][1].size(), 1u);
+  ASSERT_EQ(wide[0][1].size(), 1u);
+  // the crosser's margin, not the car's, sets its band: 0.2 m more on every side of it
+  const StObstacle& n = narrow[0][1][0];
+  const StObstacle& w = wide[0][1][0];
+  const std::optional<SInterval> nb = n.BlockedAt(1.3), wb = w.BlockedAt(1.3);  // mid-crossing
+  ASSERT_TRUE(nb && wb);
+  EXPECT_NEAR(nb->lo - wb->lo, 0.2, 1e-6);
+  EXPECT_NEAR(wb->hi - nb->hi, 0.2, 1e-6);
+  EXPECT_LT(w.t_begin(), n.t_begin());
+  EXPECT_GT(w.t_end(), n.t_end());
+  EXPECT_THROW(PredictObstacles(beliefs, shapes, {0.1}, kEgoPath, kEgo, 0.0, h),
+               std::invalid_argument);
+}
+
 TEST(ProblemAssembly, JointFuturesCarryTheirAgentsObstacles) {
   const std::vector<AgentBelief> beliefs = Beliefs();
   const HypothesisObstacles obs = PredictObstacles(beliefs, {{0.3, 0.3, 0.0}, {0.58, 0.31, 0.0}},
-                                                   kEgoPath, kEgo, 0.1, 0.0, {0.1, 50});
+                                                   {0.1, 0.1}, kEgoPath, kEgo, 0.0, {0.1, 50});
   ProblemFrame frame;
   frame.ego = {1.0, 1.5, 0.0};
   frame.planner = PlannerKind::kConservative;
