@@ -250,6 +250,72 @@ TEST(ScenarioTest, BadNoiseSeedAndExpectationsAreNamed) {
               HasSubstr("did you mean 'collided'?"));
 }
 
+TEST(ScenarioTest, MarginsPerAgentWithDefaultsByTypeAndAnOverride) {
+  const std::string car = R"(  - name: car
+    type: car
+    size: [0.58, 0.31]
+    futures:
+      - {name: parked, path: [[9.0, 0.3], [8.0, 0.3]], speed: 0.0}
+)";
+  Scenario s = Parse(std::string(kBase) + car);
+  EXPECT_DOUBLE_EQ(s.agents[0].margin, DefaultMargin(AgentKind::kPedestrian));
+  EXPECT_DOUBLE_EQ(s.agents[1].margin, DefaultMargin(AgentKind::kCar));
+  EXPECT_GT(DefaultMargin(AgentKind::kPedestrian), DefaultMargin(AgentKind::kCar));
+  s = Parse(With("    type: pedestrian", "    type: pedestrian\n    margin: 0.3") + car);
+  EXPECT_DOUBLE_EQ(s.agents[0].margin, 0.3);
+  OverrideMargins(s, 0.05);
+  EXPECT_DOUBLE_EQ(s.agents[0].margin, 0.05);
+  EXPECT_DOUBLE_EQ(s.agents[1].margin, 0.05);
+  EXPECT_THROW(OverrideMargins(s, -0.1), std::invalid_argument);
+  EXPECT_THROW(OverrideMargins(s, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(OverrideMargins(s, HUGE_VAL), std::invalid_argument);
+  EXPECT_THAT(ErrorOf(With("    type: pedestrian", "    type: pedestrian\n    margin: -1")),
+              HasSubstr("agents[0].margin: must be >= 0"));
+  EXPECT_THAT(ErrorOf(With("    type: pedestrian", "    type: pedestrian\n    margn: 1")),
+              HasSubstr("did you mean 'margin'?"));
+}
+
+TEST(ScenarioTest, ExpectationsOfStoppingBrakingAndRelativeTime) {
+  const Scenario s = Parse(std::string(kBase) + R"(expectations:
+  - planner: multi
+    truth: {ped: walks_on}
+    min_speed_at_least_mps: 1.2
+    stopped: false
+    time_to_goal_vs: {planner: conservative, at_most_ratio: 0.9}
+  - planner: most_likely
+    max_brake_decel_at_most_mps2: 3.5
+    any_of:
+      - {collided: true}
+      - {max_brake_decel_at_least_mps2: 2.5, stopped: true}
+)");
+  ASSERT_EQ(s.expectations.size(), 2u);
+  const Expectation& a = s.expectations[0];
+  EXPECT_EQ(a.min_speed_at_least_mps, 1.2);
+  EXPECT_EQ(a.stopped, false);
+  ASSERT_TRUE(a.time_to_goal_vs.has_value());
+  EXPECT_EQ(a.time_to_goal_vs->planner, "conservative");
+  EXPECT_DOUBLE_EQ(a.time_to_goal_vs->at_most_ratio, 0.9);
+  const Expectation& b = s.expectations[1];
+  EXPECT_EQ(b.max_brake_decel_at_most_mps2, 3.5);
+  ASSERT_EQ(b.any_of.size(), 2u);
+  EXPECT_EQ(b.any_of[0].collided, true);
+  EXPECT_EQ(b.any_of[1].max_brake_decel_at_least_mps2, 2.5);
+  EXPECT_EQ(b.any_of[1].stopped, true);
+
+  const std::string e = std::string(kBase) + "expectations:\n  - ";
+  EXPECT_THAT(ErrorOf(e + "{min_speed_at_least_mps: -1}\n"),
+              HasSubstr("expectations[0].min_speed_at_least_mps: must be >= 0"));
+  EXPECT_THAT(ErrorOf(e + "{stopped: often}\n"),
+              HasSubstr("expectations[0].stopped: expected true or false"));
+  EXPECT_THAT(ErrorOf(e + "{time_to_goal_vs: conservative}\n"),
+              HasSubstr("expectations[0].time_to_goal_vs: expected {planner: P"));
+  EXPECT_THAT(ErrorOf(e + "{time_to_goal_vs: {planner: conservative}}\n"),
+              HasSubstr("expectations[0].time_to_goal_vs.at_most_ratio: missing"));
+  EXPECT_THAT(ErrorOf(e + "{any_of: [{planner: multi}]}\n"),
+              HasSubstr("expectations[0].any_of[0].planner: belongs to the expectation"));
+  EXPECT_THAT(ErrorOf(e + "{any_of: [{}]}\n"), HasSubstr("expectations[0].any_of[0]: checks nothing"));
+}
+
 TEST(ScenarioTest, TruthCanBeOverridden) {
   Scenario s = Parse(kBase);
   OverrideTruth(s, "ped", "walks_on");
