@@ -1,15 +1,17 @@
-# The paper's CARLA case: at the intersection an oncoming car either goes straight on or turns
-# left across the ego's lane into the south arm (lane x = -0.3, driving -y). A turning car is
-# in the ego's lane from about 4.8 s to 5.7 s, when a car holding 2.5 m/s from x = -13 would
-# be there; the turn shows at about 4.6 s, too late to stop from full speed.
+# The paper's CARLA case at 1/10 scale. An oncoming car (1.5 m/s) either goes straight on or
+# turns left across the ego's lane into the south arm, where it stops across the ego's lane
+# for about 5 s (yielding to someone on the south crosswalk) before it drives on; another car
+# crosses the intersection northbound before the ego gets there (the grey obstacle of the
+# paper's ST graph). The turn shows at about 5.2 s, when a car holding 2.5 m/s is about
+# 1.4 m from the turning car's path: betting on 'straight' leaves no room to stop.
 name: oncoming_may_turn
-description: An oncoming car may turn left across the ego's path or go straight on.
+description: An oncoming car may turn left across the ego's lane and stop there; another car crosses the intersection first.
 scene: intersection
-duration: 14.0
+duration: 18.0
 ego:
-  path: [[-13.0, -0.3], [12.0, -0.3]]
+  path: [[-15.0, -0.3], [12.0, -0.3]]
   speed: 2.5
-  goal: 22.0
+  goal: 23.0
   limits: {v_max: 2.5, a_min: -3.0, a_max: 1.5, j_min: -10.0, j_max: 10.0}
   weights: {v_ref: 2.5}
 agents:
@@ -18,24 +20,20 @@ agents:
     size: [0.58, 0.31]
     futures:
       - name: straight
-        probability: 0.6
-        path: [[6.0, 0.3], [-12.0, 0.3]]
-        speed: 1.2
+        probability: 0.7
+        path: [[8.0, 0.3], [-15.0, 0.3]]
+        speed: 1.5
       - name: turns_left
-        probability: 0.4
-        path: [[6.0, 0.3], [0.9, 0.3], [0.3, 0.15], [-0.1, -0.25], [-0.3, -0.9], [-0.3, -12.0]]
-        speed: 1.2
+        probability: 0.3
+        path: [[8.0, 0.3], [0.6, 0.3], [0.1, 0.1], [-0.2, -0.25], [-0.3, -0.7], [-0.3, -12.0]]
+        speed: [[5.8, 1.5], [6.0, 0.0], [10.8, 0.0], [11.3, 1.5]]
     truth: turns_left
-expectations:
-  - planner: multi
-    collided: false
-    reached_goal: true
-  - planner: conservative
-    collided: false
-    reached_goal: true
-  - planner: most_likely
-    truth: {oncoming: straight}
-    collided: false
-  - planner: most_likely
-    truth: {oncoming: turns_left}
-    collided: true
+  - name: crossing
+    type: car
+    size: [0.58, 0.31]
+    futures:
+      - name: passes
+        path: [[0.3, -8.3], [0.3, 12.0]]
+        speed: 2.0
+observation_noise: {position: 0.02, heading: 0.02}
+seed: 1

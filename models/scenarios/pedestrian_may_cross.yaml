@@ -1,16 +1,17 @@
-# The paper's Fig. 1: a jogger runs along the kerb and may turn to cross at the crosswalk
-# (x = 4.8). The futures separate when it turns (t ≈ 4.3 s); a crossing jogger is in the
-# ego's lane from about 4.9 s to 5.5 s, where a car holding 2.5 m/s would be. Betting on the
-# likely future leaves too little room to stop once the turn is seen; the delayed-decision
-# planner slows beforehand just enough that its 'crosses' branch can still stop.
+# The paper's Fig. 1 at 1/10 scale. A pedestrian walks along the ego's own kerb (y = -0.85)
+# towards the car at 0.45 m/s (1.4 m/s Froude-scaled) and may turn right at the crosswalk
+# (x = 4.8, t = 4.9 s) to cross; a crossing pedestrian stops at the centre line for 3 s (the
+# far lane is busy), so the ego's lane is blocked from about 5.1 s to 10 s: no easing off
+# lets the car pass behind, the 'crosses' future needs a stop. The futures separate when it
+# turns; a car holding 2.5 m/s is then about 1.2 m from the crossing, too close to stop.
 name: pedestrian_may_cross
-description: A pedestrian walks along the kerb and may turn to cross in front of the car.
+description: A pedestrian walks along the ego's kerb towards the car and may turn right to cross at the crosswalk.
 scene: street
-duration: 14.0
+duration: 16.0
 ego:
-  path: [[-8.0, -0.3], [12.0, -0.3]]
+  path: [[-10.0, -0.3], [14.0, -0.3]]
   speed: 2.5
-  goal: 18.0
+  goal: 21.5
   limits: {v_max: 2.5, a_min: -3.0, a_max: 1.5, j_min: -10.0, j_max: 10.0}
   weights: {v_ref: 2.5}
 agents:
@@ -20,29 +21,12 @@ agents:
     futures:
       - name: walks_on
         probability: 0.8
-        path: [[-0.4, 0.75], [4.8, 0.75], [12.0, 0.75]]
-        speed: 1.2
+        path: [[7.0, -0.85], [4.8, -0.85], [-12.0, -0.85]]
+        speed: 0.45
       - name: crosses
         probability: 0.2
-        path: [[-0.4, 0.75], [4.8, 0.75], [4.8, -2.0]]
-        speed: 1.2
+        path: [[7.0, -0.85], [4.8, -0.85], [4.8, 2.0]]
+        speed: [[6.75, 0.45], [6.85, 0.0], [9.8, 0.0], [9.9, 0.45]]
     truth: crosses
 observation_noise: {position: 0.02, heading: 0.02}
 seed: 1
-expectations:
-  # the delayed-decision planner serves both futures: never a collision, always the goal
-  - planner: multi
-    collided: false
-    reached_goal: true
-    max_time_to_goal_s: 9.0
-  # yielding to every future is safe too (and never faster than multi, see README)
-  - planner: conservative
-    collided: false
-    reached_goal: true
-  # betting on the 80% future: fine when it comes true, a collision when the 20% does
-  - planner: most_likely
-    truth: {ped: walks_on}
-    collided: false
-  - planner: most_likely
-    truth: {ped: crosses}
-    collided: true

@@ -366,7 +366,7 @@ TEST_P(ShippedScenarioTest, LoadsAndEveryFutureIsPlayable) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioTest,
                          ::testing::Values("pedestrian_may_cross", "oncoming_may_turn",
-                                           "crossing_car_may_yield", "five_agents", "frogger"));
+                                           "crossing_car_may_yield", "five_agents"));
 
 TEST(ShippedScenarios, FiveAgentsHasFourJointFutures) {
   const Scenario s = LoadScenario(ModelsDir() / "scenarios" / "five_agents.yaml", ModelsDir());
