@@ -37,3 +37,34 @@ agents:
         speed: 2.0
 observation_noise: {position: 0.02, heading: 0.02}
 seed: 1
+expectations:
+  # the delayed-decision planner: never a collision, always the goal, under every truth
+  - planner: multi
+    collided: false
+    reached_goal: true
+    min_clearance_m: 0.1
+  # likely truth: it slows without stopping and is clearly sooner than conservative, which
+  # brakes for the unlikely future every time
+  - planner: multi
+    truth: {oncoming: straight}
+    min_speed_at_least_mps: 1.5
+    time_to_goal_vs: {planner: conservative, at_most_ratio: 0.93}
+  # unlikely truth: the lane stays blocked, so it stops - gently, having slowed beforehand
+  - planner: multi
+    truth: {oncoming: turns_left}
+    stopped: true
+    max_brake_decel_at_most_mps2: 2.0
+  # betting on the likely future: fine when it comes true; when it does not, the reveal
+  # comes too late, and it collides or brakes at its limit
+  - planner: most_likely
+    truth: {oncoming: straight}
+    collided: false
+  - planner: most_likely
+    truth: {oncoming: turns_left}
+    any_of:
+      - {collided: true}
+      - {max_brake_decel_at_least_mps2: 2.5}
+  # yielding to every future is safe too
+  - planner: conservative
+    collided: false
+    reached_goal: true
