@@ -8,6 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -231,12 +233,13 @@ TEST(ScenarioLimitsTest, EgoLimitsAndWeightsAreThePlannersValidation) {
 
 TEST(ScenarioLimitsTest, TheShippedScenariosAreWellInside) {
   // the limits are about ten times the largest shipped values: every shipped file loads
-  for (const char* name : {"pedestrian_may_cross", "oncoming_may_turn", "crossing_car_may_yield",
-                           "five_agents", "frogger"}) {
-    EXPECT_NO_THROW(
-        LoadScenario(ModelsDir() / "scenarios" / (std::string(name) + ".yaml"), ModelsDir()))
-        << name;
+  int shipped = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(ModelsDir() / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++shipped;
+    EXPECT_NO_THROW(LoadScenario(entry.path(), ModelsDir())) << entry.path();
   }
+  EXPECT_GE(shipped, 4);
 }
 
 }  // namespace
