@@ -109,6 +109,13 @@ void CheckScenarioLimits(const Scenario& sc, const Field& root) {
       agents->Fail(Fmt(joint) + " joint futures (the product of the agents' future counts), " +
                    "more than the scenario limit of " + std::to_string(lim::kMaxJointFutures));
     }
+    if (joint * static_cast<double>(sc.agents.size()) >
+        static_cast<double>(lim::kMaxAgentJointFutures)) {
+      agents->Fail(std::to_string(sc.agents.size()) + " agents × " + Fmt(joint) +
+                   " joint futures, more than the scenario limit of " +
+                   std::to_string(lim::kMaxAgentJointFutures) +
+                   " (every cycle's problem must stay within the planner's obstacle limits)");
+    }
   }
   AtMost(root.Get("duration"), sc.duration, lim::kMaxDuration, "s");
 

@@ -22,8 +22,17 @@ namespace ddp::twin {
 /// The limits, one place. Counts bound time and memory; ranges keep the physics sane.
 namespace scenario_limits {
 
-/// Agents in one scenario (frogger has 6). Each is a MuJoCo body and a belief per cycle.
-inline constexpr std::size_t kMaxAgents = 64;
+/// The most ST bands one agent's future puts on one cycle's problem: one per run of
+/// consecutive horizon samples its footprint blocks, at most ⌈(N+1)/2⌉ = 26 over the 51
+/// samples of the twin's 5 s horizon at 10 Hz (EpisodeOptions). Every cycle's problem must
+/// pass the planner's limits, or the run would stop mid-way on a planner field path.
+inline constexpr std::size_t kMaxBandsPerAgentFuture = 26;
+/// Agents in one scenario (five_agents has 5). Each is a MuJoCo body and a belief per cycle;
+/// one joint future carries at most kMaxAgents × 26 = 832 obstacles, within
+/// planner::kMaxObstaclesPerFuture.
+inline constexpr std::size_t kMaxAgents = 32;
+static_assert(kMaxAgents * kMaxBandsPerAgentFuture <=
+              static_cast<std::size_t>(planner::kMaxObstaclesPerFuture));
 /// Futures (hypotheses) of one agent (shipped: 2).
 inline constexpr std::size_t kMaxFuturesPerAgent = 8;
 /// Joint futures: the product of the agents' future counts (five_agents has 4). The planner
@@ -31,6 +40,11 @@ inline constexpr std::size_t kMaxFuturesPerAgent = 8;
 /// 10 agents of 4 futures (about a million) must be refused, not run. It is the planner's
 /// own limit on the futures of a problem, which every cycle's problem must pass.
 inline constexpr std::size_t kMaxJointFutures = static_cast<std::size_t>(planner::kMaxFutures);
+/// Agents × joint futures: `conservative` merges every joint future's obstacles into one, so
+/// the problem holds up to agents × joint futures × 26 of them, within
+/// planner::kMaxObstaclesTotal (five_agents: 5 × 4 = 20).
+inline constexpr std::size_t kMaxAgentJointFutures =
+    static_cast<std::size_t>(planner::kMaxObstaclesTotal) / kMaxBandsPerAgentFuture;
 /// Simulated seconds of a run (shipped: up to 22 s); 300 s is 15 000 tracking ticks.
 inline constexpr double kMaxDuration = 300.0;
 /// Points of one path (ego or agent future; shipped: up to 6).

@@ -155,7 +155,7 @@ TEST(ScenarioLimitsTest, AgentsFuturesAndJointFutures) {
   for (size_t i = 0; i < lim::kMaxAgents; ++i) many += Agent("a" + std::to_string(i), 1, i * 0.5);
   EXPECT_EQ(ErrorOf(Scenario("10.0", "1.5", many)), "");
   EXPECT_THAT(ErrorOf(Scenario("10.0", "1.5", many + Agent("extra", 1, 40.0))),
-              AllOf(Names("agents"), HasSubstr("65 agents")));
+              AllOf(Names("agents"), HasSubstr("33 agents")));
 
   EXPECT_EQ(ErrorOf(Scenario("10.0", "1.5", Agent("a", lim::kMaxFuturesPerAgent))), "");
   EXPECT_THAT(ErrorOf(Scenario("10.0", "1.5", Agent("a", lim::kMaxFuturesPerAgent + 1))),
@@ -167,6 +167,11 @@ TEST(ScenarioLimitsTest, AgentsFuturesAndJointFutures) {
   EXPECT_EQ(ErrorOf(Scenario("10.0", "1.5", six)), "");
   EXPECT_THAT(ErrorOf(Scenario("10.0", "1.5", six + Agent("u6", 2, 14.0))),
               AllOf(Names("agents"), HasSubstr("128 joint futures")));
+  // 6 agents x 64 joint futures = 384 is the most; a seventh agent of one future is one too
+  // many (conservative's problem would hold up to 7 x 64 x 26 obstacles, past the planner's)
+  EXPECT_THAT(ErrorOf(Scenario("10.0", "1.5", six + Agent("single", 1, 14.0))),
+              AllOf(Names("agents"), HasSubstr("7 agents × 64 joint futures"),
+                    HasSubstr("limit of 384")));
 
   // the 10 agents x 4 futures: 1048576 joint futures ran past 60 s and 7.5 GB;
   // now refused at load, at once
