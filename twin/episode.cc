@@ -106,7 +106,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   planner::StackConfig config = MakeStackConfig(sc, car, opt);
   world.Reset(config.start.pose, sc.ego.speed);
   for (int i = 0; i < static_cast<int>(sc.agents.size()); ++i) {
-    world.SetAgentMotion(i, sc.agents[i].Truth().Motion());
+    world.SetAgentMotion(i, DeviateMotion(sc.agents[i].Truth().Motion(), opt.truth_deviation));
   }
   // the car: VESC frames to the emulator (or the real car), the bridge, the autonomy stack.
   // Lock-step runs keep the link on simulated time, so they stay deterministic.

@@ -18,6 +18,7 @@
 #include "twin/car_link.h"
 #include "twin/run_metrics.h"
 #include "twin/scenario.h"
+#include "twin/truth_deviation.h"
 #include "twin/world.h"
 
 namespace ddp::twin {
@@ -34,6 +35,9 @@ struct EpisodeOptions {
   VescEmulatorOptions vesc;
   /// Feed the stack the physics' pose every tick (overrides the scenario's localisation).
   bool perfect_localisation = false;
+  /// Every agent plays its truth deviated (later, sooner, slower, faster than scripted); the
+  /// planner's hypotheses stay as written (twin report's robustness section).
+  TruthDeviation truth_deviation;
   double plan_rate_hz = 10.0;      ///< planning cycles per simulated second
   double track_rate_hz = 50.0;     ///< tracking ticks per simulated second
   double horizon_s = 5.0;          ///< planning horizon (50 steps of 0.1 s)

@@ -5,6 +5,8 @@
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
+//   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
+//               [--noise L,..] [--shift S,..] [--speed K,..] [--latency S,..] [--no-plots]
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or the
 // physics went wrong; 2 bad input or usage (one line naming the file and field, or the
 // --bridge that cannot be opened or does not answer); 3 the link to the car was lost during
@@ -32,6 +34,7 @@
 #include "twin/mujoco_errors.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
+#include "twin/report_command.h"
 #include "twin/scenario.h"
 #include "twin/sweep.h"
 #include "twin/sweep_media.h"
@@ -299,6 +302,27 @@ int Main(int argc, char** argv) {
   std::string media_dir;
   sweep->add_option("--media", media_dir, "write a clip and sheet per case, comparison sheets");
 
+  // twin report (twin/report_command.h): the options as typed, validated there
+  CLI::App* report = app.add_subcommand("report", "the claims report: every scenario x truth x "
+                                                  "planner x seed, robustness, plots");
+  twin::ReportRequest report_req;
+  report->add_option("SCENARIOS", report_req.scenarios, "scenario YAML files")->required();
+  report->add_option("--seeds", report_req.seeds, "seeds per scenario x truth (1-1000)")
+      ->required();
+  report->add_option("--out", report_req.out, "directory for report.md, runs.json, plots/")
+      ->required();
+  report->add_option("--shard", report_req.shard, "I/N: only groups g with g mod N = I");
+  report->add_option("--solver", solver, "QP backend");
+  report->add_option("--jobs", report_req.jobs, "parallel processes (default: one per core)");
+  report->add_option("--noise", report_req.noise, "observation noise factors, or none (3)");
+  report->add_option("--shift", report_req.shift, "truth time shifts in s, or none (-0.5,0.5)");
+  report->add_option("--speed", report_req.speed, "truth speed factors, or none (0.7,1.3)");
+  report->add_option("--latency", report_req.latency, "VESC actuation latencies in s (0.1)");
+  report->add_flag("--no-plots", report_req.no_plots, "write report.md without plots");
+  for (int i = 0; i < argc; ++i) {
+    report_req.command_line += (i ? " " : "") + std::string(i ? argv[i] : "twin");
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -320,6 +344,10 @@ int Main(int argc, char** argv) {
       if (*seed_opt) seed = seed_value;
       return Run(file, planner_name, truths, seed, json_out, log_out, solver, realtime, link,
                  clip);
+    }
+    if (*report) {
+      report_req.solver = solver;
+      return twin::RunReport(report_req, std::cout, std::cerr);
     }
     return Sweep(files, sweep_json, shard, solver, media_dir);
   } catch (const twin::InputError& e) {

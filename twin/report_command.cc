@@ -1,0 +1,188 @@
+#include "twin/report_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "twin/claims.h"
+#include "twin/model_paths.h"
+#include "twin/process_pool.h"
+#include "twin/report_markdown.h"
+#include "twin/report_plots.h"
+#include "twin/report_runner.h"
+#include "twin/robustness.h"
+#include "twin/scenario.h"
+
+namespace ddp::twin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMaxSeeds = 1000;
+
+[[noreturn]] void Bad(const std::string& option, const std::string& value, const std::string& why) {
+  throw ReportUsageError(option + ": '" + value + "': " + why);
+}
+
+int WholeNumber(const std::string& option, const std::string& text, int lo, int hi) {
+  const std::string why =
+      "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) {
+    Bad(option, text, why);
+  }
+  const int v = std::stoi(text);
+  if (v < lo || v > hi) Bad(option, text, why);
+  return v;
+}
+
+// "a,b,c" of finite numbers each passing `ok`, or "none" for no levels.
+std::vector<double> Levels(const std::string& option, const std::string& text, bool (*ok)(double),
+                           const std::string& rule) {
+  std::vector<double> levels;
+  if (text == "none") return levels;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v) || !ok(v)) {
+      Bad(option, text, "expected a comma-separated list of numbers " + rule + ", or none");
+    }
+    levels.push_back(v);
+  }
+  if (levels.empty()) Bad(option, text, "expected levels, or none");
+  return levels;
+}
+
+// DIR exists (made here if its parent does) and takes files.
+void PrepareOut(const std::string& out) {
+  if (out.empty()) Bad("--out", out, "must name a directory");
+  const fs::path dir(out);
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) Bad("--out", out, "exists and is not a directory");
+  } else {
+    const fs::path parent = fs::absolute(dir).parent_path();
+    if (!fs::is_directory(parent, ec)) Bad("--out", out, "its parent directory does not exist");
+    if (!fs::create_directory(dir, ec) || ec) Bad("--out", out, "cannot create it");
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) Bad("--out", out, "cannot write there");
+}
+
+void WriteAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::trunc);
+    o << text;
+    o.flush();
+    if (!o) throw std::runtime_error(path.string() + ": cannot write");
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  // every option before any input or run
+  const int seeds = WholeNumber("--seeds", req.seeds, 1, kMaxSeeds);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = req.jobs.empty() ? cores : WholeNumber("--jobs", req.jobs, 1, 256);
+  int shard = 0, shards = 1;
+  if (!req.shard.empty()) {
+    char slash = 0;
+    std::istringstream in(req.shard);
+    if (!(in >> shard >> slash >> shards) || slash != '/' || !in.eof() || shards < 1 ||
+        shard < 0 || shard >= shards) {
+      Bad("--shard", req.shard, "expected I/N with 0 <= I < N");
+    }
+  }
+  std::vector<Perturbation> perturbations;
+  for (double v : Levels("--noise", req.noise, [](double x) { return x >= 0.0; }, ">= 0")) {
+    perturbations.push_back({"noise", v});
+  }
+  for (double v : Levels("--shift", req.shift, [](double) { return true; }, "(s)")) {
+    perturbations.push_back({"shift", v});
+  }
+  for (double v : Levels("--speed", req.speed, [](double x) { return x > 0.0; }, "> 0")) {
+    perturbations.push_back({"speed", v});
+  }
+  for (double v : Levels("--latency", req.latency, [](double x) { return x >= 0.0 && x <= 1.0; },
+                         "in [0, 1] s")) {
+    perturbations.push_back({"latency", v});
+  }
+  PrepareOut(req.out);
+  std::string terminal;
+  if (!req.no_plots) {
+    try {
+      terminal = FindGnuplotTerminal();
+    } catch (const GnuplotUnavailable& e) {
+      throw ReportUsageError(std::string("--out: ") + e.what() + " (or pass --no-plots)");
+    }
+  }
+  const fs::path models = ModelsDir();
+  std::vector<Scenario> scenarios;
+  for (const std::string& f : req.scenarios) scenarios.push_back(LoadScenario(f, models));
+
+  const std::vector<ReportCase> cases =
+      ShardReport(EnumerateReport(scenarios, seeds, perturbations), shard, shards);
+  log << "twin report: " << cases.size() << " runs on " << std::min<size_t>(jobs, cases.size())
+      << " processes\n";
+  size_t finished = 0;
+  const size_t step = std::max<size_t>(1, cases.size() / 10);
+  const std::vector<std::string> texts = RunJobs(
+      cases.size(), jobs,
+      [&](size_t i) { return ToJson(RunReportCase(cases[i], models, req.solver)).dump(); },
+      [&](size_t) {
+        if (++finished % step == 0 || finished == cases.size()) {
+          log << "twin report: " << finished << "/" << cases.size() << " runs\n";
+        }
+      });
+  std::vector<CaseResult> results;
+  std::vector<ReportRun> runs;
+  nlohmann::json all = nlohmann::json::array();
+  for (const std::string& t : texts) {
+    results.push_back(CaseResultFromJson(nlohmann::json::parse(t)));
+    runs.push_back(results.back().run);
+    all.push_back(ToJson(runs.back()));
+  }
+
+  ReportMethod method;
+  method.command = req.command_line;
+  for (const Scenario& s : scenarios) method.scenarios.push_back(s.name);
+  method.seeds = seeds;
+  method.shard = req.shard;
+  method.runs = runs.size();
+  method.perturbations = perturbations;
+  method.brake_metric = !runs.empty() && runs.front().metrics.contains("max_brake_decel_mps2")
+                            ? "max_brake_decel_mps2"
+                            : "max_decel_mps2";
+  const ClaimsReport claims = ComputeClaims(runs, method.claim_options);
+  const std::vector<RobustnessRow> robustness = ComputeRobustness(runs);
+  const fs::path dir(req.out);
+  std::vector<PlotFiles> plots;
+  if (!req.no_plots) plots = WritePlots(dir, results, terminal);
+  WriteAtomically(dir / "runs.json", all.dump(1) + "\n");
+  WriteAtomically(dir / "report.md", ReportMarkdown(method, claims, robustness, plots));
+
+  for (const ClaimRow& r : claims.claims) {
+    out << r.id << "  " << ToString(r.verdict) << "  " << r.claim << ": " << r.why << "\n";
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  size_t pictures = 0;
+  for (const PlotFiles& p : plots) pictures += 1 + (p.st_png ? 1 : 0);
+  out << "wrote " << (dir / "report.md").string() << ", " << (dir / "runs.json").string() << " ("
+      << runs.size() << " runs) and " << pictures << " plot(s) in " << wall
+      << " s wall time, " << jobs << " job(s)\n";
+  return 0;
+}
+
+}  // namespace ddp::twin
