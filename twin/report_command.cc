@@ -34,7 +34,8 @@ constexpr int kMaxSeeds = 1000;
 int WholeNumber(const std::string& option, const std::string& text, int lo, int hi) {
   const std::string why =
       "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
-  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) {
+  if (text.empty()) throw ReportUsageError(option + ": required; " + why);
+  if (text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) {
     Bad(option, text, why);
   }
   const int v = std::stoi(text);
@@ -63,7 +64,7 @@ std::vector<double> Levels(const std::string& option, const std::string& text, b
 
 // DIR exists (made here if its parent does) and takes files.
 void PrepareOut(const std::string& out) {
-  if (out.empty()) Bad("--out", out, "must name a directory");
+  if (out.empty()) throw ReportUsageError("--out: required; the directory for the report");
   const fs::path dir(out);
   std::error_code ec;
   if (fs::exists(dir, ec)) {
@@ -124,7 +125,8 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
     try {
       terminal = FindGnuplotTerminal();
     } catch (const GnuplotUnavailable& e) {
-      throw ReportUsageError(std::string("--out: ") + e.what() + " (or pass --no-plots)");
+      throw ReportUsageError(std::string("plots: ") + e.what() +
+                             "; pass --no-plots to write the report without them");
     }
   }
   const fs::path models = ModelsDir();

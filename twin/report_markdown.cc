@@ -10,12 +10,15 @@ namespace {
 std::string Num(double v, int digits = 2) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
+  const std::string text = buf;
+  // no "-0.00": a value that rounds to zero has no sign
+  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) return text.substr(1);
+  return text;
 }
 
 std::string Rate(const RateEstimate& r) {
   return std::to_string(r.count) + "/" + std::to_string(r.n) + " = " + Num(100 * r.rate, 1) +
-         " % [" + Num(100 * r.lo, 1) + ", " + Num(100 * r.hi, 1) + "]";
+         " % [" + Num(100 * r.lo, 1) + ", " + Num(100 * r.hi, 1) + " %]";
 }
 
 std::string Mean(const MeanEstimate& e, int digits = 2) {

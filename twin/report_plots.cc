@@ -53,7 +53,7 @@ std::string Header(const std::string& terminal, const fs::path& png, const std::
   std::ostringstream s;
   s << "set terminal " << terminal << " size 800,450" << (terminal == "pngcairo" ? " font 'sans,10'" : "")
     << "\nset termoption noenhanced\nset output " << Quote(png.filename()) << "\nset title \""
-    << title << "\"\nset grid\nset key outside right top\n";
+    << title << "\"\nset grid\nset key inside right bottom box opaque\n";
   return s.str();
 }
 
@@ -68,7 +68,8 @@ std::string SpeedPlot(const fs::path& dir, const std::string& stem, const Group&
   std::ostringstream data, gp;
   gp << Header(terminal, dir / (stem + ".png"),
                g.scenario + ", truth " + g.truth + ": true speed (seed 0)")
-     << "set xlabel 't (s)'\nset ylabel 'speed (m/s)'\nset yrange [0:*]\n";
+     << "set xlabel 't (s)'\nset ylabel 'speed (m/s)'\nset yrange [0:*]\n"
+     << "set key inside left bottom box opaque\n";
   const auto multi = g.by_planner.find("multi");
   if (multi != g.by_planner.end() && multi->second->run.reveal_s) {
     const double r = *multi->second->run.reveal_s;
@@ -103,7 +104,7 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
   std::ostringstream data, gp;
   const double td = st.decision_step * st.dt;
   char when[96];
-  std::snprintf(when, sizeof when, "multi's plan at %.1f s, the last before the reveal", st.t);
+  std::snprintf(when, sizeof when, "multi's last plan before the reveal (%.1f s)", st.t);
   gp << Header(terminal, dir / (stem + ".png"), g.scenario + ", truth " + g.truth + ": " + when)
      << "set xlabel 't from the plan (s)'\nset ylabel 's along the ego path (m)'\n"
      << "set style fill transparent solid 0.3 noborder\n"

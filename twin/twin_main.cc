@@ -307,10 +307,9 @@ int Main(int argc, char** argv) {
                                                   "planner x seed, robustness, plots");
   twin::ReportRequest report_req;
   report->add_option("SCENARIOS", report_req.scenarios, "scenario YAML files")->required();
-  report->add_option("--seeds", report_req.seeds, "seeds per scenario x truth (1-1000)")
-      ->required();
-  report->add_option("--out", report_req.out, "directory for report.md, runs.json, plots/")
-      ->required();
+  // --seeds and --out are required; RunReport says so in one line naming them
+  report->add_option("--seeds", report_req.seeds, "seeds per scenario x truth (1-1000)");
+  report->add_option("--out", report_req.out, "directory for report.md, runs.json, plots/");
   report->add_option("--shard", report_req.shard, "I/N: only groups g with g mod N = I");
   report->add_option("--solver", solver, "QP backend");
   report->add_option("--jobs", report_req.jobs, "parallel processes (default: one per core)");
