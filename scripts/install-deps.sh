@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project builds, tests and renders with.
 # The list is the one in ../shared/design/ARCHITECTURE.md; nothing is vendored.
+# gnuplot-nox draws the plots of `twin report` (its pngcairo terminal).
 # clang builds the libFuzzer targets; its fuzzer runtime (libclang_rt.fuzzer) is in
 # libclang-rt-14-dev on Debian 12, only recommended by clang, hence libclang-rt-dev by name.
 set -euo pipefail
@@ -11,6 +12,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl1-mesa-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpng-dev ffmpeg
+  gnuplot-nox
   clang-tidy python3
   clang libclang-rt-dev
 )
