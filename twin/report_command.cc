@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -119,6 +120,15 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
                          "in [0, 1] s")) {
     perturbations.push_back({"latency", v});
   }
+  std::optional<double> margin;
+  if (!req.margin.empty()) {
+    char* end = nullptr;
+    const double v = std::strtod(req.margin.c_str(), &end);
+    if (end != req.margin.c_str() + req.margin.size() || !std::isfinite(v) || v < 0.0) {
+      Bad("--margin", req.margin, "must be a finite number >= 0 (m)");
+    }
+    margin = v;
+  }
   PrepareOut(req.out);
   std::string terminal;
   if (!req.no_plots) {
@@ -131,7 +141,10 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
   }
   const fs::path models = ModelsDir();
   std::vector<Scenario> scenarios;
-  for (const std::string& f : req.scenarios) scenarios.push_back(LoadScenario(f, models));
+  for (const std::string& f : req.scenarios) {
+    scenarios.push_back(LoadScenario(f, models));
+    if (margin) OverrideMargins(scenarios.back(), *margin);
+  }
 
   const std::vector<ReportCase> cases =
       ShardReport(EnumerateReport(scenarios, seeds, perturbations), shard, shards);

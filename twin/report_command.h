@@ -31,6 +31,7 @@ struct ReportRequest {
   std::string shift = "-0.5,0.5";
   std::string speed = "0.7,1.3";
   std::string latency = "0.1";
+  std::string margin;  ///< one safety margin (m) for every agent; empty: the scenarios' own
   bool no_plots = false;
   std::string command_line;  ///< written into the report
 };

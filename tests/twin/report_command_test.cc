@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -41,7 +42,10 @@ json Deterministic(json m) {
   m.erase("wall_time_s");
   m.erase("plan_ms");
   m.erase("report");
-  m.erase("expectations_failed");
+  // the sweep's verdicts on the run (expectations_failed, expectations_unchecked, ...)
+  for (auto it = m.begin(); it != m.end();) {
+    it = it.key().rfind("expectations_", 0) == 0 ? m.erase(it) : std::next(it);
+  }
   return m;
 }
 
@@ -214,6 +218,7 @@ TEST_F(ReportCommandTest, BadOtherOptionsExit2NamingThem) {
   ExpectBad(base + "--noise=-1", "--noise");
   ExpectBad(base + "--latency x", "--latency");
   ExpectBad(base + "--shift 0.5,,1", "--shift");
+  ExpectBad(base + "--margin=-0.1", "--margin");
 }
 
 TEST_F(ReportCommandTest, WithoutGnuplotItRefusesUpFrontUnlessToldNoPlots) {
