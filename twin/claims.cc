@@ -15,7 +15,7 @@ namespace {
 std::string Num(double v, int digits = 2) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  const std::string text = buf;
+  std::string text = buf;
   // no "-0.00": a value that rounds to zero has no sign
   if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) return text.substr(1);
   return text;

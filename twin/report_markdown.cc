@@ -10,7 +10,7 @@ namespace {
 std::string Num(double v, int digits = 2) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  const std::string text = buf;
+  std::string text = buf;
   // no "-0.00": a value that rounds to zero has no sign
   if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) return text.substr(1);
   return text;
@@ -26,7 +26,7 @@ std::string Mean(const MeanEstimate& e, int digits = 2) {
   return Num(e.mean, digits) + " [" + Num(e.lo, digits) + ", " + Num(e.hi, digits) + "]";
 }
 
-std::string Cell(std::string s) {
+std::string Cell(const std::string& s) {
   std::string out;
   for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;
