@@ -57,6 +57,39 @@ std::string Header(const std::string& terminal, const fs::path& png, const std::
   return s.str();
 }
 
+// The parts of the joint futures' names ("a=x,b=y") that differ between them: a label
+// without the agents every future agrees on (a parked car, certain walkers).
+std::vector<std::string> ShortLabels(const std::vector<std::string>& names) {
+  std::vector<std::vector<std::string>> parts;
+  for (const std::string& n : names) {
+    std::vector<std::string> p;
+    std::stringstream in(n);
+    std::string item;
+    while (std::getline(in, item, ',')) p.push_back(item);
+    parts.push_back(p);
+  }
+  std::vector<std::string> labels;
+  for (size_t i = 0; i < names.size(); ++i) {
+    std::string label;
+    for (size_t k = 0; k < parts[i].size(); ++k) {
+      bool common = true;
+      for (const auto& other : parts) {
+        common = common && other.size() == parts[i].size() && other[k] == parts[i][k];
+      }
+      if (!common) label += (label.empty() ? "" : ",") + parts[i][k];
+    }
+    labels.push_back(label.empty() ? names[i] : label);
+  }
+  return labels;
+}
+
+// A title that fits the picture: the truth is left out when it is long (the report's
+// heading names it).
+std::string Title(const std::string& scenario, const std::string& truth, const std::string& what) {
+  const std::string full = scenario + ", truth " + truth + ": " + what;
+  return full.size() <= 90 ? full : scenario + ": " + what;
+}
+
 struct Group {
   std::string scenario, truth;
   std::map<std::string, const CaseResult*> by_planner;
@@ -66,8 +99,7 @@ struct Group {
 std::string SpeedPlot(const fs::path& dir, const std::string& stem, const Group& g,
                       const std::string& terminal) {
   std::ostringstream data, gp;
-  gp << Header(terminal, dir / (stem + ".png"),
-               g.scenario + ", truth " + g.truth + ": true speed (seed 0)")
+  gp << Header(terminal, dir / (stem + ".png"), Title(g.scenario, g.truth, "true speed (seed 0)"))
      << "set xlabel 't (s)'\nset ylabel 'speed (m/s)'\nset yrange [0:*]\n"
      << "set key inside left bottom box opaque\n";
   const auto multi = g.by_planner.find("multi");
@@ -105,12 +137,15 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
   const double td = st.decision_step * st.dt;
   char when[96];
   std::snprintf(when, sizeof when, "multi's last plan before the reveal (%.1f s)", st.t);
-  gp << Header(terminal, dir / (stem + ".png"), g.scenario + ", truth " + g.truth + ": " + when)
+  gp << Header(terminal, dir / (stem + ".png"), Title(g.scenario, g.truth, when))
      << "set xlabel 't from the plan (s)'\nset ylabel 's along the ego path (m)'\n"
      << "set style fill transparent solid 0.3 noborder\n"
      << "set arrow from " << td << ", graph 0 to " << td
      << ", graph 1 nohead dashtype 2 lc rgb '#555555'\nset label 't_d' at " << td
      << ", graph 0.95 offset 0.5,0\n";
+  std::vector<std::string> names;
+  for (const StSnapshot::FutureBands& f : st.futures) names.push_back(f.name);
+  const std::vector<std::string> labels = ShortLabels(names);
   std::vector<std::string> plots;
   int block = 0;
   for (size_t f = 0; f < st.futures.size(); ++f) {
@@ -124,7 +159,7 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
       std::snprintf(prob, sizeof prob, " (p %.2f)", st.futures[f].probability);
       plots.push_back("'" + stem + ".dat' index " + std::to_string(block++) +
                       " using 1:2:3 with filledcurves lc rgb '" + colour + "' " +
-                      (titled ? "notitle" : "title 'obstacles: " + st.futures[f].name + prob + "'"));
+                      (titled ? "notitle" : "title 'obstacles: " + labels[f] + prob + "'"));
       titled = true;
     }
   }
@@ -137,7 +172,7 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
     data << "\n\n";
     plots.push_back("'" + stem + ".dat' index " + std::to_string(block++) +
                     " using 1:2 with lines lw 2 lc rgb '" + colour + "' title 'branch: " +
-                    b.future + "'");
+                    (f < labels.size() ? labels[f] : b.future) + "'");
   }
   // the trunk over the branches: steps 0..d, shared by all
   if (!st.branches.empty()) {
