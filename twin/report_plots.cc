@@ -107,7 +107,7 @@ std::string SpeedPlot(const fs::path& dir, const std::string& stem, const Group&
     const double r = *multi->second->run.reveal_s;
     gp << "set arrow from " << r << ", graph 0 to " << r
        << ", graph 1 nohead dashtype 2 lc rgb '#555555'\nset label 'reveal' at " << r
-       << ", graph 0.05 offset 0.5,0\n";
+       << ", graph 0.05 right offset -0.5,0 front\n";
   }
   std::vector<std::string> plots;
   int block = 0;
