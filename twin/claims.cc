@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <tuple>
 #include <utility>
@@ -85,6 +86,18 @@ bool AtLimit(const ReportRun& r, const ClaimOptions& o) {
 
 void Decide(ClaimRow& row, bool holds) {
   row.verdict = row.n == 0 ? Verdict::kNoData : (holds ? Verdict::kHolds : Verdict::kFails);
+}
+
+// A verdict on a mean's interval needs an interval: two samples at least.
+void DecideOnMeans(ClaimRow& row, std::initializer_list<MeanEstimate> means, bool holds) {
+  for (const MeanEstimate& e : means) {
+    if (e.n < 2) {
+      row.verdict = Verdict::kNoData;
+      row.why += " (fewer than 2 samples: no interval)";
+      return;
+    }
+  }
+  Decide(row, holds);
 }
 
 // P1, O1: a planner never collides.
@@ -214,7 +227,7 @@ ClaimRow Sooner(const std::string& id, const std::string& claim, const std::stri
   row.means.push_back({"time to goal conservative − multi", e, "s"});
   row.why = "mean gain " + Ci(e, "s") + (e.lo > 0.0 ? ": the interval lies above 0"
                                                     : ": the interval does not lie above 0");
-  Decide(row, e.lo > 0.0);
+  DecideOnMeans(row, {e}, e.lo > 0.0);
   return row;
 }
 
@@ -287,7 +300,7 @@ ClaimRow DelayedBraking(const Grouped& g, std::vector<RevealRow>* reveals) {
   row.why = "multi − conservative " + Ci(a, "m/s") + ", most_likely − multi " + Ci(b, "m/s") +
             (a.lo > 0.0 && b.lo > 0.0 ? ": both intervals lie above 0"
                                       : ": not both intervals lie above 0");
-  Decide(row, a.lo > 0.0 && b.lo > 0.0);
+  DecideOnMeans(row, {a, b}, a.lo > 0.0 && b.lo > 0.0);
   return row;
 }
 
@@ -370,7 +383,7 @@ ClaimsReport ComputeClaims(const std::vector<ReportRun>& runs, const ClaimOption
   const MeanEstimate e = MeanWithCi(unlikely);
   u.why = "mean gain " + Ci(e, "s") +
           (e.hi >= 0.0 ? ": the interval reaches 0 or above" : ": the interval lies below 0");
-  Decide(u, e.hi >= 0.0);
+  DecideOnMeans(u, {e}, e.hi >= 0.0);
   report.claims.push_back(u);
   static const std::map<std::string, std::string> kReferences = {
       {"P1", "§II catastrophic assertion; §III-D"},

@@ -189,6 +189,19 @@ TEST(Claims, DelayedBrakingNeedsMultiBetweenTheOthers) {
   EXPECT_EQ(Row(r, "P7").rates[0].rate.count, 0u);
 }
 
+TEST(Claims, AMeanOfOneSampleDecidesNothing) {
+  std::vector<ReportRun> one_seed;
+  for (const ReportRun& run : AllHold()) {
+    if (run.seed_index == 0) one_seed.push_back(run);
+  }
+  const ClaimsReport r = ComputeClaims(one_seed);
+  EXPECT_EQ(Row(r, "P4").verdict, Verdict::kNoData);
+  EXPECT_EQ(Row(r, "O4").verdict, Verdict::kNoData);
+  EXPECT_NE(Row(r, "P4").why.find("fewer than 2 samples"), std::string::npos);
+  EXPECT_EQ(Row(r, "P7").verdict, Verdict::kHolds);  // two truths: two triples
+  EXPECT_EQ(Row(r, "P1").verdict, Verdict::kHolds);  // counts need no interval
+}
+
 TEST(Claims, PerturbedRunsAndMissingPlannersDoNotCount) {
   std::vector<ReportRun> runs = AllHold();
   Spec bad{"multi", "walks_on", 0, std::nullopt, true, 0.0};
