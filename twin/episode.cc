@@ -119,7 +119,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   // there), the ego at the start of its path
   planner::StackConfig config = MakeStackConfig(sc, car, opt);
   for (int i = 0; i < static_cast<int>(sc.agents.size()); ++i) {
-    world.SetAgentMotion(i, sc.agents[i].Truth().Motion());
+    world.SetAgentMotion(i, DeviateMotion(sc.agents[i].Truth().Motion(), opt.truth_deviation));
   }
   world.Reset(config.start.pose, sc.ego.speed);
   // the car: VESC frames to the emulator (or the real car), the bridge, the autonomy stack.
