@@ -9,6 +9,8 @@
 #include <tuple>
 #include <utility>
 
+#include "twin/scenario.h"
+
 namespace ddp::twin {
 
 namespace {
@@ -231,21 +233,28 @@ ClaimRow Sooner(const std::string& id, const std::string& claim, const std::stri
   return row;
 }
 
-// P6: under an unlikely truth, most_likely collides or brakes at its limit.
-ClaimRow MostLikelyPaysUnderTheUnlikelyTruth(const std::vector<ReportRun>& runs,
-                                             const ClaimOptions& o) {
+// P6: under an unlikely truth that needs a stop, most_likely collides or brakes at its limit.
+// Which unlikely truths need a stop is read from the paired multi run (same scenario, truth
+// and seed): it came to rest (min speed ≤ kStoppedSpeedMps). An unlikely future that
+// threatens no one (five_agents: the oncoming car overtakes) asks nothing of most_likely.
+ClaimRow MostLikelyPaysUnderTheUnlikelyTruth(const Grouped& g, const ClaimOptions& o) {
   ClaimRow row{"P6", true, "",
                "most_likely collides or brakes at its limit (≥ " +
-                   Num(100 * o.brake_limit_fraction, 0) + " % of |a_min|) under an unlikely truth",
+                   Num(100 * o.brake_limit_fraction, 0) +
+                   " % of |a_min|) under an unlikely truth that needs a stop (multi stopped)",
                0, "runs", {}, {}, Verdict::kNoData, ""};
   size_t collided = 0, braked = 0;
   std::vector<double> decel;
-  for (const ReportRun& r : runs) {
-    if (r.perturbation != "none" || r.planner != "most_likely" || r.likely_truth) continue;
-    ++row.n;
-    collided += r.collided;
-    braked += !r.collided && AtLimit(r, o);
-    decel.push_back(r.brake_decel_mps2);
+  for (const TruthKey& key : g.truths) {
+    if (g.probability.at(key).second) continue;  // a likely truth
+    for (const auto& [seed, gr] : g.groups.at(key)) {
+      if (!gr.multi || !gr.most_likely || gr.multi->min_speed_mps > kStoppedSpeedMps) continue;
+      const ReportRun& r = *gr.most_likely;
+      ++row.n;
+      collided += r.collided;
+      braked += !r.collided && AtLimit(r, o);
+      decel.push_back(r.brake_decel_mps2);
+    }
   }
   row.rates.push_back({"collided", RateWithCi(collided, row.n)});
   row.rates.push_back({"braked at its limit", RateWithCi(braked, row.n)});
@@ -370,7 +379,7 @@ ClaimsReport ComputeClaims(const std::vector<ReportRun>& runs, const ClaimOption
                                  "multi reaches the goal sooner than conservative, weighted by "
                                  "the futures' probabilities",
                                  "scenario × seed", weighted));
-  report.claims.push_back(MostLikelyPaysUnderTheUnlikelyTruth(runs, options));
+  report.claims.push_back(MostLikelyPaysUnderTheUnlikelyTruth(g, options));
   report.claims.push_back(DelayedBraking(g, &report.reveals));
   report.claims.push_back(NeverCollides(runs, "conservative", "O1", false));
   report.claims.push_back(NoEmergencies(runs));

@@ -21,8 +21,9 @@
 namespace ddp::twin {
 
 struct ClaimOptions {
-  /// "Brakes at its limit": a peak deceleration of at least this fraction of |a_min|.
-  double brake_limit_fraction = 0.9;
+  /// "Brakes at its limit": a peak deceleration of at least this fraction of |a_min| (the
+  /// scenarios' expectations ask 2.5 of 3 m/s²: hard braking, not the comfortable ~1).
+  double brake_limit_fraction = 0.8;
   /// multi is "less safe" on clearance only where it comes closer than conservative AND
   /// closer than this floor (m): staying 0.3 m away instead of 0.5 m is not less safe.
   double clearance_floor_m = 0.05;

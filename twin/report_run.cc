@@ -48,6 +48,7 @@ void SetOutcome(ReportRun& run, const nlohmann::json& m) {
   run.brake_decel_mps2 = m.contains("max_brake_decel_mps2")
                              ? m.at("max_brake_decel_mps2").get<double>()
                              : Field(m, "max_decel_mps2").get<double>();
+  run.min_speed_mps = Field(m, "min_speed_mps").get<double>();
   run.fallbacks = Field(m, "fallbacks").get<int>();
   run.emergencies = Field(m, "emergencies").get<int>();
   run.metrics = m;

@@ -35,6 +35,8 @@ struct ReportRun {
   /// Largest deceleration: the metrics' max_brake_decel_mps2 (braking before any contact)
   /// where the build records it, else max_decel_mps2 (which includes an impact).
   double brake_decel_mps2 = 0.0;
+  /// The metrics' min_speed_mps (≤ kStoppedSpeedMps: the car came to rest).
+  double min_speed_mps = 0.0;
   int fallbacks = 0;
   int emergencies = 0;
   /// The first planning cycle whose futures were told apart after an uncertain one, and

@@ -43,6 +43,8 @@ ReportRun Make(const Spec& s) {
   r.time_to_goal_s = s.goal_s;
   r.brake_decel_mps2 = s.decel;
   r.emergencies = s.emergencies;
+  // multi comes to rest under the unlikely truth (it needs a stop), nowhere else
+  r.min_speed_mps = s.planner == "multi" && s.truth == "crosses" ? 0.0 : 1.0;
   if (s.v_reveal) {
     r.reveal_s = 4.3;
     r.speed_at_reveal_mps = s.v_reveal;
@@ -173,10 +175,21 @@ TEST(Claims, MostLikelyMustCollideOrBrakeAtItsLimit) {
   ClaimsReport r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P6").verdict, Verdict::kHolds);
   EXPECT_EQ(Row(r, "P6").rates[1].rate.count, 1u);
-  runs[4].brake_decel_mps2 = 2.0;  // below 90 % of |a_min|: it did not have to brake hard
+  runs[4].brake_decel_mps2 = 2.0;  // below 80 % of |a_min|: it did not have to brake hard
   r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P6").verdict, Verdict::kFails);
   EXPECT_EQ(Row(r, "P6").why, "2 of 3 runs collided or braked at the limit");
+}
+
+// An unlikely truth under which multi never stops asks nothing of most_likely: not counted.
+TEST(Claims, OnlyUnlikelyTruthsThatNeedAStopCount) {
+  std::vector<ReportRun> runs = AllHold();
+  runs[4].collided = false;  // most_likely, crosses, seed 0: did not brake hard ...
+  runs[4].brake_decel_mps2 = 0.5;
+  runs[3].min_speed_mps = 1.2;  // ... and multi, same seed, never stopped: nothing to pay
+  const ClaimsReport r = ComputeClaims(runs);
+  EXPECT_EQ(Row(r, "P6").n, 2u);
+  EXPECT_EQ(Row(r, "P6").verdict, Verdict::kHolds);
 }
 
 TEST(Claims, DelayedBrakingNeedsMultiBetweenTheOthers) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "crossing_scenario.h"
+#include "twin/scenario.h"
 #include "twin_cli_runner.h"
 
 namespace ddp::twin {
@@ -138,8 +139,13 @@ TEST_F(ReportCommandTest, TheReportsRunsAndNumbersAreTheSweepsAndRunsOwn) {
       }
     }
     if (m["planner"] == "most_likely" && crosses) {
-      ++ml_unlikely;
-      ml_unlikely_collided += m["collided"].get<bool>();
+      // P6 counts the unlikely truths that need a stop: the paired multi run came to rest
+      const json& paired = independent.at("multi|crosses|" +
+                                          std::to_string(m["seed"].get<std::uint64_t>()));
+      if (paired["min_speed_mps"].get<double>() <= kStoppedSpeedMps) {
+        ++ml_unlikely;
+        ml_unlikely_collided += m["collided"].get<bool>();
+      }
     }
   }
   EXPECT_NE(md.find("| P1 | multi never collides | paper, §II catastrophic assertion; §III-D | " +
