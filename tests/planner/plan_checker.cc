@@ -69,6 +69,32 @@ double BranchCost(const json& b, const W& w) {
   return c - w.w_s * b["s"][n].get<double>();
 }
 
+// Every number of a JSON document finite (NaN and infinity are no plan).
+bool AllFinite(const json& j) {
+  if (j.is_number_float()) return std::isfinite(j.get<double>());
+  if (j.is_array() || j.is_object()) {
+    for (const json& e : j) {
+      if (!AllFinite(e)) return false;
+    }
+  }
+  return true;
+}
+
+// Whether a branch may meet an obstacle: neither side holds with a margin of tol at every
+// constrained step (the planner's own classification tolerance is its business; a branch
+// within tol of a side is not clearly clear of the obstacle).
+bool Meets(const json& o, const json& b, int n, double dt, double tol) {
+  bool before = true, after = true;
+  for (int k = 0; k <= n; ++k) {
+    const auto iv = Blocked(o, k * dt);
+    if (!iv) continue;
+    const double s = b["s"][k];
+    before = before && s >= iv->second + tol;
+    after = after && s <= iv->first - tol;
+  }
+  return !before && !after;
+}
+
 }  // namespace
 
 double RecomputeCost(const json& problem, const json& plan) {
@@ -81,11 +107,22 @@ double RecomputeCost(const json& problem, const json& plan) {
 std::vector<std::string> CheckPlan(const json& problem, const json& plan, const CheckOptions& opt) {
   std::vector<std::string> errors;
   auto fail = [&errors](const std::string& what) { errors.push_back(what); };
+  if (!AllFinite(plan)) {
+    fail("a number in the plan is NaN or infinite");
+    return errors;
+  }
   const int n = problem["steps"];
   const double dt = problem["dt"];
   const json& lim = problem["limits"];
+  const double v_max = lim["v_max"], a_min = lim["a_min"], a_max = lim["a_max"];
+  const double j_min = lim["j_min"], j_max = lim["j_max"];
   const double tol = opt.tol;
   if (plan["steps"] != n) fail("steps differ");
+  const std::string status = plan["status"];
+  if (status != "ok" && status != "fallback" && status != "emergency") {
+    fail("unknown status " + status);
+    return errors;
+  }
   const int d = plan["decision_step"];
   if (d < 0 || d > n) fail("decision_step out of range");
   const json& branches = plan["branches"];
@@ -96,6 +133,26 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
     return errors;
   }
   if (kind != "multi" && d != n) fail("baselines must report d = N");
+  if (status != "ok" && d != n) fail(status + " plans must report d = N");
+  // a fallback starts at the previous plan's most probable planned branch, step 1
+  const json* shifted_from = nullptr;
+  if (status == "fallback") {
+    if (opt.previous == nullptr) {
+      fail("a fallback plan, but no previous plan to check it against");
+      return errors;
+    }
+    double best = -1.0;
+    for (const json& b : (*opt.previous)["branches"]) {
+      if (!b.value("dropped", false) && b["probability"].get<double>() > best) {
+        best = b["probability"];
+        shifted_from = &b;
+      }
+    }
+    if (shifted_from == nullptr || (*shifted_from)["j"].size() != size_t(n)) {
+      fail("the previous plan has no branch of this horizon to shift");
+      return errors;
+    }
+  }
   for (size_t bi = 0; bi < branches.size(); ++bi) {
     const json& b = branches[bi];
     std::ostringstream id;
@@ -110,30 +167,95 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
     auto A = [&](int k) { return b["a"][k].get<double>(); };
     auto J = [&](int k) { return b["j"][k].get<double>(); };
     const json& ego = problem["ego"];
-    if (std::abs(S(0) - ego["s"].get<double>()) > tol ||
-        std::abs(V(0) - ego["v"].get<double>()) > tol ||
-        std::abs(A(0) - ego["a"].get<double>()) > tol) {
+    if (status != "fallback" && (std::abs(S(0) - ego["s"].get<double>()) > tol ||
+                                 std::abs(V(0) - ego["v"].get<double>()) > tol ||
+                                 std::abs(A(0) - ego["a"].get<double>()) > tol)) {
       fail(id.str() + ": does not start at the ego state");
     }
+    if (status == "fallback") {
+      const json& p = *shifted_from;
+      for (int k = 0; k < n; ++k) {
+        if (std::abs(S(k) - p["s"][k + 1].get<double>()) > tol ||
+            std::abs(V(k) - p["v"][k + 1].get<double>()) > tol ||
+            std::abs(A(k) - p["a"][k + 1].get<double>()) > tol ||
+            (k + 1 < n && std::abs(J(k) - p["j"][k + 1].get<double>()) > tol)) {
+          fail(id.str() + ": not the previous plan shifted one step, at step " +
+               std::to_string(k));
+          break;
+        }
+      }
+    }
+    // dynamics, with the status's one allowed exception
+    int rest_step = -1;  // emergency: the step where the car comes to rest
     for (int k = 0; k < n && opt.check_dynamics; ++k) {
       const double s1 = S(k) + V(k) * dt + A(k) * dt * dt / 2 + J(k) * dt * dt * dt / 6;
       const double v1 = V(k) + A(k) * dt + J(k) * dt * dt / 2;
       const double a1 = A(k) + J(k) * dt;
-      if (std::abs(S(k + 1) - s1) > tol || std::abs(V(k + 1) - v1) > tol ||
-          std::abs(A(k + 1) - a1) > tol) {
-        fail(id.str() + ": dynamics broken at step " + std::to_string(k));
+      if (std::abs(S(k + 1) - s1) <= tol && std::abs(V(k + 1) - v1) <= tol &&
+          std::abs(A(k + 1) - a1) <= tol) {
+        continue;
+      }
+      if (status == "emergency" && rest_step < 0 && std::abs(V(k + 1)) <= tol &&
+          std::abs(A(k + 1)) <= tol && S(k + 1) >= S(k) - tol &&
+          S(k + 1) <= S(k) + V(k) * dt + tol) {
+        rest_step = k;
+        continue;
+      }
+      // the appended step of a fallback (or one it inherited) clamps the speed at 0
+      if (status == "fallback" && v1 < 0 && std::abs(V(k + 1)) <= tol &&
+          std::abs(S(k + 1) - s1) <= tol && std::abs(A(k + 1) - a1) <= tol) {
+        continue;
+      }
+      fail(id.str() + ": dynamics broken at step " + std::to_string(k));
+      break;
+    }
+    if (rest_step >= 0) {
+      for (int k = rest_step + 1; k <= n; ++k) {
+        if (std::abs(V(k)) > tol || std::abs(A(k)) > tol || std::abs(S(k) - S(rest_step + 1)) > tol) {
+          fail(id.str() + ": leaves rest at step " + std::to_string(k));
+          break;
+        }
+      }
+    }
+    for (int k = 0; k < n && opt.check_limits; ++k) {
+      if (J(k) < j_min - tol || J(k) > j_max + tol) {
+        fail(id.str() + ": j limit at " + std::to_string(k));
         break;
       }
     }
     for (int k = 1; k <= n && opt.check_limits; ++k) {
-      if (V(k) < -tol || V(k) > lim["v_max"].get<double>() + tol)
-        fail(id.str() + ": v limit at " + std::to_string(k));
-      if (A(k) < lim["a_min"].get<double>() - tol || A(k) > lim["a_max"].get<double>() + tol) {
-        fail(id.str() + ": a limit at " + std::to_string(k));
+      if (V(k) < -tol) {
+        fail(id.str() + ": reverses at " + std::to_string(k));
+        break;
       }
-      if (J(k - 1) < lim["j_min"].get<double>() - tol ||
-          J(k - 1) > lim["j_max"].get<double>() + tol) {
-        fail(id.str() + ": j limit at " + std::to_string(k - 1));
+      if (status == "emergency") {
+        // outside [a_min, a_max] at the start: never further out; never above max(a_0, 0)
+        const double out_prev = std::max({A(k - 1) - a_max, a_min - A(k - 1), 0.0});
+        const double out = std::max({A(k) - a_max, a_min - A(k), 0.0});
+        if (out > out_prev + tol || A(k) > std::max(A(0), 0.0) + tol) {
+          fail(id.str() + ": emergency acceleration moves away from its limits at " +
+               std::to_string(k));
+          break;
+        }
+        if (A(k - 1) <= 0 && A(k) <= 0 && V(k) > V(k - 1) + tol) {
+          fail(id.str() + ": emergency speeds up while braking at " + std::to_string(k));
+          break;
+        }
+        continue;
+      }
+      if (status == "fallback" && k == n) {
+        if (std::abs(A(k)) > std::abs(A(k - 1)) + tol || V(k) > v_max + tol) {
+          fail(id.str() + ": the appended fallback step leaves the limits");
+        }
+        continue;
+      }
+      if (V(k) > v_max + tol) {
+        fail(id.str() + ": v limit at " + std::to_string(k));
+        break;
+      }
+      if (A(k) < a_min - tol || A(k) > a_max + tol) {
+        fail(id.str() + ": a limit at " + std::to_string(k));
+        break;
       }
     }
     // the declared side of every obstacle of the branch's future
@@ -149,9 +271,19 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
       fail(id.str() + ": one decision per obstacle expected");
       continue;
     }
-    if (b.value("dropped", false)) continue;  // not planned for; sides are after the fact
+    // not planned to a side: the sides are classified after the fact, `none` allowed
+    const bool after_the_fact = status != "ok" || b.value("dropped", false);
     for (size_t oi = 0; oi < obstacles.size(); ++oi) {
       const std::string side = b["decisions"][oi];
+      if (side == "none") {
+        if (!after_the_fact) {
+          fail(id.str() + ": obstacle " + std::to_string(oi) + " has no side in a planned branch");
+        } else if (!Meets(obstacles[oi], b, n, dt, tol)) {
+          fail(id.str() + ": obstacle " + std::to_string(oi) +
+               " is classified `none` but the branch keeps clear of it");
+        }
+        continue;
+      }
       for (int k = 0; k <= n; ++k) {
         const auto iv = Blocked(obstacles[oi], k * dt);
         if (!iv) continue;
