@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the Release build (tests, benchmarks built but not timed) and an
-# ASan+UBSan build of the same tests, then a bounded libFuzzer run of the VESC decoder
-# (FUZZ_SECONDS, default 60; 0 skips it). Usage: scripts/test.sh [--no-sanitize]
+# ASan+UBSan build of the same tests, then bounded libFuzzer runs of the VESC decoder, the
+# problem parser + planner and the scenario parser (FUZZ_SECONDS each, default 60/45/45; 0
+# skips them). Usage: scripts/test.sh [--no-sanitize]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${DDPLAN_JOBS:-$(nproc)}
@@ -46,15 +47,29 @@ if [ "$sanitize" = 1 ]; then
   build-asan/bin/twin sweep models/scenarios/*.yaml --shard 0/8
 fi
 
-fuzz_seconds=${FUZZ_SECONDS:-60}
-if [ "$fuzz_seconds" != 0 ]; then
-  # its own clang build: libFuzzer needs clang, and only the fuzz target is built
-  echo "== libFuzzer: the VESC decoder for ${fuzz_seconds} s"
+# libFuzzer: FUZZ_SECONDS per target (0 skips the stage; a nightly run sets it long). The
+# default keeps the stage (one clang build, three runs) at about 5 min on 2 cores: the VESC
+# decoder 60 s as before, the problem parser + planner and the scenario parser 45 s each.
+fuzz_seconds=${FUZZ_SECONDS:-}
+if [ "${fuzz_seconds:-60}" != 0 ]; then
+  # its own clang build: libFuzzer needs clang, and only the fuzz targets are built
+  echo "== libFuzzer build (clang)"
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DDDPLAN_FUZZ=ON -DDDPLAN_BUILD_TWIN=OFF -DDDPLAN_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build build-fuzz -j"$jobs" --target vesc_decoder_fuzz
-  # new inputs go to the build dir; the seed corpus in the tree is only read
-  mkdir -p build-fuzz/corpus/vesc_decoder
-  build-fuzz/bin/vesc_decoder_fuzz -max_total_time="$fuzz_seconds" -print_final_stats=1 \
-    -artifact_prefix=build-fuzz/ build-fuzz/corpus/vesc_decoder tests/fuzz/corpus/vesc_decoder
+    -DDDPLAN_FUZZ=ON -DDDPLAN_BUILD_TWIN=OFF -DDDPLAN_BUILD_BENCHMARKS=OFF \
+    -DDDPLAN_WITH_IPOPT=OFF >/dev/null
+  cmake --build build-fuzz -j"$jobs" --target vesc_decoder_fuzz problem_planner_fuzz \
+    scenario_parser_fuzz
+  # each target from its seed corpus in the tree (only read; new inputs go to the build dir);
+  # a crash, sanitizer report, checker violation or an input slower than 20 s exits non-zero
+  fuzz() {
+    local target=$1 seconds=$2
+    shift 2
+    echo "== libFuzzer: ${target} for ${seconds} s"
+    mkdir -p "build-fuzz/corpus/${target}"
+    "build-fuzz/bin/${target}_fuzz" -max_total_time="$seconds" -timeout=20 -print_final_stats=1 \
+      -artifact_prefix=build-fuzz/ "$@" "build-fuzz/corpus/${target}" "tests/fuzz/corpus/${target}"
+  }
+  fuzz vesc_decoder "${fuzz_seconds:-60}"
+  fuzz problem_planner "${fuzz_seconds:-45}" -dict=tests/fuzz/corpus/problem_planner.dict
+  fuzz scenario_parser "${fuzz_seconds:-45}" -dict=tests/fuzz/corpus/scenario_parser.dict
 fi

@@ -19,3 +19,42 @@ target_include_directories(vesc_decoder_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(vesc_decoder_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
 target_link_options(vesc_decoder_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
 target_link_libraries(vesc_decoder_fuzz PRIVATE ddplan_warnings)
+
+# The planner, compiled again with the fuzzer's instrumentation (coverage, ASan, UBSan), for the
+# problem and scenario targets; tree_ipm's per-file options as in planner/CMakeLists.txt.
+file(GLOB_RECURSE ddplan_fuzz_planner_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/*.cc)
+list(FILTER ddplan_fuzz_planner_sources EXCLUDE REGEX "_main\\.cc$")
+list(FILTER ddplan_fuzz_planner_sources EXCLUDE REGEX "/qp/ipopt/")
+add_library(ddplan_planner_fuzz STATIC ${ddplan_fuzz_planner_sources})
+target_include_directories(ddplan_planner_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(ddplan_planner_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+  -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+target_link_libraries(ddplan_planner_fuzz
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ddplan_bridge PRIVATE ddplan_warnings)
+target_link_options(ddplan_planner_fuzz INTERFACE "LINKER:--undefined=ddplan_qp_tree_ipm_registered")
+# (clang, like GCC, notes the vector types' ABI across instruction sets: see there why it is moot)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/planner/qp/tree_ipm/tree_ipm_qp_solver.cc
+  PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/planner/qp/tree_ipm/tree_ipm_bounds.cc
+  PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
+
+# bytes → ParseProblem → SpeedPlanner (tree_ipm) → the test-side plan checker
+add_executable(problem_planner_fuzz problem_planner_fuzz.cc
+  ${PROJECT_SOURCE_DIR}/tests/planner/plan_checker.cc)
+target_include_directories(problem_planner_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(problem_planner_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
+target_link_options(problem_planner_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
+target_link_libraries(problem_planner_fuzz PRIVATE ddplan_planner_fuzz ddplan_warnings)
+
+# bytes → twin::ParseScenario, with only the parser's part of the twin (no MuJoCo)
+find_package(yaml-cpp REQUIRED)
+add_executable(scenario_parser_fuzz scenario_parser_fuzz.cc
+  ${PROJECT_SOURCE_DIR}/twin/scenario.cc
+  ${PROJECT_SOURCE_DIR}/twin/yaml_fields.cc
+  ${PROJECT_SOURCE_DIR}/twin/model_paths.cc
+  ${PROJECT_SOURCE_DIR}/twin/agent_body.cc)
+target_include_directories(scenario_parser_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(scenario_parser_fuzz PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(scenario_parser_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
+target_link_options(scenario_parser_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
+target_link_libraries(scenario_parser_fuzz PRIVATE ddplan_planner_fuzz yaml-cpp ddplan_warnings)
