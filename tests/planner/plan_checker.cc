@@ -157,8 +157,9 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
     const json& b = branches[bi];
     std::ostringstream id;
     id << "branch " << bi << " (" << b["future"].get<std::string>() << ")";
-    if (b["s"].size() != size_t(n + 1) || b["v"].size() != size_t(n + 1) ||
-        b["a"].size() != size_t(n + 1) || b["j"].size() != size_t(n)) {
+    const size_t points = static_cast<size_t>(n) + 1;
+    if (b["s"].size() != points || b["v"].size() != points || b["a"].size() != points ||
+        b["j"].size() != static_cast<size_t>(n)) {
       fail(id.str() + ": wrong vector sizes");
       continue;
     }
@@ -318,6 +319,24 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
   for (const json& b : branches) psum += b["probability"].get<double>();
   if (std::abs(psum - 1.0) > 1e-9) fail("branch probabilities do not sum to 1");
   return errors;
+}
+
+std::string KnownIssue(const json& problem, const json& plan,
+                       const std::vector<std::string>& errors) {
+  auto only = [&errors](const char* what) {
+    return std::all_of(errors.begin(), errors.end(), [what](const std::string& e) {
+      return e.find(what) != std::string::npos;
+    });
+  };
+  const json& ego = problem["ego"];
+  if (plan["status"] == "emergency" && ego["v"].get<double>() == 0.0 &&
+      ego["a"].get<double>() < 0.0 && only("dynamics broken at step 0")) {
+    return "emergency from rest with a < 0 (issue 12)";
+  }
+  if (plan["status"] == "fallback" && only("the appended fallback step leaves the limits")) {
+    return "fallback appended step above v_max";
+  }
+  return "";
 }
 
 }  // namespace ddp::planner::testing

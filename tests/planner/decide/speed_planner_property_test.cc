@@ -51,8 +51,8 @@ class Gen {
   std::mt19937_64 rng_;
 };
 
-struct Case {
-  json problem;
+// What a generated problem is meant to exercise.
+struct CaseKind {
   bool infeasible = false;  // built so that no plan can be `ok`: the car starts inside a wall
   bool follow_up = false;   // plan an infeasible next cycle after it (a fallback is expected)
 };
@@ -85,10 +85,10 @@ json Obstacle(Gen& g, const std::string& agent, double s0, double horizon) {
   return json{{"agent", agent}, {"samples", samples}};
 }
 
-Case Generate(std::uint64_t seed) {
+json Generate(std::uint64_t seed, CaseKind* kind_out) {
   Gen g(seed);
-  Case c;
-  json& p = c.problem;
+  CaseKind& c = *kind_out;
+  json p;
   const double dts[] = {0.05, 0.1, 0.1, 0.2, 0.25};
   const double dt = dts[g.I(0, 4)];
   const int steps = g.I(5, 60);
@@ -148,32 +148,7 @@ Case Generate(std::uint64_t seed) {
   }
   p["futures"] = futures;
   c.follow_up = !c.infeasible && g.P(0.15);
-  return c;
-}
-
-// Failures of two kinds this run found, reported to be fixed in planner/decide/fallback_plans.cc
-// (its owner's branch): counted and printed apart, not failed, until that fix is merged —
-// then this function goes and they fail like any other.
-//  - issue 12's "a start at rest with negative acceleration": the emergency stop holds v = 0
-//    with a < 0 for more than the one rest step the README allows;
-//  - the step a fallback appends to the shifted plan can leave v_max (it only keeps v ≥ 0):
-//    a previous plan ending at v_max with a > 0 gives v_N above v_max.
-std::string KnownIssue(const json& problem, const json& plan,
-                       const std::vector<std::string>& errors) {
-  auto only = [&errors](const char* what) {
-    return std::all_of(errors.begin(), errors.end(), [what](const std::string& e) {
-      return e.find(what) != std::string::npos;
-    });
-  };
-  const json& ego = problem["ego"];
-  if (plan["status"] == "emergency" && ego["v"].get<double>() == 0.0 &&
-      ego["a"].get<double>() < 0.0 && only("dynamics broken at step 0")) {
-    return "emergency from rest with a < 0 (issue 12)";
-  }
-  if (plan["status"] == "fallback" && only("the appended fallback step leaves the limits")) {
-    return "fallback appended step above v_max";
-  }
-  return "";
+  return p;
 }
 
 struct Tally {
@@ -195,14 +170,19 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
   int infeasible = 0, follow_ups = 0;
   int compared = 0, disagreements = 0;  // first-cycle status of tree_ipm vs the other backends
   for (int i = first; i < first + count; ++i) {
+    if (count >= 2000 && (i - first) % 1000 == 0) {
+      std::cout << "[ property ] at problem " << i << ", " << failures.size() << " failures"
+                << std::endl;  // long runs: progress
+    }
     const std::uint64_t seed = kSeed + static_cast<std::uint64_t>(i);
-    const Case c = Generate(seed);
+    CaseKind c;
+    const json generated = Generate(seed, &c);
     infeasible += c.infeasible ? 1 : 0;
     follow_ups += c.follow_up ? 1 : 0;
     const std::string tag = "problem " + std::to_string(i) + " (seed " + std::to_string(seed) + ")";
     PlanningProblem problem;
     try {
-      problem = ProblemFromJson(c.problem);
+      problem = ProblemFromJson(generated);
     } catch (const ProblemError& e) {
       failures.push_back(tag + ": the generator made an invalid problem: " + e.what());
       continue;
@@ -238,7 +218,7 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
         opt.previous = previous;
         try {
           const auto errors = testing::CheckPlan(pj, plan, opt);
-          const std::string known = errors.empty() ? "" : KnownIssue(pj, plan, errors);
+          const std::string known = errors.empty() ? "" : testing::KnownIssue(pj, plan, errors);
           if (!known.empty()) {
             ++t.known[known];
           } else {
@@ -255,7 +235,7 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
         ++t.status[plan["status"].get<std::string>()];
         return plan;
       };
-      const json plan = plan_and_check(c.problem, problem, nullptr);
+      const json plan = plan_and_check(generated, problem, nullptr);
       if (plan.is_null()) continue;
       if (backend == "tree_ipm") {
         tree_status = plan["status"];
@@ -268,9 +248,9 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
       if (c.infeasible && plan["status"] == "ok") note("ok although the car starts inside a wall");
       if (!c.follow_up || plan["status"] != "ok") continue;
       // the next cycle finds the car walled in: the previous plan, shifted, must answer
-      json next = c.problem;
+      json next = generated;
       for (json& f : next["futures"]) {
-        f["obstacles"].push_back(WallAround(c.problem["ego"]["s"], 1e3));
+        f["obstacles"].push_back(WallAround(generated["ego"]["s"], 1e3));
       }
       const json fb = plan_and_check(next, ProblemFromJson(next), &plan);
       if (!fb.is_null() && fb["status"] != "fallback") {
