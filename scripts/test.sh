@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the Release build (tests, benchmarks built but not timed) and an
 # ASan+UBSan build of the same tests, then bounded libFuzzer runs of the VESC decoder, the
-# problem parser + planner and the scenario parser (FUZZ_SECONDS each, default 60/45/45; 0
-# skips them). Usage: scripts/test.sh [--no-sanitize]
+# problem parser + planner and the scenario parser (FUZZ_SECONDS each, default 30; 0 skips
+# them). Usage: scripts/test.sh [--no-sanitize]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${DDPLAN_JOBS:-$(nproc)}
@@ -47,11 +47,11 @@ if [ "$sanitize" = 1 ]; then
   build-asan/bin/twin sweep models/scenarios/*.yaml --shard 0/8
 fi
 
-# libFuzzer: FUZZ_SECONDS per target (0 skips the stage; a nightly run sets it long). The
-# default keeps the stage (one clang build, three runs) at about 5 min on 2 cores: the VESC
-# decoder 60 s as before, the problem parser + planner and the scenario parser 45 s each.
-fuzz_seconds=${FUZZ_SECONDS:-}
-if [ "${fuzz_seconds:-60}" != 0 ]; then
+# libFuzzer: FUZZ_SECONDS per target (default 30; 0 skips the stage; a nightly run sets it
+# long). 30 s each keeps the stage (one clang build of the planner and the parsers, three
+# runs) near 3 min on 2 cores, inside the 30 min CI budget; README "Tests" has the numbers.
+fuzz_seconds=${FUZZ_SECONDS:-30}
+if [ "$fuzz_seconds" != 0 ]; then
   # its own clang build: libFuzzer needs clang, and only the fuzz targets are built
   echo "== libFuzzer build (clang)"
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -69,7 +69,7 @@ if [ "${fuzz_seconds:-60}" != 0 ]; then
     "build-fuzz/bin/${target}_fuzz" -max_total_time="$seconds" -timeout=20 -print_final_stats=1 \
       -artifact_prefix=build-fuzz/ "$@" "build-fuzz/corpus/${target}" "tests/fuzz/corpus/${target}"
   }
-  fuzz vesc_decoder "${fuzz_seconds:-60}"
-  fuzz problem_planner "${fuzz_seconds:-45}" -dict=tests/fuzz/corpus/problem_planner.dict
-  fuzz scenario_parser "${fuzz_seconds:-45}" -dict=tests/fuzz/corpus/scenario_parser.dict
+  fuzz vesc_decoder "$fuzz_seconds"
+  fuzz problem_planner "$fuzz_seconds" -dict=tests/fuzz/corpus/problem_planner.dict
+  fuzz scenario_parser "$fuzz_seconds" -dict=tests/fuzz/corpus/scenario_parser.dict
 fi
