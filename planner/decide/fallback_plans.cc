@@ -29,6 +29,13 @@ BranchTrajectory ShiftOneStep(const BranchTrajectory& branch, const Horizon& hor
   double j = std::clamp(-a / dt, limits.j_min, limits.j_max);
   // never let the appended step reverse: if the speed would go negative, brake less
   if (JerkStep({s, v, a}, j, dt).v < 0) j = std::min(limits.j_max, -2 * (v + a * dt) / (dt * dt));
+  // nor speed past v_max (issue #12 property run: v_N = 3.00208 > v_max = 3 after a plan that
+  // ended at v_max with a > 0): end the step at v_max instead, or, for a plan already above
+  // it (a start outside the limits), at no more than its own speed
+  const double v_cap = std::max(limits.v_max, v);
+  if (JerkStep({s, v, a}, j, dt).v > v_cap) {
+    j = std::max(limits.j_min, 2 * (v_cap - v - a * dt) / (dt * dt));
+  }
   Step(dt, j, &s, &v, &a);
   out.j[n - 1] = j;
   out.s[n] = s;

@@ -8,7 +8,6 @@
 //    satisfies the test-side checker (tests/planner/plan_checker: finite numbers, status,
 //    dynamics, limits with the status's allowances, trunk up to d, declared sides, cost);
 //  - planning the same problem again gives the same plan, bit for bit (determinism).
-// Failures the checker knows as reported (testing::KnownIssue) are let through.
 //
 // Time per input stays bounded by caps on what is planned (the parser itself runs on every
 // input): at most kMaxSteps steps, kMaxFutures futures, kMaxObstacles obstacles per future and
@@ -127,8 +126,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Check(plan["status"] == "ok" || plan["status"] == "emergency");
   const json canonical = Canonical(problem);
   const auto errors = ddp::planner::testing::CheckPlan(canonical, plan);
-  // a failure already reported (plan_checker.h) does not stop the run
-  if (!errors.empty() && ddp::planner::testing::KnownIssue(canonical, plan, errors).empty()) {
+  if (!errors.empty()) {
     for (const std::string& e : errors) fprintf(stderr, "plan check: %s\n", e.c_str());
     __builtin_trap();
   }

@@ -119,6 +119,8 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
   const double tol = opt.tol;
   if (plan["steps"] != n) fail("steps differ");
   const std::string status = plan["status"];
+  const bool rest_wait =
+      plan.contains("stats") && plan["stats"].value("rest_wait", false) && status == "ok";
   if (status != "ok" && status != "fallback" && status != "emergency") {
     fail("unknown status " + status);
     return errors;
@@ -187,7 +189,9 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
       }
     }
     // dynamics, with the status's one allowed exception
-    int rest_step = -1;  // emergency: the step where the car comes to rest
+    // emergency, and a rest wait (an ok plan holding the car still: README "How a plan is
+    // chosen", rule 7): the step where the car comes to rest
+    int rest_step = -1;
     for (int k = 0; k < n && opt.check_dynamics; ++k) {
       const double s1 = S(k) + V(k) * dt + A(k) * dt * dt / 2 + J(k) * dt * dt * dt / 6;
       const double v1 = V(k) + A(k) * dt + J(k) * dt * dt / 2;
@@ -196,7 +200,7 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
           std::abs(A(k + 1) - a1) <= tol) {
         continue;
       }
-      if (status == "emergency" && rest_step < 0 && std::abs(V(k + 1)) <= tol &&
+      if ((status == "emergency" || rest_wait) && rest_step < 0 && std::abs(V(k + 1)) <= tol &&
           std::abs(A(k + 1)) <= tol && S(k + 1) >= S(k) - tol &&
           S(k + 1) <= S(k) + V(k) * dt + tol) {
         rest_step = k;
@@ -319,24 +323,6 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
   for (const json& b : branches) psum += b["probability"].get<double>();
   if (std::abs(psum - 1.0) > 1e-9) fail("branch probabilities do not sum to 1");
   return errors;
-}
-
-std::string KnownIssue(const json& problem, const json& plan,
-                       const std::vector<std::string>& errors) {
-  auto only = [&errors](const char* what) {
-    return std::all_of(errors.begin(), errors.end(), [what](const std::string& e) {
-      return e.find(what) != std::string::npos;
-    });
-  };
-  const json& ego = problem["ego"];
-  if (plan["status"] == "emergency" && ego["v"].get<double>() == 0.0 &&
-      ego["a"].get<double>() < 0.0 && only("dynamics broken at step 0")) {
-    return "emergency from rest with a < 0 (issue 12)";
-  }
-  if (plan["status"] == "fallback" && only("the appended fallback step leaves the limits")) {
-    return "fallback appended step above v_max";
-  }
-  return "";
 }
 
 }  // namespace ddp::planner::testing

@@ -37,18 +37,6 @@ struct CheckOptions {
 std::vector<std::string> CheckPlan(const nlohmann::json& problem, const nlohmann::json& plan,
                                    const CheckOptions& options = {});
 
-/// Failures of two kinds the property run (speed_planner_property_test) and the fuzzer found,
-/// reported to be fixed in planner/decide/fallback_plans.cc on its owner's branch; counted
-/// and printed apart, not failed, until that fix is merged, then this function goes and
-/// they fail like any other:
-///  - issue 12's "a start at rest with negative acceleration": the emergency stop holds
-///    v = 0 with a < 0 for more than the one rest step the README allows;
-///  - the step a fallback appends to the shifted plan can leave v_max (it only keeps v ≥ 0):
-///    a previous plan ending at v_max with a > 0 gives v_N above v_max.
-/// Returns which one all of `errors` are, or "" when they are not (only) a known issue.
-std::string KnownIssue(const nlohmann::json& problem, const nlohmann::json& plan,
-                       const std::vector<std::string>& errors);
-
 /// The cost of interfaces.md §2 recomputed from the plan's branches.
 double RecomputeCost(const nlohmann::json& problem, const nlohmann::json& plan);
 

@@ -153,7 +153,6 @@ json Generate(std::uint64_t seed, CaseKind* kind_out) {
 
 struct Tally {
   std::map<std::string, int> status;  // "ok", "fallback", "emergency"
-  std::map<std::string, int> known;   // plans with a KnownIssue
   int checked = 0;
   double max_ms = 0.0, total_ms = 0.0;
 };
@@ -218,12 +217,7 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
         opt.previous = previous;
         try {
           const auto errors = testing::CheckPlan(pj, plan, opt);
-          const std::string known = errors.empty() ? "" : testing::KnownIssue(pj, plan, errors);
-          if (!known.empty()) {
-            ++t.known[known];
-          } else {
-            for (const std::string& e : errors) note(e);
-          }
+          for (const std::string& e : errors) note(e);
           // replaying one problem prints what failed in full
           if (!errors.empty() && count == 1) {
             std::cout << "problem: " << pj.dump() << "\nplan: " << plan.dump() << "\n";
@@ -262,7 +256,6 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
   for (const auto& [backend, t] : tallies) {
     std::cout << "[ property ] " << backend << ": " << t.checked << " plans (";
     for (const auto& [status, n] : t.status) std::cout << status << " " << n << ", ";
-    for (const auto& [issue, n] : t.known) std::cout << "known issue '" << issue << "' " << n << ", ";
     std::cout << "mean " << (t.checked ? t.total_ms / t.checked : 0.0) << " ms, max "
               << t.max_ms << " ms)\n";
   }
