@@ -80,17 +80,48 @@ bool AllFinite(const json& j) {
   return true;
 }
 
-// Whether a branch may meet an obstacle: neither side holds with a margin of tol at every
-// constrained step (the planner's own classification tolerance is its business; a branch
-// within tol of a side is not clearly clear of the obstacle).
-bool Meets(const json& o, const json& b, int n, double dt, double tol) {
+// The obstacle's times inside [a, b]: the window's ends and every band sample (or rectangle
+// end) between them (the band is linear between samples, so its extremes over the part of
+// the window it spans are among these).
+std::vector<double> WindowTimes(const json& o, double a, double b) {
+  std::vector<double> t{a, b};
+  if (o.contains("samples")) {
+    for (const json& smp : o["samples"]) {
+      const double ts = smp[0];
+      if (ts > a && ts < b) t.push_back(ts);
+    }
+  } else {
+    // a rectangle's span may begin or end inside the window
+    for (const char* key : {"t0", "t1"}) {
+      const double ts = o[key];
+      if (ts > a && ts < b) t.push_back(ts);
+    }
+  }
+  return t;
+}
+
+// Whether a branch may meet an obstacle, in continuous time (README "Obstacles in continuous
+// time"): "after" holds when s_k ≤ s_lo(t) at every t of (t_{k−1}, t_k], "before" when
+// s_k ≥ s_hi(t) at every t of [t_k, t_{k+1}) (the instants t_0 and t_N at the horizon's ends),
+// each with the README's sub-step rollback δ = j_max·dt³/12 and a margin of tol (a branch
+// within tol of a side is not clearly clear of the obstacle). The band is continuous, so its
+// extreme over a half-open window is its value at the open end where the span goes on there.
+bool Meets(const json& o, const json& b, int n, double dt, double j_max, double tol) {
+  const double margin = std::max(j_max, 0.0) * dt * dt * dt / 12 + tol;
   bool before = true, after = true;
   for (int k = 0; k <= n; ++k) {
-    const auto iv = Blocked(o, k * dt);
-    if (!iv) continue;
     const double s = b["s"][k];
-    before = before && s >= iv->second + tol;
-    after = after && s <= iv->first - tol;
+    const double ya = k == 0 ? 0.0 : (k - 1) * dt, pb = k == n ? n * dt : (k + 1) * dt;
+    for (double t : WindowTimes(o, ya, k * dt)) {
+      // (t_{k−1}, t_k]: the open end counts by continuity where the span goes on past it
+      if (k > 0 && t == ya && !Blocked(o, ya + 1e-6)) continue;
+      if (const auto iv = Blocked(o, t)) after = after && s <= iv->first - margin;
+    }
+    for (double t : WindowTimes(o, k * dt, pb)) {
+      // [t_k, t_{k+1}): likewise where the span reaches the open end from before it
+      if (k < n && t == pb && !Blocked(o, pb - 1e-6)) continue;
+      if (const auto iv = Blocked(o, t)) before = before && s >= iv->second + margin;
+    }
   }
   return !before && !after;
 }
@@ -277,13 +308,13 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
       continue;
     }
     // not planned to a side: the sides are classified after the fact, `none` allowed
-    const bool after_the_fact = status != "ok" || b.value("dropped", false);
+    const bool after_the_fact = status != "ok" || rest_wait || b.value("dropped", false);
     for (size_t oi = 0; oi < obstacles.size(); ++oi) {
       const std::string side = b["decisions"][oi];
       if (side == "none") {
         if (!after_the_fact) {
           fail(id.str() + ": obstacle " + std::to_string(oi) + " has no side in a planned branch");
-        } else if (!Meets(obstacles[oi], b, n, dt, tol)) {
+        } else if (!Meets(obstacles[oi], b, n, dt, j_max, tol)) {
           fail(id.str() + ": obstacle " + std::to_string(oi) +
                " is classified `none` but the branch keeps clear of it");
         }

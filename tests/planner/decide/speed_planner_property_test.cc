@@ -153,6 +153,7 @@ json Generate(std::uint64_t seed, CaseKind* kind_out) {
 
 struct Tally {
   std::map<std::string, int> status;  // "ok", "fallback", "emergency"
+  int follow_up_fallbacks = 0;        // infeasible next cycles the previous plan served
   int checked = 0;
   double max_ms = 0.0, total_ms = 0.0;
 };
@@ -239,25 +240,42 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
       }
       // a fresh planner has nothing to fall back on
       if (plan["status"] == "fallback") note("a fresh planner returned a fallback");
-      if (c.infeasible && plan["status"] == "ok") note("ok although the car starts inside a wall");
+      // inside a wall nothing moving is feasible; at rest, waiting is the plan (rule 7)
+      if (c.infeasible && plan["status"] == "ok" && !plan["stats"].value("rest_wait", false)) {
+        note("ok although the car starts inside a wall");
+      }
       if (!c.follow_up || plan["status"] != "ok") continue;
-      // the next cycle finds the car walled in: the previous plan, shifted, must answer
+      // the next cycle: the measured state jumps 1 km ahead into a short obstacle (no basin
+      // holds s_0) that the previous plan, far behind it, stays clear of. README rule 7: a
+      // car at rest waits (ok, rest_wait); a moving one takes the previous plan shifted if it
+      // still avoids every current obstacle of the revealed future (fallback, which the
+      // checker verifies against the previous plan and the obstacles' sides), else brakes at
+      // once (emergency)
       json next = generated;
+      const double jumped = generated["ego"]["s"].get<double>() + 1e3;
+      next["ego"]["s"] = jumped;
       for (json& f : next["futures"]) {
-        f["obstacles"].push_back(WallAround(generated["ego"]["s"], 1e3));
+        f["obstacles"].push_back(json{{"agent", "jump"}, {"t0", 0.0}, {"t1", 0.3},
+                                      {"s_lo", jumped - 0.1}, {"s_hi", jumped + 0.1}});
       }
       const json fb = plan_and_check(next, ProblemFromJson(next), &plan);
-      if (!fb.is_null() && fb["status"] != "fallback") {
+      if (fb.is_null()) continue;
+      const bool at_rest = next["ego"]["v"].get<double>() <= 0.01 &&
+                           next["ego"].value("a", 0.0) <= 0.01;
+      const bool rest_wait = fb["status"] == "ok" && fb["stats"].value("rest_wait", false);
+      if (at_rest ? !rest_wait : fb["status"] == "ok") {
         note("an infeasible cycle after an ok plan gave " + fb["status"].get<std::string>() +
-             ", not fallback");
+             (at_rest ? ", not a rest wait" : ", not fallback or emergency"));
       }
+      if (fb["status"] == "fallback") ++tallies[backend].follow_up_fallbacks;
     }
   }
   for (const auto& [backend, t] : tallies) {
     std::cout << "[ property ] " << backend << ": " << t.checked << " plans (";
     for (const auto& [status, n] : t.status) std::cout << status << " " << n << ", ";
     std::cout << "mean " << (t.checked ? t.total_ms / t.checked : 0.0) << " ms, max "
-              << t.max_ms << " ms)\n";
+              << t.max_ms << " ms; " << t.follow_up_fallbacks
+              << " infeasible next cycles served by the shifted previous plan)\n";
   }
   std::cout << "[ property ] " << count << " problems from index " << first << " ("
             << infeasible << " walled in, " << follow_ups << " with an infeasible next cycle), "
@@ -268,6 +286,10 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
   // the generator must keep making solvable problems, or the run checks little
   for (const auto& [backend, t] : tallies) {
     EXPECT_GT(t.status.count("ok") ? t.status.at("ok") : 0, t.checked / 4) << backend;
+    // and the honest fallback must be exercised, not only the stop
+    if (follow_ups >= 20) {
+      EXPECT_GT(t.follow_up_fallbacks, 0) << backend;
+    }
   }
 }
 
