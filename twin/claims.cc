@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <initializer_list>
 #include <map>
 #include <tuple>
@@ -15,21 +14,12 @@ namespace ddp::twin {
 
 namespace {
 
-std::string Num(double v, int digits = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  std::string text = buf;
-  // no "-0.00": a value that rounds to zero has no sign
-  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) return text.substr(1);
-  return text;
-}
-
 std::string Of(size_t count, size_t n, const std::string& what) {
   return std::to_string(count) + " of " + std::to_string(n) + " " + what;
 }
 
 std::string Ci(const MeanEstimate& e, const std::string& unit) {
-  return Num(e.mean) + " " + unit + " [" + Num(e.lo) + ", " + Num(e.hi) + "]";
+  return ReportNumber(e.mean) + " " + unit + " [" + ReportNumber(e.lo) + ", " + ReportNumber(e.hi) + "]";
 }
 
 // The three planners' runs of one scenario, truth and seed index.
@@ -134,7 +124,7 @@ ClaimRow NeverLessSafe(const Grouped& g, const ClaimOptions& o) {
     if (std::isfinite(m) && std::isfinite(c)) diff.push_back(m - c);
   });
   row.rates.push_back({"multi collides, conservative not", RateWithCi(worse_collision, row.n)});
-  row.rates.push_back({"multi closer than conservative and < " + Num(o.clearance_floor_m) + " m",
+  row.rates.push_back({"multi closer than conservative and < " + ReportNumber(o.clearance_floor_m) + " m",
                        RateWithCi(worse_clearance, row.n)});
   row.means.push_back({"min clearance multi − conservative", MeanWithCi(diff), "m"});
   row.why = Of(worse_collision, row.n, "pairs where only multi collided") + ", " +
@@ -240,7 +230,7 @@ ClaimRow Sooner(const std::string& id, const std::string& claim, const std::stri
 ClaimRow MostLikelyPaysUnderTheUnlikelyTruth(const Grouped& g, const ClaimOptions& o) {
   ClaimRow row{"P6", true, "",
                "most_likely collides or brakes at its limit (≥ " +
-                   Num(100 * o.brake_limit_fraction, 0) +
+                   ReportNumber(100 * o.brake_limit_fraction, 0) +
                    " % of |a_min|) under an unlikely truth that needs a stop (multi stopped)",
                0, "runs", {}, {}, Verdict::kNoData, ""};
   size_t collided = 0, braked = 0;

@@ -1,29 +1,19 @@
 #include "twin/report_markdown.h"
 
-#include <cstdio>
 #include <sstream>
 
 namespace ddp::twin {
 
 namespace {
 
-std::string Num(double v, int digits = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  std::string text = buf;
-  // no "-0.00": a value that rounds to zero has no sign
-  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) return text.substr(1);
-  return text;
-}
-
 std::string Rate(const RateEstimate& r) {
-  return std::to_string(r.count) + "/" + std::to_string(r.n) + " = " + Num(100 * r.rate, 1) +
-         " % [" + Num(100 * r.lo, 1) + ", " + Num(100 * r.hi, 1) + " %]";
+  return std::to_string(r.count) + "/" + std::to_string(r.n) + " = " + ReportNumber(100 * r.rate, 1) +
+         " % [" + ReportNumber(100 * r.lo, 1) + ", " + ReportNumber(100 * r.hi, 1) + " %]";
 }
 
 std::string Mean(const MeanEstimate& e, int digits = 2) {
   if (e.n == 0) return "–";
-  return Num(e.mean, digits) + " [" + Num(e.lo, digits) + ", " + Num(e.hi, digits) + "]";
+  return ReportNumber(e.mean, digits) + " [" + ReportNumber(e.lo, digits) + ", " + ReportNumber(e.hi, digits) + "]";
 }
 
 std::string Cell(const std::string& s) {
@@ -58,10 +48,10 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
      << "- Means carry 95 % confidence intervals from Student's t over the samples (paired "
         "differences where two planners are compared); rates carry 95 % Wilson score "
         "intervals. \"Brakes at its limit\": a peak deceleration ≥ "
-     << Num(100 * m.claim_options.brake_limit_fraction, 0) << " % of the scenario's |a_min| (from `"
+     << ReportNumber(100 * m.claim_options.brake_limit_fraction, 0) << " % of the scenario's |a_min| (from `"
      << m.brake_metric << "`). multi is \"less safe\" on clearance only where it came closer than "
         "conservative and under "
-     << Num(m.claim_options.clearance_floor_m) << " m. An \"unlikely truth\" is any joint future "
+     << ReportNumber(m.claim_options.clearance_floor_m) << " m. An \"unlikely truth\" is any joint future "
         "less probable than the most probable one.\n\n";
 
   md << "## Claims\n\n| # | claim | from | n | numbers | verdict |\n|---|---|---|---|---|---|\n";
@@ -85,9 +75,9 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
   for (const TimeRow& t : claims.times) {
     md << "| " << t.scenario << " | " << Cell(t.truth)
        << (t.truth != "weighted" && !t.likely ? " (unlikely)" : "") << " | "
-       << (t.truth == "weighted" ? std::string("–") : Num(t.probability, 3)) << " | " << t.pairs
+       << (t.truth == "weighted" ? std::string("–") : ReportNumber(t.probability, 3)) << " | " << t.pairs
        << " | " << Mean(t.multi_s) << " | " << Mean(t.conservative_s) << " | " << Mean(t.gain_s)
-       << " | " << (t.pairs ? Num(t.gain_percent, 1) + " %" : "–") << " |\n";
+       << " | " << (t.pairs ? ReportNumber(t.gain_percent, 1) + " %" : "–") << " |\n";
   }
 
   md << "\n## Speed at the reveal\n\n"

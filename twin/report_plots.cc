@@ -49,6 +49,19 @@ void RunGnuplot(const fs::path& relative) {
   fs::remove(log);
 }
 
+// The plot command of the series in `plots`, then the data, the script and the PNG beside
+// them; the PNG's file name.
+std::string FinishPlot(const fs::path& dir, const std::string& stem, const std::string& data,
+                       std::string script, const std::vector<std::string>& plots) {
+  script += "plot ";
+  for (size_t i = 0; i < plots.size(); ++i) script += (i ? ", \\\n     " : "") + plots[i];
+  script += "\n";
+  WriteFile(dir / (stem + ".dat"), data);
+  WriteFile(dir / (stem + ".gp"), script);
+  RunGnuplot(dir / (stem + ".gp"));
+  return stem + ".png";
+}
+
 std::string Header(const std::string& terminal, const fs::path& png, const std::string& title) {
   std::ostringstream s;
   s << "set terminal " << terminal << " size 800,450" << (terminal == "pngcairo" ? " font 'sans,10'" : "")
@@ -121,13 +134,7 @@ std::string SpeedPlot(const fs::path& dir, const std::string& stem, const Group&
                     " using 1:2 with lines lw 2 lc rgb '" + kPlannerColours[i] + "' title '" +
                     kPlanners[i] + "'");
   }
-  gp << "plot ";
-  for (size_t i = 0; i < plots.size(); ++i) gp << (i ? ", \\\n     " : "") << plots[i];
-  gp << "\n";
-  WriteFile(dir / (stem + ".dat"), data.str());
-  WriteFile(dir / (stem + ".gp"), gp.str());
-  RunGnuplot(dir / (stem + ".gp"));
-  return stem + ".png";
+  return FinishPlot(dir, stem, data.str(), gp.str(), plots);
 }
 
 // The ST graph of multi's last plan before the reveal.
@@ -185,13 +192,7 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
     plots.push_back("'" + stem + ".dat' index " + std::to_string(block++) +
                     " using 1:2 with lines lw 4 lc rgb '#1f77b4' title 'trunk (to t_d)'");
   }
-  gp << "plot ";
-  for (size_t i = 0; i < plots.size(); ++i) gp << (i ? ", \\\n     " : "") << plots[i];
-  gp << "\n";
-  WriteFile(dir / (stem + ".dat"), data.str());
-  WriteFile(dir / (stem + ".gp"), gp.str());
-  RunGnuplot(dir / (stem + ".gp"));
-  return stem + ".png";
+  return FinishPlot(dir, stem, data.str(), gp.str(), plots);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 /// run's time and memory (agents, futures, joint futures, duration, points) and physical
 /// ranges for a 1/10-scale car that keep MuJoCo's physics meaningful (sizes, speeds,
 /// coordinates, noise). Each is about ten times the largest value of a shipped scenario
-/// (models/scenarios; five_agents and frogger are the largest) or a physical bound of the car,
+/// (models/scenarios; five_agents is the largest) or a physical bound of the car,
 /// whichever is tighter; models/scenarios/README.md lists them. The ego's limits and weights
 /// are checked by the planner's own validation (planner/core/problem_validation.h). A value outside
 /// its range is an InputError naming the field and the limit: "f.yaml: agents[0].size[1]: must lie
