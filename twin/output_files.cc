@@ -39,6 +39,14 @@ void OutputFiles::Add(const std::string& option, const fs::path& path) {
   Register(std::move(out));
 }
 
+void OutputFiles::AddWrittenElsewhere(const std::string& option, const fs::path& path) {
+  Output out;
+  out.option = option;
+  out.path = path;
+  out.elsewhere = true;
+  Register(std::move(out));
+}
+
 void OutputFiles::Reserve(const std::string& option, const fs::path& path, bool directory) {
   Output out;
   out.option = option;
@@ -92,7 +100,7 @@ void OutputFiles::Register(Output out) {
 void OutputFiles::Begin() {
   const mode_t fresh_mode = NewFileMode();
   for (Output& out : outputs_) {
-    if (out.external || out.stream) continue;
+    if (out.external || out.stream || !out.temporary.empty()) continue;
     // ".NAME.tmp-XXXXXX" beside the target: the same file system (rename is atomic), hidden,
     // and a name mkstemp guarantees did not exist
     std::string pattern =
@@ -111,6 +119,7 @@ void OutputFiles::Begin() {
         ::stat(out.resolved.c_str(), &target) == 0 ? (target.st_mode & 07777) : fresh_mode;
     (void)::fchmod(fd, mode);  // best effort: a file system without modes keeps its own
     ::close(fd);
+    if (out.elsewhere) continue;  // its writer fills the temporary; it stays reserved, empty
     out.stream = std::make_unique<std::ofstream>(out.temporary, std::ios::binary | std::ios::trunc);
     if (!*out.stream) {
       RemoveTemporaries();
@@ -122,6 +131,9 @@ void OutputFiles::Begin() {
 
 std::ostream& OutputFiles::Stream(const std::string& option) {
   Output& out = Find(option);
+  if (out.elsewhere) {
+    throw std::logic_error("OutputFiles::Stream(" + option + "): written elsewhere, no stream");
+  }
   if (!out.stream) throw std::logic_error("OutputFiles::Stream(" + option + "): not begun");
   return *out.stream;
 }
@@ -132,6 +144,20 @@ fs::path OutputFiles::TemporaryOf(const std::string& option) const {
 
 void OutputFiles::Commit() {
   for (Output& out : outputs_) {
+    if (out.elsewhere) {
+      // its writer renames its finished file onto the temporary: still the empty file of
+      // Begin (or gone, or a partial write that left nothing) means it did not finish
+      std::error_code ec;
+      const fs::file_status st = fs::symlink_status(out.temporary, ec);
+      const bool written =
+          !ec && fs::is_regular_file(st) && fs::file_size(out.temporary, ec) > 0 && !ec;
+      if (!written) {
+        RemoveTemporaries();
+        throw OutputWriteError(Named(out.option, out.path) + ": " + out.temporary.string() +
+                               " was not written; no output was written");
+      }
+      continue;
+    }
     if (!out.stream) continue;
     out.stream->flush();
     out.stream->close();
@@ -142,7 +168,7 @@ void OutputFiles::Commit() {
     }
   }
   for (Output& out : outputs_) {
-    if (!out.stream) continue;
+    if (!out.stream && !out.elsewhere) continue;
     std::error_code ec;
     fs::rename(out.temporary, out.resolved, ec);
     if (ec) {

@@ -166,13 +166,14 @@ int Run(const std::string& file, const std::string& planner_name,
         const std::string& margin_text) {
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
   const std::optional<double> margin = ParseMargin(margin_text);
-  const twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
-  // every output path before the run: all of them written, or none
+  twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
+  // every output path before the run: all of them written, or none (the clip and the sheet
+  // too; --frames is a directory, filled frame by frame: checked only)
   twin::OutputFiles outputs;
   if (!json_out.empty()) outputs.Add("--json", json_out);
   if (!log_out.empty()) outputs.Add("--log", log_out);
-  if (!clip_request.clip.empty()) outputs.Reserve("--clip", clip_request.clip, false);
-  if (!clip_request.sheet.empty()) outputs.Reserve("--sheet", clip_request.sheet, false);
+  if (!clip_request.clip.empty()) outputs.AddWrittenElsewhere("--clip", clip_request.clip);
+  if (!clip_request.sheet.empty()) outputs.AddWrittenElsewhere("--sheet", clip_request.sheet);
   if (!clip_request.frames.empty()) outputs.Reserve("--frames", clip_request.frames, true);
   const std::filesystem::path models = twin::ModelsDir();
   twin::Scenario sc = Load(file, models, margin);
@@ -196,6 +197,9 @@ int Run(const std::string& file, const std::string& planner_name,
   opt.perfect_localisation = link.perfect_localisation;
   opt.vesc.actuation_latency = link.vesc_latency;
   outputs.Begin();  // the temporary files: a folder that cannot be written fails here
+  // the recorder writes the clip and the sheet into their temporaries; Commit renames them
+  if (!clip_request.clip.empty()) clip_options.mp4 = outputs.TemporaryOf("--clip");
+  if (!clip_request.sheet.empty()) clip_options.sheet = outputs.TemporaryOf("--sheet");
   if (!log_out.empty()) {
     std::ostream& log = outputs.Stream("--log");
     opt.on_plan = [&log](const nlohmann::json& plan, double t) {

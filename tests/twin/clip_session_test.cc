@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -270,6 +271,37 @@ TEST_F(ClipCliTest, FramesWritesOnePngPerFrameAndTheSheetAlone) {
     pngs += e.path().extension() == ".png";
   EXPECT_EQ(pngs, static_cast<long>(std::ceil(sim * 10.0 - 1e-9)));
   EXPECT_GT(fs::file_size(Out("s.png")), 0u);
+}
+
+// The clip is part of the all-or-nothing commit (twin/output_files.h): metrics that fail to
+// be written after the run leave no clip behind either. Provoked cheaply by a stand-in ffmpeg
+// (it passes the libx264 check, writes a stub file where it is told) that also removes the
+// --json folder, so renaming the metrics into place fails once the run is over; OSMesa at
+// 32x24, 5 fps: a few frames.
+TEST_F(ClipCliTest, MetricsFailingAfterTheRunLeaveNoClip) {
+  fs::create_directories(dir_ / "bin");
+  fs::create_directories(dir_ / "gone");
+  const fs::path ffmpeg = dir_ / "bin" / "ffmpeg";
+  std::ofstream(ffmpeg) << "#!/bin/sh\n"
+                           "case \"$*\" in *encoder=libx264*) echo 'Encoder libx264'; exit 0;; esac\n"
+                           "cat >/dev/null\n"
+                           "for last; do :; done\n"
+                           "printf 'not really an mp4' > \"$last\"\n"
+                           "rm -rf " + Quote(dir_ / "gone") + "\n";
+  fs::permissions(ffmpeg, fs::perms::owner_all);
+  std::ofstream(Out("c.mp4")) << "old clip";
+  const Cli r = Twin("run " + Quote(scenario_) + " --json " + Quote(dir_ / "gone" / "m.json") +
+                         " --clip " + Quote(Out("c.mp4")) + " --gl osmesa --size 32x24 --fps 5",
+                     "PATH=" + Quote(dir_ / "bin") + ":\"$PATH\"");
+  // not probed in this process: after an EGL context, an OSMesa probe here can fail
+  if (r.status == 2 && r.err.rfind("twin: --gl", 0) == 0) GTEST_SKIP() << "no OSMesa: " << r.err;
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("--json"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("clip "), std::string::npos) << "the clip was not recorded: " << r.out;
+  EXPECT_EQ(ReadAll(Out("c.mp4")), "old clip");  // not replaced
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir_ / "out")) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"c.mp4"})) << "a temporary was left";
 }
 
 }  // namespace

@@ -193,5 +193,63 @@ TEST_F(OutputFilesTest, AFailedWriteRenamesNothing) {
   EXPECT_TRUE(fs::is_empty(dir_ / "sub"));
 }
 
+// --clip, --sheet: other code writes the temporary (as the MP4 encoder does: its own file
+// beside it, renamed onto it); Commit renames it with the others.
+TEST_F(OutputFilesTest, AFileWrittenElsewhereIsRenamedOnCommit) {
+  std::ofstream(dir_ / "c.mp4") << "old clip";
+  OutputFiles out;
+  out.Add("--json", dir_ / "a.json");
+  out.AddWrittenElsewhere("--clip", dir_ / "c.mp4");
+  out.Begin();
+  const fs::path temp = out.TemporaryOf("--clip");
+  EXPECT_EQ(temp.parent_path(), fs::weakly_canonical(dir_));
+  EXPECT_EQ(temp.filename().string().rfind(".c.mp4.tmp-", 0), 0U) << temp;
+  EXPECT_TRUE(fs::is_regular_file(temp));  // created: the name is reserved
+  EXPECT_THROW(out.Stream("--clip"), std::logic_error);
+  std::ofstream(dir_ / "own.tmp") << "new clip";
+  fs::rename(dir_ / "own.tmp", temp);
+  out.Stream("--json") << "{}";
+  EXPECT_EQ(Read(dir_ / "c.mp4"), "old clip");  // nothing before Commit
+  out.Commit();
+  EXPECT_EQ(Read(dir_ / "c.mp4"), "new clip");
+  EXPECT_EQ(Read(dir_ / "a.json"), "{}");
+  EXPECT_EQ(Listing(), (std::set<std::string>{"a.json", "c.mp4"}));
+}
+
+TEST_F(OutputFilesTest, AFileWrittenElsewhereIsRemovedWithoutCommit) {
+  {
+    OutputFiles out;
+    out.AddWrittenElsewhere("--sheet", dir_ / "s.png");
+    out.Begin();
+    std::ofstream(out.TemporaryOf("--sheet")) << "png";
+  }
+  EXPECT_EQ(Listing(), (std::set<std::string>{}));
+}
+
+// the writer did not finish: the temporary is still Begin's empty file, or gone
+TEST_F(OutputFilesTest, AFileNotWrittenElsewhereRenamesNothing) {
+  for (const bool remove : {false, true}) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "c.mp4") << "old clip";
+    OutputFiles out;
+    out.Add("--json", dir_ / "a.json");
+    out.AddWrittenElsewhere("--clip", dir_ / "c.mp4");
+    out.AddWrittenElsewhere("--sheet", dir_ / "s.png");
+    out.Begin();
+    std::ofstream(out.TemporaryOf("--sheet")) << "png";
+    out.Stream("--json") << "{}";
+    if (remove) fs::remove(out.TemporaryOf("--clip"));
+    try {
+      out.Commit();
+      ADD_FAILURE() << "Commit succeeded";
+    } catch (const OutputWriteError& e) {
+      EXPECT_NE(std::string(e.what()).find("--clip"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(Listing(), (std::set<std::string>{"c.mp4"})) << remove;
+    EXPECT_EQ(Read(dir_ / "c.mp4"), "old clip");
+  }
+}
+
 }  // namespace
 }  // namespace ddp::twin

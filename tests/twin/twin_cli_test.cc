@@ -389,6 +389,20 @@ TEST_F(TwinCliTest, ALogInAMissingFolderExits2AndWritesNoMetrics) {
   EXPECT_EQ(Listing(dir_), (std::set<std::string>{"s.yaml"}));
 }
 
+// --clip is one of the outputs: a bad --log stops the run before the clip or the metrics
+TEST_F(TwinCliTest, ALogInAMissingFolderExits2AndWritesNeitherMetricsNorClip) {
+  const fs::path scenario = Scenario("s.yaml");
+  const CliRun r = Twin("run " + Quote(scenario) + " --json " + Quote(dir_ / "out.json") +
+                        " --clip " + Quote(dir_ / "c.mp4") + " --log " +
+                        Quote(dir_ / "nodir" / "y.jsonl"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--log " + (dir_ / "nodir" / "y.jsonl").string() + ": no directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out, "") << "the run started";
+  EXPECT_EQ(Listing(dir_), (std::set<std::string>{"s.yaml"}));
+}
+
 TEST_F(TwinCliTest, AGoodRunLeavesTheUsersTmpFileAlone) {
   const fs::path scenario = Scenario("s.yaml");
   std::ofstream(dir_ / "out.json.tmp") << "the user's";
