@@ -167,7 +167,10 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
   }
   if (kind != "multi" && d != n) fail("baselines must report d = N");
   if (status != "ok" && d != n) fail(status + " plans must report d = N");
-  // a fallback starts at the previous plan's most probable planned branch, step 1
+  // a fallback starts at step 1 of a planned branch of the previous plan (README rule 7: the
+  // revealed future's own branch first, then the others by probability, the first that still
+  // avoids the current obstacles): the one whose shift the plan's first branch is, else the
+  // most probable (whose mismatch is then reported below)
   const json* shifted_from = nullptr;
   if (status == "fallback") {
     if (opt.previous == nullptr) {
@@ -175,8 +178,24 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
       return errors;
     }
     double best = -1.0;
+    const json& first = branches.empty() ? plan : branches[0];
+    auto is_shift_of = [&](const json& prev) {
+      if (!first.contains("s") || prev["s"].size() != first["s"].size()) return false;
+      for (int k = 0; k < n; ++k) {
+        if (std::abs(first["s"][k].get<double>() - prev["s"][k + 1].get<double>()) > tol ||
+            std::abs(first["v"][k].get<double>() - prev["v"][k + 1].get<double>()) > tol) {
+          return false;
+        }
+      }
+      return true;
+    };
     for (const json& b : (*opt.previous)["branches"]) {
-      if (!b.value("dropped", false) && b["probability"].get<double>() > best) {
+      if (b.value("dropped", false)) continue;
+      if (is_shift_of(b)) {
+        shifted_from = &b;
+        break;
+      }
+      if (b["probability"].get<double>() > best) {
         best = b["probability"];
         shifted_from = &b;
       }
@@ -280,7 +299,14 @@ std::vector<std::string> CheckPlan(const json& problem, const json& plan, const 
         continue;
       }
       if (status == "fallback" && k == n) {
-        if (std::abs(A(k)) > std::abs(A(k - 1)) + tol || V(k) > v_max + tol) {
+        // the appended step takes a toward 0, but never ends above v_max (or the speed it
+        // started from, when already above it): there it brakes, at j_min if need be (a
+        // previous plan that ended at v_max still accelerating can overshoot a little)
+        const double v_cap = std::max(v_max, V(k - 1));
+        const bool hardest = std::abs(J(k - 1) - j_min) <= tol;
+        const bool capped = hardest || std::abs(V(k) - v_cap) <= tol;
+        if ((V(k) > v_cap + tol && !hardest) ||
+            (std::abs(A(k)) > std::abs(A(k - 1)) + tol && !capped)) {
           fail(id.str() + ": the appended fallback step leaves the limits");
         }
         continue;
