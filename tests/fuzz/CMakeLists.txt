@@ -54,6 +54,7 @@ target_link_libraries(problem_planner_fuzz PRIVATE ddplan_planner_fuzz ddplan_wa
 find_package(yaml-cpp REQUIRED)
 add_executable(scenario_parser_fuzz scenario_parser_fuzz.cc
   ${PROJECT_SOURCE_DIR}/twin/scenario.cc
+  ${PROJECT_SOURCE_DIR}/twin/scenario_limits.cc
   ${PROJECT_SOURCE_DIR}/twin/yaml_fields.cc
   ${PROJECT_SOURCE_DIR}/twin/model_paths.cc
   ${PROJECT_SOURCE_DIR}/twin/agent_body.cc)
