@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "twin/yaml_document.h"
+
 namespace ddp::twin {
 namespace {
 
@@ -161,20 +163,21 @@ int EditDistance(std::string_view a, std::string_view b) {
 
 Field Field::Parse(const std::string& text, const std::string& file) {
   auto label = std::make_shared<const std::string>(file);
-  std::vector<YAML::Node> docs;
+  YamlDocument doc;
   try {
-    docs = YAML::LoadAll(text);
+    doc = LoadYamlDocument(text);       // not YAML::LoadAll: see yaml_document.h
   } catch (const YAML::Exception& e) {  // ParserException, and DeepRecursion from its guard
     throw InputError(EscapeControl(file + ": line " + std::to_string(e.mark.line + 1) +
                                    ", column " + std::to_string(e.mark.column + 1) +
                                    ": YAML does not parse: " + e.msg));
   }
-  if (docs.size() > 1) {
+  if (doc.second_document) {
     // a second document would be ignored by a reader that takes the first: refuse it
-    throw InputError(EscapeControl(file + ": line " + std::to_string(docs[1].Mark().line + 1) +
+    throw InputError(EscapeControl(file + ": line " +
+                                   std::to_string(doc.second_document->line + 1) +
                                    ": a second YAML document; the file must hold one"));
   }
-  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();  // empty text: a null node
+  const YAML::Node& root = doc.root;  // empty text: a null node
   TreeCheck(file).Walk(root, "", 0);
   return Field(root, "", label);
 }

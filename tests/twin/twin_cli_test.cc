@@ -254,6 +254,11 @@ INSTANTIATE_TEST_SUITE_P(
                      "truth: walks_on\n---\nname: another",
                      kRun,
                      {"{S}: ", "a second YAML document"}},
+        BadInputCase{"StrayCommaEndsWithASyntaxError",  // yaml-cpp's LoadAll never returned
+                     "name: cli_crossing",
+                     ",name: cli_crossing",
+                     kRun,
+                     {"{S}: ", "line 1, column 1", "unexpected ','"}},
         BadInputCase{"SceneWithANewlineGivesOneLine",
                      "scene: street",
                      "scene: \"street\\n\"",

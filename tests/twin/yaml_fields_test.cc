@@ -114,9 +114,15 @@ TEST(YamlFieldsTest, AKeyGivenTwiceIsAnError) {
 
 TEST(YamlFieldsTest, ASecondDocumentIsAnError) {
   EXPECT_EQ(ErrorOf([] { Field::Parse("a: 1\n---\nb: 2\n", "f.yaml"); }),
-            "f.yaml: line 3: a second YAML document; the file must hold one");
+            "f.yaml: line 2: a second YAML document; the file must hold one");
   EXPECT_EQ(ErrorOf([] { Field::Parse("---\na: 1\n...\n", "f.yaml"); }), "");  // one, marked
   EXPECT_FALSE(Field::Parse("", "f.yaml").IsMap());                            // none: null
+}
+
+TEST(YamlFieldsTest, AStrayCommaIsASyntaxError) {
+  // yaml-cpp 0.7's LoadAll never returns on this (yaml_document.h); Field::Parse does not use it
+  EXPECT_EQ(ErrorOf([] { Field::Parse("- a\n,\n", "f.yaml"); }),
+            "f.yaml: line 2, column 1: YAML does not parse: unexpected ','");
 }
 
 TEST(YamlFieldsTest, NestingAndAliasExpansionAreBounded) {
