@@ -60,6 +60,25 @@ struct LinkChoice {
   double vesc_latency = 0.0;
 };
 
+// `twin run`'s arguments as typed; validated by Run.
+struct RunArgs {
+  std::string file, planner_name = "multi", json_out, log_out, margin;
+  std::vector<std::string> truths;
+  std::uint64_t seed_value = 0;
+  const CLI::Option* seed_opt = nullptr;  // given?
+  const CLI::Option* margin_opt = nullptr;
+  bool realtime = false;
+  LinkChoice link;
+  twin::ClipRequest clip;
+};
+
+// `twin sweep`'s arguments as typed; validated by Sweep.
+struct SweepArgs {
+  std::vector<std::string> files;
+  std::string json_out, shard, media_dir, margin;
+  const CLI::Option* margin_opt = nullptr;
+};
+
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -144,11 +163,15 @@ int Report(const std::string& message, int status) {
   return status;
 }
 
-// --margin M: one safety margin (m) for every agent instead of the scenario's; "" keeps them.
-std::optional<double> ParseMargin(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  const std::optional<double> v = planner::ParseFiniteDouble(text);  // no NaN, inf, units
-  if (!v || *v < 0.0) throw BadInput("--margin " + text + ": must be a finite number >= 0 (m)");
+// --margin M: one safety margin (m) for every agent instead of the scenario's; not given keeps
+// them, and given empty is an error like any other non-number.
+std::optional<double> ParseMargin(const CLI::Option* given, const std::string& text) {
+  if (!*given) return std::nullopt;
+  const std::optional<double> v = planner::ParseFiniteDouble(text);  // no NaN, inf, units, ""
+  if (!v || *v < 0.0) {
+    throw BadInput("--margin" + (text.empty() ? "" : " " + text) +
+                   ": must be a finite number >= 0 (m)");
+  }
   return v;
 }
 
@@ -159,13 +182,15 @@ twin::Scenario Load(const std::string& file, const std::filesystem::path& models
   return sc;
 }
 
-int Run(const std::string& file, const std::string& planner_name,
-        const std::vector<std::string>& truths, std::optional<std::uint64_t> seed,
-        const std::string& json_out, const std::string& log_out, const std::string& solver,
-        bool realtime, const LinkChoice& link, const twin::ClipRequest& clip_request,
-        const std::string& margin_text) {
+int Run(const RunArgs& args, const std::string& solver) {
+  const std::string& file = args.file;
+  const std::string& planner_name = args.planner_name;
+  const std::string& json_out = args.json_out;
+  const std::string& log_out = args.log_out;
+  const twin::ClipRequest& clip_request = args.clip;
+  const LinkChoice& link = args.link;
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
-  const std::optional<double> margin = ParseMargin(margin_text);
+  const std::optional<double> margin = ParseMargin(args.margin_opt, args.margin);
   twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
   // every output path before the run: all of them written, or none (the clip and the sheet
   // too; --frames is a directory, filled frame by frame: checked only)
@@ -177,7 +202,7 @@ int Run(const std::string& file, const std::string& planner_name,
   if (!clip_request.frames.empty()) outputs.Reserve("--frames", clip_request.frames, true);
   const std::filesystem::path models = twin::ModelsDir();
   twin::Scenario sc = Load(file, models, margin);
-  for (const std::string& t : truths) {
+  for (const std::string& t : args.truths) {
     const size_t eq = t.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {
       throw BadInput("--truth " + t + ": expected AGENT=FUTURE");
@@ -191,8 +216,8 @@ int Run(const std::string& file, const std::string& planner_name,
   twin::EpisodeOptions opt;
   opt.planner = planner_kind;
   opt.solver = solver;
-  opt.seed = seed;
-  opt.realtime = realtime;
+  if (*args.seed_opt) opt.seed = args.seed_value;
+  opt.realtime = args.realtime;
   opt.bridge = twin::BridgeSpec::Parse(link.bridge);
   opt.perfect_localisation = link.perfect_localisation;
   opt.vesc.actuation_latency = link.vesc_latency;
@@ -229,9 +254,10 @@ int Run(const std::string& file, const std::string& planner_name,
   return 0;
 }
 
-int Sweep(const std::vector<std::string>& files, const std::string& json_out,
-          const std::string& shard_spec, const std::string& solver, const std::string& media_dir,
-          const std::string& margin_text) {
+int Sweep(const SweepArgs& args, const std::string& solver) {
+  const std::string& shard_spec = args.shard;
+  const std::string& json_out = args.json_out;
+  const std::string& media_dir = args.media_dir;
   int shard = 0, n = 1;
   if (!shard_spec.empty()) {
     char slash = 0;
@@ -244,10 +270,10 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
   twin::OutputFiles outputs;
   if (!json_out.empty()) outputs.Add("--json", json_out);
   if (!media_dir.empty()) outputs.Reserve("--media", media_dir, true);
-  const std::optional<double> margin = ParseMargin(margin_text);
+  const std::optional<double> margin = ParseMargin(args.margin_opt, args.margin);
   const std::filesystem::path models = twin::ModelsDir();
   std::vector<twin::Scenario> scenarios;
-  for (const std::string& f : files) scenarios.push_back(Load(f, models, margin));
+  for (const std::string& f : args.files) scenarios.push_back(Load(f, models, margin));
   const std::vector<twin::SweepCase> cases = twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
   std::unique_ptr<twin::SweepMedia> media;
   if (!media_dir.empty()) media = MakeSweepMedia(media_dir);
@@ -306,43 +332,28 @@ int Sweep(const std::vector<std::string>& files, const std::string& json_out,
   return failed ? 1 : 0;
 }
 
-int Main(int argc, char** argv) {
-  CLI::App app{
-      "The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
-  app.require_subcommand(1);
-  // a usage error is one line, like every other bad input (CLI11 adds "Run with --help")
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "twin: " + twin::EscapeControl(e.what()) + "\n";
-  });
-  std::string solver;
-  app.add_option("--solver", solver, "QP backend (default: the first of the built-in list)");
-
+CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
-  std::string file, planner_name = "multi", json_out, log_out;
-  std::vector<std::string> truths;
-  std::uint64_t seed_value = 0;
-  bool realtime = false;
-  run->add_option("SCENARIO", file, "scenario YAML (interfaces.md §3)")->required();
-  run->add_option("--planner", planner_name, "multi|most_likely|conservative");
-  run->add_option("--truth", truths, "AGENT=FUTURE: which future the agent really follows");
-  CLI::Option* seed_opt = run->add_option("--seed", seed_value, "seed of the observation noise");
-  run->add_option("--json", json_out, "write the run metrics (interfaces.md §4) to FILE");
-  run->add_option("--log", log_out, "write every cycle's plan as JSON lines to FILE");
+  run->add_option("SCENARIO", a.file, "scenario YAML (interfaces.md §3)")->required();
+  run->add_option("--planner", a.planner_name, "multi|most_likely|conservative");
+  run->add_option("--truth", a.truths, "AGENT=FUTURE: which future the agent really follows");
+  a.seed_opt = run->add_option("--seed", a.seed_value, "seed of the observation noise");
+  run->add_option("--json", a.json_out, "write the run metrics (interfaces.md §4) to FILE");
+  run->add_option("--log", a.log_out, "write every cycle's plan as JSON lines to FILE");
   run->add_option("--solver", solver, "QP backend");
-  run->add_flag("--realtime", realtime, "pace simulated time by the wall clock");
-  LinkChoice link;
-  run->add_option("--bridge", link.bridge,
+  run->add_flag("--realtime", a.realtime, "pace simulated time by the wall clock");
+  run->add_option("--bridge", a.link.bridge,
                   "memory (default) | pty (the emulator behind a pseudo-terminal) | "
                   "serial:DEVICE (a real car's VESC)");
-  run->add_flag("--perfect-localisation", link.perfect_localisation,
+  run->add_flag("--perfect-localisation", a.link.perfect_localisation,
                 "feed the stack the physics' pose every tick (no noise, no latency)");
-  std::string margin;
-  CLI::Option* run_margin = run->add_option("--margin", margin,
-                  "safety margin (m) around every agent, instead of the scenario's per agent");
-  run->add_option("--vesc-latency", link.vesc_latency,
+  a.margin_opt =
+      run->add_option("--margin", a.margin,
+                      "safety margin (m) around every agent, instead of the scenario's per agent");
+  run->add_option("--vesc-latency", a.link.vesc_latency,
                   "actuation latency of the emulated VESC (s, in [0, 10], default 0)")
       ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
-  twin::ClipRequest clip;
+  twin::ClipRequest& clip = a.clip;
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
   run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
   run->add_option("--sheet", clip.sheet, "contact sheet PNG: start, reveal, closest approach, end");
@@ -352,70 +363,47 @@ int Main(int argc, char** argv) {
   run->add_option("--quality", clip.quality, "fast|pretty (default fast)");
   run->add_option("--overlay", clip.overlay, "all|none|hud,st,paths,speed (default all)");
   run->add_option("--gl", clip.gl, "egl|osmesa (default egl)");
+  return run;
+}
 
+CLI::App* AddSweepCommand(CLI::App& app, SweepArgs& a, std::string& solver) {
   CLI::App* sweep =
       app.add_subcommand("sweep", "run every scenario x truth x planner, check expectations");
-  std::vector<std::string> files;
-  std::string sweep_json, shard;
-  sweep->add_option("SCENARIOS", files, "scenario YAML files")->required();
-  sweep->add_option("--json", sweep_json, "write the list of run metrics to FILE");
-  sweep->add_option("--shard", shard, "I/N: run only cases i with i mod N = I (0-based)");
+  sweep->add_option("SCENARIOS", a.files, "scenario YAML files")->required();
+  sweep->add_option("--json", a.json_out, "write the list of run metrics to FILE");
+  sweep->add_option("--shard", a.shard, "I/N: run only cases i with i mod N = I (0-based)");
   sweep->add_option("--solver", solver, "QP backend");
-  std::string media_dir;
-  sweep->add_option("--media", media_dir, "write a clip and sheet per case, comparison sheets");
-  CLI::Option* sweep_margin = sweep->add_option("--margin", margin, "safety margin (m) around every agent of every scenario");
+  sweep->add_option("--media", a.media_dir, "write a clip and sheet per case, comparison sheets");
+  a.margin_opt = sweep->add_option("--margin", a.margin,
+                                   "safety margin (m) around every agent of every scenario");
+  return sweep;
+}
 
-  // twin report (twin/report_command.h): the options as typed, validated there
-  CLI::App* report = app.add_subcommand("report", "the claims report: every scenario x truth x "
-                                                  "planner x seed, robustness, plots");
-  twin::ReportRequest report_req;
-  report->add_option("SCENARIOS", report_req.scenarios, "scenario YAML files")->required();
+// twin report (twin/report_command.h): the options as typed, validated there
+CLI::App* AddReportCommand(CLI::App& app, twin::ReportRequest& r, std::string& solver) {
+  CLI::App* report = app.add_subcommand("report",
+                                        "the claims report: every scenario x truth x "
+                                        "planner x seed, robustness, plots");
+  report->add_option("SCENARIOS", r.scenarios, "scenario YAML files")->required();
   // --seeds and --out are required; RunReport says so in one line naming them
-  report->add_option("--seeds", report_req.seeds, "seeds per scenario x truth (1-1000)");
-  report->add_option("--out", report_req.out, "directory for report.md, runs.json, plots/");
-  report->add_option("--shard", report_req.shard, "I/N: only groups g with g mod N = I");
+  report->add_option("--seeds", r.seeds, "seeds per scenario x truth (1-1000)");
+  report->add_option("--out", r.out, "directory for report.md, runs.json, plots/");
+  report->add_option("--shard", r.shard, "I/N: only groups g with g mod N = I");
   report->add_option("--solver", solver, "QP backend");
-  report->add_option("--jobs", report_req.jobs, "parallel processes (default: one per core)");
-  report->add_option("--noise", report_req.noise, "observation noise factors, or none (3)");
-  report->add_option("--shift", report_req.shift, "truth time shifts in s, or none (-0.5,0.5)");
-  report->add_option("--speed", report_req.speed, "truth speed factors, or none (0.7,1.3)");
-  report->add_option("--latency", report_req.latency, "VESC actuation latencies in s (0.1)");
-  report->add_option("--margin", report_req.margin, "safety margin (m) around every agent");
-  report->add_flag("--no-plots", report_req.no_plots, "write report.md without plots");
-  for (int i = 0; i < argc; ++i) {
-    report_req.command_line += (i ? " " : "") + std::string(i ? argv[i] : "twin");
-  }
+  report->add_option("--jobs", r.jobs, "parallel processes (default: one per core)");
+  report->add_option("--noise", r.noise, "observation noise factors, or none (3)");
+  report->add_option("--shift", r.shift, "truth time shifts in s, or none (-0.5,0.5)");
+  report->add_option("--speed", r.speed, "truth speed factors, or none (0.7,1.3)");
+  report->add_option("--latency", r.latency, "VESC actuation latencies in s (0.1)");
+  report->add_option("--margin", r.margin, "safety margin (m) around every agent");
+  report->add_flag("--no-plots", r.no_plots, "write report.md without plots");
+  return report;
+}
 
+// The exit status and one line for the exception being handled (call only inside a catch).
+int ReportCurrentException() {
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kBadInput;
-  }
-  try {
-    if (!solver.empty()) {
-      try {
-        planner::MakeQpSolver(solver);  // fail early on an unknown backend
-      } catch (const std::invalid_argument& e) {
-        throw BadInput(std::string("--solver: ") + e.what());
-      }
-    }
-    if ((*run_margin || *sweep_margin) && margin.empty()) {
-      throw BadInput("--margin: must be a finite number >= 0 (m)");
-    }
-    if (*run) {
-      std::optional<std::uint64_t> seed;
-      if (*seed_opt) seed = seed_value;
-      return Run(file, planner_name, truths, seed, json_out, log_out, solver, realtime, link,
-                 clip, margin);
-    }
-    if (*report) {
-      report_req.solver = solver;
-      return twin::RunReport(report_req, std::cout, std::cerr);
-    }
-    return Sweep(files, sweep_json, shard, solver, media_dir, margin);
+    throw;
   } catch (const twin::InputError& e) {
     return Report(e.what(), kBadInput);
   } catch (const twin::BridgeSetupError& e) {
@@ -436,6 +424,53 @@ int Main(int argc, char** argv) {
     return Report(std::string("physics failed: ") + e.what(), kPhysicsUnstable);
   } catch (const std::exception& e) {
     return Report(e.what(), 1);
+  }
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{
+      "The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
+  app.require_subcommand(1);
+  // a usage error is one line, like every other bad input (CLI11 adds "Run with --help")
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "twin: " + twin::EscapeControl(e.what()) + "\n";
+  });
+  std::string solver;
+  app.add_option("--solver", solver, "QP backend (default: the first of the built-in list)");
+  RunArgs run_args;
+  const CLI::App* run = AddRunCommand(app, run_args, solver);
+  SweepArgs sweep_args;
+  AddSweepCommand(app, sweep_args, solver);
+  twin::ReportRequest report_req;
+  const CLI::App* report = AddReportCommand(app, report_req, solver);
+  for (int i = 0; i < argc; ++i) {
+    report_req.command_line += (i ? " " : "") + std::string(i ? argv[i] : "twin");
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  try {
+    if (!solver.empty()) {
+      try {
+        planner::MakeQpSolver(solver);  // fail early on an unknown backend
+      } catch (const std::invalid_argument& e) {
+        throw BadInput(std::string("--solver: ") + e.what());
+      }
+    }
+    if (*run) return Run(run_args, solver);
+    if (*report) {
+      report_req.solver = solver;
+      return twin::RunReport(report_req, std::cout, std::cerr);
+    }
+    return Sweep(sweep_args, solver);
+  } catch (...) {
+    return ReportCurrentException();
   }
 }
 
