@@ -71,10 +71,5 @@ if [ "$fuzz_seconds" != 0 ]; then
   }
   fuzz vesc_decoder "$fuzz_seconds"
   fuzz problem_planner "$fuzz_seconds" -dict=tests/fuzz/corpus/problem_planner.dict
-  # the scenario parser's target is built but not run by default: yaml-cpp 0.7 (Debian's) can
-  # hang inside YAML::LoadAll on some malformed input within seconds of fuzzing (issue #12,
-  # open); FUZZ_SCENARIO_PARSER=1 runs it
-  if [ "${FUZZ_SCENARIO_PARSER:-0}" = 1 ]; then
-    fuzz scenario_parser "$fuzz_seconds" -dict=tests/fuzz/corpus/scenario_parser.dict
-  fi
+  fuzz scenario_parser "$fuzz_seconds" -dict=tests/fuzz/corpus/scenario_parser.dict
 fi

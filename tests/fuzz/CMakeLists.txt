@@ -11,18 +11,24 @@ set(DDPLAN_FUZZ_OPT -O1 -gline-tables-only)
 set(DDPLAN_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
 
+# One fuzz target: its sources, linked with libFuzzer and the sanitizers, against LIBS.
+function(ddplan_add_fuzz_target name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
+  add_executable(${name} ${arg_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${DDPLAN_FUZZ_FLAGS} ${DDPLAN_FUZZ_OPT})
+  target_link_options(${name} PRIVATE ${DDPLAN_FUZZ_FLAGS})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} ddplan_warnings)
+endfunction()
+
 # the codec sources are compiled in here, so they carry the fuzzer's coverage instrumentation
-add_executable(vesc_decoder_fuzz vesc_decoder_fuzz.cc
+ddplan_add_fuzz_target(vesc_decoder_fuzz SOURCES vesc_decoder_fuzz.cc
   ${PROJECT_SOURCE_DIR}/bridge/vesc_crc.cc
   ${PROJECT_SOURCE_DIR}/bridge/vesc_frame.cc
   ${PROJECT_SOURCE_DIR}/bridge/vesc_decoder.cc
   ${PROJECT_SOURCE_DIR}/bridge/vesc_commands.cc
   ${PROJECT_SOURCE_DIR}/bridge/vesc_fw_version.cc
   ${PROJECT_SOURCE_DIR}/bridge/vesc_values.cc)
-target_include_directories(vesc_decoder_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(vesc_decoder_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS} ${DDPLAN_FUZZ_OPT})
-target_link_options(vesc_decoder_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
-target_link_libraries(vesc_decoder_fuzz PRIVATE ddplan_warnings)
 
 # The planner, compiled again with the fuzzer's instrumentation (coverage, ASan, UBSan), for the
 # problem and scenario targets; tree_ipm's per-file options as in planner/CMakeLists.txt.
@@ -43,23 +49,18 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/planner/qp/tree_ipm/tree_ipm_b
   PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
 
 # bytes → ParseProblem → SpeedPlanner (tree_ipm) → the test-side plan checker
-add_executable(problem_planner_fuzz problem_planner_fuzz.cc
-  ${PROJECT_SOURCE_DIR}/tests/planner/plan_checker.cc)
-target_include_directories(problem_planner_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(problem_planner_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS} ${DDPLAN_FUZZ_OPT})
-target_link_options(problem_planner_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
-target_link_libraries(problem_planner_fuzz PRIVATE ddplan_planner_fuzz ddplan_warnings)
+ddplan_add_fuzz_target(problem_planner_fuzz
+  SOURCES problem_planner_fuzz.cc ${PROJECT_SOURCE_DIR}/tests/planner/plan_checker.cc
+  LIBS ddplan_planner_fuzz)
 
 # bytes → twin::ParseScenario, with only the parser's part of the twin (no MuJoCo)
 find_package(yaml-cpp REQUIRED)
-add_executable(scenario_parser_fuzz scenario_parser_fuzz.cc
+ddplan_add_fuzz_target(scenario_parser_fuzz SOURCES scenario_parser_fuzz.cc
   ${PROJECT_SOURCE_DIR}/twin/scenario.cc
   ${PROJECT_SOURCE_DIR}/twin/scenario_limits.cc
+  ${PROJECT_SOURCE_DIR}/twin/yaml_document.cc
   ${PROJECT_SOURCE_DIR}/twin/yaml_fields.cc
   ${PROJECT_SOURCE_DIR}/twin/model_paths.cc
-  ${PROJECT_SOURCE_DIR}/twin/agent_body.cc)
-target_include_directories(scenario_parser_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+  ${PROJECT_SOURCE_DIR}/twin/agent_body.cc
+  LIBS ddplan_planner_fuzz yaml-cpp)
 target_compile_definitions(scenario_parser_fuzz PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_options(scenario_parser_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS} ${DDPLAN_FUZZ_OPT})
-target_link_options(scenario_parser_fuzz PRIVATE ${DDPLAN_FUZZ_FLAGS})
-target_link_libraries(scenario_parser_fuzz PRIVATE ddplan_planner_fuzz yaml-cpp ddplan_warnings)
