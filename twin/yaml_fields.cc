@@ -161,16 +161,24 @@ int EditDistance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
-Field Field::Parse(const std::string& text, const std::string& file) {
-  auto label = std::make_shared<const std::string>(file);
-  YamlDocument doc;
+namespace {
+
+// The one document of `text`; a syntax error becomes an InputError naming line and column.
+YamlDocument LoadDocument(const std::string& text, const std::string& file) {
   try {
-    doc = LoadYamlDocument(text);       // not YAML::LoadAll: see yaml_document.h
+    return LoadYamlDocument(text);      // not YAML::LoadAll: see yaml_document.h
   } catch (const YAML::Exception& e) {  // ParserException, and DeepRecursion from its guard
     throw InputError(EscapeControl(file + ": line " + std::to_string(e.mark.line + 1) +
                                    ", column " + std::to_string(e.mark.column + 1) +
                                    ": YAML does not parse: " + e.msg));
   }
+}
+
+}  // namespace
+
+Field Field::Parse(const std::string& text, const std::string& file) {
+  auto label = std::make_shared<const std::string>(file);
+  const YamlDocument doc = LoadDocument(text, file);
   if (doc.second_document) {
     // a second document would be ignored by a reader that takes the first: refuse it
     throw InputError(EscapeControl(file + ": line " +
