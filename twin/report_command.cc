@@ -13,12 +13,14 @@
 
 #include "twin/claims.h"
 #include "twin/model_paths.h"
+#include "twin/output_files.h"
 #include "twin/process_pool.h"
 #include "twin/report_markdown.h"
 #include "twin/report_plots.h"
 #include "twin/report_runner.h"
 #include "twin/robustness.h"
 #include "twin/scenario.h"
+#include "twin/shard_spec.h"
 
 namespace ddp::twin {
 
@@ -78,114 +80,139 @@ void PrepareOut(const std::string& out) {
   if (::access(dir.c_str(), W_OK | X_OK) != 0) Bad("--out", out, "cannot write there");
 }
 
-void WriteAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::trunc);
-    o << text;
-    o.flush();
-    if (!o) throw std::runtime_error(path.string() + ": cannot write");
-  }
-  fs::rename(tmp, path);
-}
-
-}  // namespace
-
-int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  // every option before any input or run
-  const int seeds = WholeNumber("--seeds", req.seeds, 1, kMaxSeeds);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int jobs = req.jobs.empty() ? cores : WholeNumber("--jobs", req.jobs, 1, 256);
-  int shard = 0, shards = 1;
-  if (!req.shard.empty()) {
-    char slash = 0;
-    std::istringstream in(req.shard);
-    if (!(in >> shard >> slash >> shards) || slash != '/' || !in.eof() || shards < 1 ||
-        shard < 0 || shard >= shards) {
-      Bad("--shard", req.shard, "expected I/N with 0 <= I < N");
-    }
-  }
+// The request's options, checked: every one before any input is read or any case run.
+struct ReportOptions {
+  int seeds = 0;
+  int jobs = 1;
+  ShardSpec shard;
   std::vector<Perturbation> perturbations;
-  for (double v : Levels("--noise", req.noise, [](double x) { return x >= 0.0; }, ">= 0")) {
-    perturbations.push_back({"noise", v});
-  }
-  for (double v : Levels("--shift", req.shift, [](double) { return true; }, "(s)")) {
-    perturbations.push_back({"shift", v});
-  }
-  for (double v : Levels("--speed", req.speed, [](double x) { return x > 0.0; }, "> 0")) {
-    perturbations.push_back({"speed", v});
-  }
-  for (double v : Levels("--latency", req.latency, [](double x) { return x >= 0.0 && x <= 1.0; },
-                         "in [0, 1] s")) {
-    perturbations.push_back({"latency", v});
-  }
   std::optional<double> margin;
+  std::string terminal;  ///< gnuplot's, unless no_plots
+};
+
+ReportOptions CheckRequest(const ReportRequest& req) {
+  ReportOptions o;
+  o.seeds = WholeNumber("--seeds", req.seeds, 1, kMaxSeeds);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.jobs = req.jobs.empty() ? cores : WholeNumber("--jobs", req.jobs, 1, 256);
+  try {
+    o.shard = ParseShard(req.shard);
+  } catch (const std::invalid_argument& e) {
+    throw ReportUsageError(e.what());
+  }
+  for (double v : Levels(
+           "--noise", req.noise, [](double x) { return x >= 0.0; }, ">= 0")) {
+    o.perturbations.push_back({"noise", v});
+  }
+  for (double v : Levels(
+           "--shift", req.shift, [](double) { return true; }, "(s)")) {
+    o.perturbations.push_back({"shift", v});
+  }
+  for (double v : Levels(
+           "--speed", req.speed, [](double x) { return x > 0.0; }, "> 0")) {
+    o.perturbations.push_back({"speed", v});
+  }
+  for (double v : Levels(
+           "--latency", req.latency, [](double x) { return x >= 0.0 && x <= 1.0; },
+           "in [0, 1] s")) {
+    o.perturbations.push_back({"latency", v});
+  }
   if (!req.margin.empty()) {
     char* end = nullptr;
     const double v = std::strtod(req.margin.c_str(), &end);
     if (end != req.margin.c_str() + req.margin.size() || !std::isfinite(v) || v < 0.0) {
       Bad("--margin", req.margin, "must be a finite number >= 0 (m)");
     }
-    margin = v;
+    o.margin = v;
   }
   PrepareOut(req.out);
-  std::string terminal;
   if (!req.no_plots) {
     try {
-      terminal = FindGnuplotTerminal();
+      o.terminal = FindGnuplotTerminal();
     } catch (const GnuplotUnavailable& e) {
       throw ReportUsageError(std::string("plots: ") + e.what() +
                              "; pass --no-plots to write the report without them");
     }
   }
-  const fs::path models = ModelsDir();
-  std::vector<Scenario> scenarios;
-  for (const std::string& f : req.scenarios) {
-    scenarios.push_back(LoadScenario(f, models));
-    if (margin) OverrideMargins(scenarios.back(), *margin);
-  }
+  return o;
+}
 
-  const std::vector<ReportCase> cases =
-      ShardReport(EnumerateReport(scenarios, seeds, perturbations), shard, shards);
+// Every case in `jobs` child processes (twin/process_pool), in the cases' order whatever order
+// they finish in; progress in tenths on `log`.
+std::vector<CaseResult> RunCases(const std::vector<ReportCase>& cases, const fs::path& models,
+                                 const std::string& solver, int jobs, std::ostream& log) {
   log << "twin report: " << cases.size() << " runs on " << std::min<size_t>(jobs, cases.size())
       << " processes\n";
   size_t finished = 0;
   const size_t step = std::max<size_t>(1, cases.size() / 10);
   const std::vector<std::string> texts = RunJobs(
       cases.size(), jobs,
-      [&](size_t i) { return ToJson(RunReportCase(cases[i], models, req.solver)).dump(); },
+      [&](size_t i) { return ToJson(RunReportCase(cases[i], models, solver)).dump(); },
       [&](size_t) {
         if (++finished % step == 0 || finished == cases.size()) {
           log << "twin report: " << finished << "/" << cases.size() << " runs\n";
         }
       });
   std::vector<CaseResult> results;
-  std::vector<ReportRun> runs;
-  nlohmann::json all = nlohmann::json::array();
-  for (const std::string& t : texts) {
+  results.reserve(texts.size());
+  for (const std::string& t : texts)
     results.push_back(CaseResultFromJson(nlohmann::json::parse(t)));
-    runs.push_back(results.back().run);
-    all.push_back(ToJson(runs.back()));
-  }
+  return results;
+}
 
+// How the report was made, for its Method section.
+ReportMethod MethodOf(const ReportRequest& req, const ReportOptions& o,
+                      const std::vector<Scenario>& scenarios, const std::vector<ReportRun>& runs) {
   ReportMethod method;
   method.command = req.command_line;
   for (const Scenario& s : scenarios) method.scenarios.push_back(s.name);
-  method.seeds = seeds;
+  method.seeds = o.seeds;
   method.shard = req.shard;
   method.runs = runs.size();
-  method.perturbations = perturbations;
+  method.perturbations = o.perturbations;
   method.brake_metric = !runs.empty() && runs.front().metrics.contains("max_brake_decel_mps2")
                             ? "max_brake_decel_mps2"
                             : "max_decel_mps2";
+  return method;
+}
+
+}  // namespace
+
+int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ReportOptions o = CheckRequest(req);
+  const fs::path dir(req.out);
+  // report.md and runs.json all or nothing (twin/output_files), their temporaries made before
+  // any run; the plots are files of their own in plots/, written as they are drawn
+  OutputFiles outputs;
+  outputs.Add("--out (runs.json)", dir / "runs.json");
+  outputs.Add("--out (report.md)", dir / "report.md");
+  if (!req.no_plots) outputs.Reserve("--out (plots/)", dir / "plots", true);
+  const fs::path models = ModelsDir();
+  std::vector<Scenario> scenarios;
+  for (const std::string& f : req.scenarios) {
+    scenarios.push_back(LoadScenario(f, models));
+    if (o.margin) OverrideMargins(scenarios.back(), *o.margin);
+  }
+  outputs.Begin();
+
+  const std::vector<ReportCase> cases = ShardReport(
+      EnumerateReport(scenarios, o.seeds, o.perturbations), o.shard.index, o.shard.count);
+  const std::vector<CaseResult> results = RunCases(cases, models, req.solver, o.jobs, log);
+  std::vector<ReportRun> runs;
+  nlohmann::json all = nlohmann::json::array();
+  for (const CaseResult& r : results) {
+    runs.push_back(r.run);
+    all.push_back(ToJson(r.run));
+  }
+  const ReportMethod method = MethodOf(req, o, scenarios, runs);
   const ClaimsReport claims = ComputeClaims(runs, method.claim_options);
   const std::vector<RobustnessRow> robustness = ComputeRobustness(runs);
-  const fs::path dir(req.out);
   std::vector<PlotFiles> plots;
-  if (!req.no_plots) plots = WritePlots(dir, results, terminal);
-  WriteAtomically(dir / "runs.json", all.dump(1) + "\n");
-  WriteAtomically(dir / "report.md", ReportMarkdown(method, claims, robustness, plots));
+  if (!req.no_plots) plots = WritePlots(dir, results, o.terminal);
+  outputs.Stream("--out (runs.json)") << all.dump(1) << "\n";
+  outputs.Stream("--out (report.md)") << ReportMarkdown(method, claims, robustness, plots);
+  outputs.Commit();
 
   for (const ClaimRow& r : claims.claims) {
     out << r.id << "  " << ToString(r.verdict) << "  " << r.claim << ": " << r.why << "\n";
@@ -195,8 +222,8 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
   size_t pictures = 0;
   for (const PlotFiles& p : plots) pictures += 1 + (p.st_png ? 1 : 0);
   out << "wrote " << (dir / "report.md").string() << ", " << (dir / "runs.json").string() << " ("
-      << runs.size() << " runs) and " << pictures << " plot(s) in " << wall
-      << " s wall time, " << jobs << " job(s)\n";
+      << runs.size() << " runs) and " << pictures << " plot(s) in " << wall << " s wall time, "
+      << o.jobs << " job(s)\n";
   return 0;
 }
 

@@ -3,8 +3,10 @@
 /// @file
 /// `twin report SCENARIOS... --seeds N --out DIR`: runs every scenario × truth × planner ×
 /// seed (and each robustness perturbation), in parallel child processes, and writes
-/// DIR/report.md, DIR/runs.json and DIR/plots/ (README, "The claims report"). twin_main.cc
-/// only parses the command line into a ReportRequest.
+/// DIR/report.md, DIR/runs.json and DIR/plots/ (README, "The claims report"). report.md and
+/// runs.json are written all or nothing (twin/output_files: their temporaries are made before
+/// the first run; a failed run leaves both as they were). twin_main.cc only parses the command
+/// line into a ReportRequest.
 
 #include <ostream>
 #include <stdexcept>

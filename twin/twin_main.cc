@@ -42,6 +42,7 @@
 #include "twin/render/mp4_encoder.h"
 #include "twin/report_command.h"
 #include "twin/scenario.h"
+#include "twin/shard_spec.h"
 #include "twin/sweep.h"
 #include "twin/sweep_media.h"
 #include "twin/yaml_fields.h"
@@ -255,18 +256,9 @@ int Run(const RunArgs& args, const std::string& solver) {
 }
 
 int Sweep(const SweepArgs& args, const std::string& solver) {
-  const std::string& shard_spec = args.shard;
   const std::string& json_out = args.json_out;
   const std::string& media_dir = args.media_dir;
-  int shard = 0, n = 1;
-  if (!shard_spec.empty()) {
-    char slash = 0;
-    std::istringstream in(shard_spec);
-    if (!(in >> shard >> slash >> n) || slash != '/' || !in.eof() || n < 1 || shard < 0 ||
-        shard >= n) {
-      throw BadInput("--shard " + shard_spec + ": expected I/N with 0 <= I < N");
-    }
-  }
+  const twin::ShardSpec shard = twin::ParseShard(args.shard);  // invalid_argument: exit 2
   twin::OutputFiles outputs;
   if (!json_out.empty()) outputs.Add("--json", json_out);
   if (!media_dir.empty()) outputs.Reserve("--media", media_dir, true);
@@ -274,7 +266,8 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
   const std::filesystem::path models = twin::ModelsDir();
   std::vector<twin::Scenario> scenarios;
   for (const std::string& f : args.files) scenarios.push_back(Load(f, models, margin));
-  const std::vector<twin::SweepCase> cases = twin::Shard(twin::EnumerateSweep(scenarios), shard, n);
+  const std::vector<twin::SweepCase> cases =
+      twin::Shard(twin::EnumerateSweep(scenarios), shard.index, shard.count);
   std::unique_ptr<twin::SweepMedia> media;
   if (!media_dir.empty()) media = MakeSweepMedia(media_dir);
   outputs.Begin();
