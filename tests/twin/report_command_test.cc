@@ -95,9 +95,9 @@ TEST_F(ReportCommandTest, TheReportsRunsAndNumbersAreTheSweepsAndRunsOwn) {
   ASSERT_EQ(runs.size(), 2u * 3u * 2u);  // truths × planners × seeds
 
   // seed 0 is the sweep's run, seed 1 the run with --seed 4 (the scenario's seed + 1)
-  ASSERT_EQ(RunTwin("sweep " + Quote(scenario_) + " --json " + Quote(dir_ / "sweep.json"), dir_)
-                .status,
-            0);
+  ASSERT_EQ(
+      RunTwin("sweep " + Quote(scenario_) + " --json " + Quote(dir_ / "sweep.json"), dir_).status,
+      0);
   const json sweep = json::parse(ReadAll(dir_ / "sweep.json"));
   std::map<std::string, json> independent;  // planner|truth|seed → metrics
   const auto key = [](const json& m) {
@@ -108,8 +108,8 @@ TEST_F(ReportCommandTest, TheReportsRunsAndNumbersAreTheSweepsAndRunsOwn) {
   for (const char* planner : {"multi", "most_likely", "conservative"}) {
     for (const char* truth : {"walks_on", "crosses"}) {
       const fs::path f = dir_ / (std::string(planner) + "_" + truth + ".json");
-      ASSERT_EQ(RunTwin("run " + Quote(scenario_) + " --planner " + planner + " --truth ped=" +
-                            truth + " --seed 4 --json " + Quote(f),
+      ASSERT_EQ(RunTwin("run " + Quote(scenario_) + " --planner " + planner +
+                            " --truth ped=" + truth + " --seed 4 --json " + Quote(f),
                         dir_)
                     .status,
                 0);
@@ -140,8 +140,8 @@ TEST_F(ReportCommandTest, TheReportsRunsAndNumbersAreTheSweepsAndRunsOwn) {
     }
     if (m["planner"] == "most_likely" && crosses) {
       // P6 counts the unlikely truths that need a stop: the paired multi run came to rest
-      const json& paired = independent.at("multi|crosses|" +
-                                          std::to_string(m["seed"].get<std::uint64_t>()));
+      const json& paired =
+          independent.at("multi|crosses|" + std::to_string(m["seed"].get<std::uint64_t>()));
       if (paired["min_speed_mps"].get<double>() <= kStoppedSpeedMps) {
         ++ml_unlikely;
         ml_unlikely_collided += m["collided"].get<bool>();
@@ -180,7 +180,8 @@ TEST_F(ReportCommandTest, AParallelReportIsTheSerialOne) {
   const fs::path serial = dir_ / "serial", parallel = dir_ / "parallel";
   // a deviated truth and a latency (the perturbations that change the episode's options),
   // one seed, the short scenario
-  const std::string args = "--seeds 1 --no-plots --noise none --shift 0.3 --speed none --latency 0.05";
+  const std::string args =
+      "--seeds 1 --no-plots --noise none --shift 0.3 --speed none --latency 0.05";
   ASSERT_EQ(Report(args + " --jobs 1 --out " + Quote(serial)).status, 0);
   ASSERT_EQ(Report(args + " --jobs 3 --out " + Quote(parallel)).status, 0);
   const json a = json::parse(ReadAll(serial / "runs.json"));
@@ -216,6 +217,33 @@ TEST_F(ReportCommandTest, AnOutThatCannotTakeTheReportExits2) {
   ExpectBad("--seeds 1", "--out");  // required
 }
 
+// report.md and runs.json go through twin/output_files: a bad target is found before any run
+// and leaves nothing, a user's NAME.tmp is never touched, and the two land together.
+TEST_F(ReportCommandTest, TheReportFilesAreWrittenAllOrNothing) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out / "runs.json");  // a directory where the file should go
+  const CliRun bad = Report("--seeds 1 --no-plots --out " + Quote(out) + kNoRobustness);
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_NE(bad.err.find("runs.json"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find("runs on"), std::string::npos) << bad.err;  // before any run
+  EXPECT_FALSE(fs::exists(out / "report.md"));
+  fs::remove(out / "runs.json");
+
+  std::ofstream(out / "report.md.tmp") << "mine";
+  std::ofstream(out / "runs.json.tmp") << "mine too";
+  const CliRun good = Report("--seeds 1 --no-plots --out " + Quote(out) + kNoRobustness);
+  ASSERT_EQ(good.status, 0) << good.err;
+  EXPECT_EQ(ReadAll(out / "report.md.tmp"), "mine");
+  EXPECT_EQ(ReadAll(out / "runs.json.tmp"), "mine too");
+  EXPECT_FALSE(json::parse(ReadAll(out / "runs.json")).empty());
+  EXPECT_NE(ReadAll(out / "report.md").find("runs.json"), std::string::npos);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"report.md", "report.md.tmp", "runs.json",
+                                             "runs.json.tmp"}));  // no temporaries left
+}
+
 TEST_F(ReportCommandTest, BadOtherOptionsExit2NamingThem) {
   const std::string base = "--seeds 1 --out " + Quote(dir_ / "out") + " ";
   ExpectBad(base + "--jobs 0", "--jobs");
@@ -229,9 +257,9 @@ TEST_F(ReportCommandTest, BadOtherOptionsExit2NamingThem) {
 
 TEST_F(ReportCommandTest, WithoutGnuplotItRefusesUpFrontUnlessToldNoPlots) {
   const fs::path out = dir_ / "out";
-  const CliRun r = RunTwin("report " + Quote(scenario_) + " --seeds 1 --out " + Quote(out) +
-                               kNoRobustness,
-                           dir_, "PATH=/nonexistent");
+  const CliRun r =
+      RunTwin("report " + Quote(scenario_) + " --seeds 1 --out " + Quote(out) + kNoRobustness, dir_,
+              "PATH=/nonexistent");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("gnuplot"), std::string::npos) << r.err;
