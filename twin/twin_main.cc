@@ -92,7 +92,10 @@ planner::PlannerKind ParsePlanner(const std::string& s) {
 std::string Fixed(double v, int digits = 2) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
+  std::string text = s.str();
+  // a value that rounds to zero prints as 0.00, not -0.00 (a car at rest settles at -2e-6 m/s)
+  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+  return text;
 }
 
 std::string TruthText(const std::map<std::string, std::string>& truth) {

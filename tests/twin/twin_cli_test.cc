@@ -290,9 +290,12 @@ INSTANTIATE_TEST_SUITE_P(
                      {"--clip {J}.mp4: the same file as --json {J}.mp4"}},
         BadInputCase{"MarginNaN", "", "", "run {S} --json {J} --margin nan", {"--margin nan"}},
         BadInputCase{"MarginInfinite", "", "", "run {S} --json {J} --margin inf", {"--margin inf"}},
-        BadInputCase{"MarginNegative", "", "", "run {S} --json {J} --margin=-0.1", {"--margin -0.1"}},
-        BadInputCase{"MarginNotANumber", "", "", "run {S} --json {J} --margin 0.1m", {"--margin 0.1m"}},
-        BadInputCase{"SweepMarginNaN", "", "", "sweep {S} --json {J} --margin NaN", {"--margin NaN"}},
+        BadInputCase{
+            "MarginNegative", "", "", "run {S} --json {J} --margin=-0.1", {"--margin -0.1"}},
+        BadInputCase{
+            "MarginNotANumber", "", "", "run {S} --json {J} --margin 0.1m", {"--margin 0.1m"}},
+        BadInputCase{
+            "SweepMarginNaN", "", "", "sweep {S} --json {J} --margin NaN", {"--margin NaN"}},
         BadInputCase{"AgentMarginNegative",
                      "    type: pedestrian",
                      "    type: pedestrian\n    margin: -0.05",
@@ -343,6 +346,16 @@ INSTANTIATE_TEST_SUITE_P(
                      "run {S}.missing --json {J}",
                      {"{S}.missing: ", "cannot read"}}),
     [](const ::testing::TestParamInfo<BadInputCase>& info) { return info.param.name; });
+
+// The README's main job: the car waits at rest for the pedestrian (min_speed_mps is about
+// -2e-6 m/s as it settles), and the summary says 0.00, not -0.00.
+TEST_F(TwinCliTest, TheMainJobsSummaryPrintsNoNegativeZero) {
+  const CliRun r = Twin(
+      "run " + Quote(fs::path(DDPLAN_SOURCE_DIR) / "models/scenarios/pedestrian_may_cross.yaml"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("speed         min 0.00 m/s"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("-0.00"), std::string::npos) << r.out;
+}
 
 // The hang: an agent 1e20 m wide in the shipped oncoming_may_turn ran on inside
 // MuJoCo's collision search; now it is refused at load, at once.
@@ -397,9 +410,9 @@ TEST_F(TwinCliTest, ALogInAMissingFolderExits2AndWritesNoMetrics) {
 // --clip is one of the outputs: a bad --log stops the run before the clip or the metrics
 TEST_F(TwinCliTest, ALogInAMissingFolderExits2AndWritesNeitherMetricsNorClip) {
   const fs::path scenario = Scenario("s.yaml");
-  const CliRun r = Twin("run " + Quote(scenario) + " --json " + Quote(dir_ / "out.json") +
-                        " --clip " + Quote(dir_ / "c.mp4") + " --log " +
-                        Quote(dir_ / "nodir" / "y.jsonl"));
+  const CliRun r =
+      Twin("run " + Quote(scenario) + " --json " + Quote(dir_ / "out.json") + " --clip " +
+           Quote(dir_ / "c.mp4") + " --log " + Quote(dir_ / "nodir" / "y.jsonl"));
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("--log " + (dir_ / "nodir" / "y.jsonl").string() + ": no directory"),
             std::string::npos)
