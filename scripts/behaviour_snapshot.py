@@ -7,8 +7,10 @@ compared bit for bit (a refactoring must not change behaviour).
 
 For every models/problems/*.json: the `plan` output. For every shipped scenario x truth x
 planner (the cases `twin sweep` runs): the run metrics and every planning cycle's plan
-(`twin run --json --log`). Wall-clock fields (plan solve_ms, metrics wall_time_s and plan_ms)
-are removed; everything else, floats included, is kept exactly as printed (17 digits)."""
+(`twin run --json --log`). Then one `twin report` (pedestrian_may_cross, two seeds, one level of
+every perturbation: its runs.json) and one clip's frames (`twin run --frames`, OSMesa, small).
+Wall-clock fields (plan solve_ms, metrics wall_time_s and plan_ms) are removed; everything
+else, floats included, is kept exactly as printed (17 digits); frames byte for byte."""
 import concurrent.futures
 import json
 import os
@@ -48,6 +50,25 @@ def case(bin_dir, out_dir, index, entry):
     return stem
 
 
+def report_and_frames(bin_dir, out_dir):
+    scenario = str(ROOT / "models" / "scenarios" / "pedestrian_may_cross.yaml")
+    report = out_dir / "report.tmp"
+    run([str(bin_dir / "twin"), "report", scenario, "--seeds", "2", "--out", str(report),
+         "--noise", "3", "--shift", "0.5", "--speed", "0.7", "--latency", "0.1", "--no-plots"])
+    runs = json.loads((report / "runs.json").read_text())
+    for r in runs:
+        for k in WALL_CLOCK_METRICS:
+            r.pop(k, None)
+    (out_dir / "report.runs.json").write_text(json.dumps(runs, indent=1, sort_keys=True) + "\n")
+    for f in report.iterdir():
+        f.unlink()
+    report.rmdir()
+    frames = out_dir / "frames"
+    frames.mkdir()
+    run([str(bin_dir / "twin"), "run", scenario, "--frames", str(frames), "--size", "160x120",
+         "--fps", "4", "--gl", "osmesa"])
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -71,6 +92,7 @@ def main():
     jobs = os.cpu_count() or 2
     with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
         list(pool.map(lambda ie: case(bin_dir, out_dir, *ie), enumerate(cases)))
+    report_and_frames(bin_dir, out_dir)
     print(f"{len(cases)} runs and {len(list((ROOT / 'models' / 'problems').glob('*.json')))} "
           f"plans recorded in {out_dir}")
 
