@@ -1,7 +1,7 @@
 <!--
   A 1/10-scale Ackermann car of the F1TENTH / MuSHR class. models/README.md has the table of
   every parameter and its source, and the measurements; keep the three (this file, car.yaml,
-  README) in step: tests/twin/car_config_test.cc checks that car.yaml matches this file.
+  README) in step: tests/twin/car/car_config_test.cc checks that car.yaml matches this file.
 
   Frame: x forward, y left, z up. Body "car" has its origin at the centre of the REAR AXLE at
   wheel-centre height; site "rear_axle" marks it (the planner's ego reference point).
@@ -21,7 +21,7 @@
 
   Collision bits (contype / conaffinity): 1 ground, 2 ego wheel, 4 ego chassis, 8 agent.
   Wheels and chassis collide with the ground and with agents, never with each other; agents
-  (composed by twin/world_xml.cc) collide only with the ego. Every ego collision geom lies
+  (composed by twin/world/world_xml.cc) collide only with the ego. Every ego collision geom lies
   inside the footprint box "chassis" (0.58 x 0.31) for any steering angle, so an ego-agent
   contact implies zero footprint clearance.
 -->

@@ -3,7 +3,7 @@
 #   hardware    — what the car really does with those commands (the twin's VESC + servo
 #                 emulation turns ERPM and servo positions into MuJoCo actuator targets);
 #   geometry    — what the planner needs of the body.
-# Sources and derivations: models/README.md. tests/twin/car_config_test.cc checks this file
+# Sources and derivations: models/README.md. tests/twin/car/car_config_test.cc checks this file
 # against car.xml and that the calibration inverts the hardware.
 
 calibration:

@@ -3,6 +3,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Where the source tree and the binaries lie, in one object (tests/test_paths.h), so no other
+# test object depends on the clone's path and ccache shares them between clones.
+add_library(ddplan_test_paths STATIC test_paths.cc)
+target_include_directories(ddplan_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(ddplan_test_paths PRIVATE
+  DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DDPLAN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+target_link_libraries(ddplan_test_paths PRIVATE ddplan_warnings)
+
 function(ddplan_layer_tests name)
   cmake_parse_arguments(ARG "" "DIR" "LIBS;EXCLUDE" ${ARGN})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DIR}/*.cc)
@@ -14,11 +22,9 @@ function(ddplan_layer_tests name)
   endif()
   add_executable(${name} ${srcs})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
-                        ddplan_warnings)
-  target_compile_definitions(${name} PRIVATE
-    DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DDPLAN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-    DDPLAN_WITH_IPOPT=$<BOOL:${DDPLAN_WITH_IPOPT}>)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} ddplan_test_paths GTest::gtest
+                        GTest::gtest_main GTest::gmock ddplan_warnings)
+  target_compile_definitions(${name} PRIVATE DDPLAN_WITH_IPOPT=$<BOOL:${DDPLAN_WITH_IPOPT}>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

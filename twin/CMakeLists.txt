@@ -1,10 +1,16 @@
 # twin/: the world — MuJoCo physics of the car and its traffic, scenarios, VESC emulation,
 # rendering and the scenario runner. May use planner/ and bridge/; they never use it.
+# One folder per stage (README "Layout"); an include only runs down the stages
+# (tests/planner/layering_test.cc). render/ is its own library; cli/ holds the `twin` binary.
 find_package(mujoco REQUIRED)  # its config needs libqhull-dev for the include path
 find_package(yaml-cpp REQUIRED)
 
-file(GLOB DDPLAN_TWIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER DDPLAN_TWIN_SOURCES EXCLUDE REGEX "_main\\.cc$")
+set(DDPLAN_TWIN_STAGES io world scenario car sense episode clip sweep report)
+set(DDPLAN_TWIN_SOURCES)
+foreach(stage IN LISTS DDPLAN_TWIN_STAGES)
+  file(GLOB stage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cc)
+  list(APPEND DDPLAN_TWIN_SOURCES ${stage_sources})
+endforeach()
 
 add_library(ddplan_twin STATIC ${DDPLAN_TWIN_SOURCES})
 target_include_directories(ddplan_twin PUBLIC ${PROJECT_SOURCE_DIR})
@@ -13,9 +19,12 @@ target_link_libraries(ddplan_twin
   PRIVATE ddplan_warnings)
 target_link_libraries(ddplan_twin PUBLIC ddplan_bridge)
 # fallback for finding models/ when the binary does not sit in <repo>/build/bin
-target_compile_definitions(ddplan_twin PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# (on the one file that reads it, so the other objects do not depend on where the clone lies)
+set_source_files_properties(io/model_paths.cc PROPERTIES
+  COMPILE_DEFINITIONS DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(twin twin_main.cc)
+file(GLOB DDPLAN_TWIN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
+add_executable(twin ${DDPLAN_TWIN_CLI_SOURCES})
 target_link_libraries(twin PRIVATE ddplan_twin CLI11::CLI11 ddplan_warnings)
 if(DDPLAN_WITH_IPOPT)
   target_link_libraries(twin PRIVATE ddplan_qp_ipopt)

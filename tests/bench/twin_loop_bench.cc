@@ -12,10 +12,10 @@
 #include <string>
 
 #include "planner/core/planning_problem.h"
-#include "twin/episode.h"
-#include "twin/model_paths.h"
-#include "twin/scenario.h"
-#include "twin/world.h"
+#include "twin/episode/episode.h"
+#include "twin/io/model_paths.h"
+#include "twin/scenario/scenario.h"
+#include "twin/world/world.h"
 
 namespace ddp::twin {
 namespace {

@@ -56,11 +56,11 @@ ddplan_add_fuzz_target(problem_planner_fuzz
 # bytes → twin::ParseScenario, with only the parser's part of the twin (no MuJoCo)
 find_package(yaml-cpp REQUIRED)
 ddplan_add_fuzz_target(scenario_parser_fuzz SOURCES scenario_parser_fuzz.cc
-  ${PROJECT_SOURCE_DIR}/twin/scenario.cc
-  ${PROJECT_SOURCE_DIR}/twin/scenario_limits.cc
-  ${PROJECT_SOURCE_DIR}/twin/yaml_document.cc
-  ${PROJECT_SOURCE_DIR}/twin/yaml_fields.cc
-  ${PROJECT_SOURCE_DIR}/twin/model_paths.cc
-  ${PROJECT_SOURCE_DIR}/twin/agent_body.cc
+  ${PROJECT_SOURCE_DIR}/twin/scenario/scenario.cc
+  ${PROJECT_SOURCE_DIR}/twin/scenario/scenario_limits.cc
+  ${PROJECT_SOURCE_DIR}/twin/io/yaml_document.cc
+  ${PROJECT_SOURCE_DIR}/twin/io/yaml_fields.cc
+  ${PROJECT_SOURCE_DIR}/twin/io/model_paths.cc
+  ${PROJECT_SOURCE_DIR}/twin/world/agent_body.cc
   LIBS ddplan_planner_fuzz yaml-cpp)
 target_compile_definitions(scenario_parser_fuzz PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,8 +17,8 @@
 #include <set>
 #include <string>
 
-#include "twin/scenario.h"
-#include "twin/yaml_fields.h"
+#include "twin/scenario/scenario.h"
+#include "twin/io/yaml_fields.h"
 
 namespace {
 

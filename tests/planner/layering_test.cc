@@ -1,26 +1,35 @@
 // The architecture as a test (ARCHITECTURE.md, "Layers"): planner/ and bridge/ never include
 // MuJoCo (or anything of the twin), bridge/ never includes the planner, and inside planner/ an
 // include only runs down the stages, core → geometry → predict → cells → qp → decide →
-// control → io → stack. Reads the source tree, so a new file is checked without listing it.
+// control → io → stack; inside twin/ likewise, io → world → scenario → car → sense → episode →
+// render → clip → sweep → report → cli. Reads the source tree, so a new file is checked
+// without listing it.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
+#include "tests/test_paths.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kRoot = DDPLAN_SOURCE_DIR;
+const fs::path kRoot = ddp::test::SourceDir();
 
 // stage order inside planner/
 const std::map<std::string, int> kStage = {{"core", 0},    {"geometry", 1}, {"predict", 2},
                                            {"cells", 3},   {"qp", 4},       {"decide", 5},
                                            {"control", 6}, {"io", 7},       {"stack", 8}};
+
+// stage order inside twin/ (README "Layout")
+const std::map<std::string, int> kTwinStage = {
+    {"io", 0},      {"world", 1}, {"scenario", 2}, {"car", 3},     {"sense", 4}, {"episode", 5},
+    {"render", 6},  {"clip", 7},  {"sweep", 8},    {"report", 9},  {"cli", 10}};
 
 struct Include {
   fs::path file;
@@ -53,10 +62,12 @@ std::vector<Include> IncludesUnder(const fs::path& dir) {
   return out;
 }
 
-// planner/<stage>/... → the stage's rank, or -1 outside a stage folder
-int StageOf(const fs::path& relative_to_planner) {
-  const auto it = kStage.find(relative_to_planner.begin()->string());
-  return it == kStage.end() ? -1 : it->second;
+// <layer>/<stage>/... (relative to the layer) → the stage's rank, or -1 outside a stage folder
+int StageOf(const fs::path& relative_to_layer,
+            const std::map<std::string, int>& stages = kStage) {
+  if (std::distance(relative_to_layer.begin(), relative_to_layer.end()) < 2) return -1;
+  const auto it = stages.find(relative_to_layer.begin()->string());
+  return it == stages.end() ? -1 : it->second;
 }
 
 std::string Where(const Include& inc) {
@@ -95,6 +106,28 @@ TEST(Layering, PlannerIncludesRunDownTheStages) {
     ++checked;
   }
   EXPECT_GT(checked, 50);
+}
+
+TEST(Layering, TwinIncludesRunDownTheStages) {
+  int checked = 0;
+  for (const Include& inc : IncludesUnder("twin")) {
+    const int from = StageOf(fs::relative(inc.file, kRoot / "twin"), kTwinStage);
+    ASSERT_GE(from, 0) << fs::relative(inc.file, kRoot) << " lies outside a stage folder";
+    if (inc.target.rfind("twin/", 0) != 0) continue;
+    const int to = StageOf(fs::path(inc.target.substr(5)), kTwinStage);
+    ASSERT_GE(to, 0) << Where(inc) << ": not a stage folder";
+    EXPECT_LE(to, from) << Where(inc) << ": runs back up a stage";
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(Layering, StageOfKnowsFoldersFromFiles) {
+  EXPECT_EQ(StageOf("episode/episode.h", kTwinStage), 5);
+  EXPECT_EQ(StageOf("cli/twin_main.cc", kTwinStage), 10);
+  EXPECT_EQ(StageOf("episode.h", kTwinStage), -1);  // a file at the layer's top is in no stage
+  EXPECT_EQ(StageOf("misc/x.h", kTwinStage), -1);
+  EXPECT_EQ(StageOf("qp/qp_solver.h"), 4);
 }
 
 TEST(Layering, OnlyTheIpoptBackendIncludesIpopt) {

@@ -7,8 +7,8 @@
 
 #include <filesystem>
 
-#include "twin/model_paths.h"
-#include "twin/mujoco_errors.h"
+#include "twin/io/model_paths.h"
+#include "twin/world/mujoco_errors.h"
 
 namespace ddp::twin::testing {
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "tests/test_paths.h"
 
 namespace ddp::twin::testing {
 
@@ -34,7 +35,7 @@ struct CliRun {
 inline CliRun RunTwin(const std::string& args, const std::filesystem::path& dir,
                       const std::string& env = "") {
   const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = env + " " + Quote(std::filesystem::path(DDPLAN_BIN_DIR) / "twin") + " " +
+  const std::string cmd = env + " " + Quote(ddp::test::BinDir() / "twin") + " " +
                           args + " >" + Quote(out) + " 2>" + Quote(err);
   const int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(out), ReadAll(err)};

@@ -17,9 +17,11 @@ target_include_directories(ddplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ddplan_render
   PUBLIC mujoco::mujoco
   PRIVATE PNG::PNG ${CMAKE_DL_LIBS} ddplan_warnings)
-# the build tree's plugin folder, for binaries that do not sit in <prefix>/bin
-target_compile_definitions(ddplan_render PRIVATE
-  DDPLAN_GL_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+# the build tree's plugin folder, for binaries that do not sit in <prefix>/bin; on the one file
+# that reads it, so the other objects do not depend on where the build lies (ccache shares them
+# between clones)
+set_source_files_properties(gl_context.cc PROPERTIES
+  COMPILE_DEFINITIONS DDPLAN_GL_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 
 foreach(backend egl osmesa)
   add_library(ddplan_gl_${backend} MODULE ${backend}_plugin.cc)

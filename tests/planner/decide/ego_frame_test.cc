@@ -14,6 +14,7 @@
 
 #include "planner/decide/speed_planner.h"
 #include "planner/io/problem_json.h"
+#include "tests/test_paths.h"
 
 namespace ddp::planner {
 namespace {
@@ -32,7 +33,7 @@ PlanningProblem Shifted(PlanningProblem p, double by) {
 }
 
 PlanningProblem Pedestrian8020() {
-  std::ifstream in(std::string(DDPLAN_SOURCE_DIR) + "/models/problems/pedestrian_80_20.json");
+  std::ifstream in(ddp::test::SourceDir() / "models/problems/pedestrian_80_20.json");
   std::stringstream text;
   text << in.rdbuf();
   return ParseProblem(text.str());

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "planner/core/input_limits.h"
+#include "tests/test_paths.h"
 
 namespace {
 
@@ -31,7 +32,7 @@ CliRun RunPlan(const std::string& problem_text, const std::string& extra = "") {
   const std::string out = in + ".out", err = in + ".err";
   std::ofstream(in) << problem_text;
   const std::string cmd =
-      std::string(DDPLAN_BIN_DIR) + "/plan " + extra + " " + in + " >" + out + " 2>" + err;
+      (ddp::test::BinDir() / "plan").string() + " " + extra + " " + in + " >" + out + " 2>" + err;
   const int raw = std::system(cmd.c_str());
   CliRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -204,7 +205,7 @@ TEST(PlanCliTest, InputBytesAreLimitedBeforeParsing) {
   EXPECT_EQ(big.status, 2);
   EXPECT_NE(big.err.find("kMaxProblemBytes"), std::string::npos) << big.err;
   // an endless input is refused after kMaxProblemBytes + 1 bytes (issue #12: 2.6 GB in 5 s)
-  const std::string cmd = std::string(DDPLAN_BIN_DIR) + "/plan /dev/zero 2>/dev/null";
+  const std::string cmd = (ddp::test::BinDir() / "plan").string() + " /dev/zero 2>/dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
 }
 
@@ -287,7 +288,7 @@ TEST(PlanCliTest, SamplesPerBandAreLimited) {
 }
 
 TEST(PlanCliTest, MissingFileAndBadOptions) {
-  const std::string cmd = std::string(DDPLAN_BIN_DIR) + "/plan /nonexistent.json 2>/dev/null";
+  const std::string cmd = (ddp::test::BinDir() / "plan").string() + " /nonexistent.json 2>/dev/null";
   const int raw = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(raw), 2);
   EXPECT_EQ(RunPlan(kGood, "--solver nope").status, 2);

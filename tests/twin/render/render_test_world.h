@@ -8,9 +8,9 @@
 #include <cmath>
 #include <memory>
 
-#include "twin/model_paths.h"
+#include "twin/io/model_paths.h"
 #include "twin/render/overlay_frame.h"
-#include "twin/world.h"
+#include "twin/world/world.h"
 
 namespace ddp::twin::render::testing {
 

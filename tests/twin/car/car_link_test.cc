@@ -1,0 +1,146 @@
+#include "twin/car/car_link.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "bridge/vesc_commands.h"
+#include "bridge/vesc_decoder.h"
+#include "bridge/vesc_firmware_model.h"
+#include "tests/twin/crossing_scenario.h"
+#include "tests/twin/mujoco_test_fixture.h"
+#include "twin/episode/episode.h"
+#include "twin/scenario/scenario.h"
+
+namespace ddp::twin {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+TEST(BridgeSpec, ParsesTheThreeKinds) {
+  EXPECT_EQ(BridgeSpec::Parse("memory").kind, BridgeSpec::Kind::kMemory);
+  EXPECT_EQ(BridgeSpec::Parse("pty").kind, BridgeSpec::Kind::kPty);
+  const BridgeSpec s = BridgeSpec::Parse("serial:/dev/ttyACM0");
+  EXPECT_EQ(s.kind, BridgeSpec::Kind::kSerial);
+  EXPECT_EQ(s.device, "/dev/ttyACM0");
+  EXPECT_TRUE(s.real_car());
+  EXPECT_EQ(s.ToString(), "serial:/dev/ttyACM0");
+  for (const char* bad : {"", "serial:", "tcp:1", "Memory"}) {
+    EXPECT_THROW(BridgeSpec::Parse(bad), std::invalid_argument) << bad;
+  }
+}
+
+class CarLinkTest : public testing::MujocoTest {
+ protected:
+  CarConfig car_ = LoadCarConfig(Models() / "car.yaml");
+};
+
+TEST_F(CarLinkTest, MemoryAndPtyHandshakeAndCarryTelemetry) {
+  for (const char* kind : {"memory", "pty"}) {
+    World world(Models(), Scene("street"), {});
+    world.Reset({0.0, -0.3, 0.0}, 1.0);
+    CarLink link(BridgeSpec::Parse(kind), car_, world, [&world] { return world.time(); });
+    link.Connect();
+    ASSERT_EQ(link.link().Status().state, bridge::LinkState::kReady) << kind;
+    ASSERT_TRUE(link.link().firmware()) << kind;
+    int samples = 0;
+    for (int tick = 0; tick < 25; ++tick) {
+      link.BeforeRead();
+      while (link.link().PollTelemetry()) ++samples;
+      link.link().SendTargets({ErpmForSurfaceSpeed(car_.hardware, 1.0), 0.5304});
+      link.AfterSend();
+      for (int k = 0; k < 10; ++k) {
+        link.BeforePhysicsStep(world.time());
+        world.Step(1);
+      }
+    }
+    EXPECT_GE(samples, 23) << kind;  // one GET_VALUES reply per 50 Hz tick
+    EXPECT_NEAR(world.Ego().wheel_speed, 1.0, 0.1) << kind;
+  }
+}
+
+TEST_F(CarLinkTest, ADeviceThatCannotBeOpenedIsASetupError) {
+  World world(Models(), Scene("street"), {});
+  EXPECT_THROW(
+      CarLink(BridgeSpec::Parse("serial:/dev/ddplan_no_such_tty"), car_, world, [] { return 0.0; }),
+      BridgeSetupError);
+}
+
+// A real car whose VESC answers for half a second and then goes silent, on the far end of a
+// pty: the run ends with link_lost within a second of the last reply, and the car was told
+// to brake after the silence began.
+TEST_F(CarLinkTest, ALostLinkBrakesAndEndsTheRunWithinASecond) {
+  bridge::PtyTransport far_end;
+  std::atomic<bool> stop{false};
+  std::atomic<double> silent_at{-1.0}, brake_at{-1.0};
+  const auto t0 = Clock::now();
+  auto seconds = [t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  std::thread vesc([&] {
+    bridge::VescFirmwareModel model(far_end);
+    bridge::VescValues v;
+    v.erpm = 4614;  // rolling at 1 m/s
+    v.input_voltage = 11.1;
+    model.SetValues(v);
+    bridge::VescDecoder decoder;
+    std::vector<std::uint8_t> bytes;
+    while (!stop && seconds() < 10.0) {
+      far_end.WaitReadable(0.005);
+      if (seconds() < 0.5) {
+        model.Service(seconds());
+        continue;
+      }
+      if (silent_at < 0) silent_at = seconds();
+      bytes.clear();
+      far_end.Read(bytes);
+      decoder.Feed(bytes, seconds(), [&](std::span<const std::uint8_t> p) {
+        const auto c = bridge::DecodeCommand(p);
+        if (c && std::holds_alternative<bridge::VescSetCurrentBrake>(*c) && brake_at < 0) {
+          brake_at = seconds();
+        }
+      });
+    }
+  });
+  Scenario sc = ParseScenario(testing::CrossingScenarioYaml("lost", "4.0", "walks_on"), "lost.yaml",
+                              Models());
+  EpisodeOptions opt;
+  opt.realtime = true;
+  opt.bridge = BridgeSpec::Parse("serial:" + far_end.slave_path());
+  const RunMetrics m = RunEpisode(sc, Models(), opt);
+  const double ended = seconds();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  stop = true;
+  vesc.join();
+  ASSERT_TRUE(m.link_lost.has_value());
+  EXPECT_EQ(m.bridge, "serial:" + far_end.slave_path());
+  ASSERT_GT(silent_at.load(), 0.0);
+  EXPECT_LT(ended - silent_at.load(), 1.0) << *m.link_lost;
+  EXPECT_GE(brake_at.load(), silent_at.load()) << "no SET_CURRENT_BRAKE after the silence";
+  EXPECT_LT(brake_at.load() - silent_at.load(), 1.0);
+  EXPECT_GT(m.progress_m, 0.1);  // the car's own (odometry) progress while the link held
+}
+
+// The same stack over a real pseudo-terminal (the car's serial code path) as over the
+// in-memory pipe: the same outcome for every shipped scenario under multi.
+TEST_F(CarLinkTest, EveryShippedScenarioOverAPtyHasTheOutcomeOfMemory) {
+  for (const auto& entry : std::filesystem::directory_iterator(Models() / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario sc = LoadScenario(entry.path(), Models());
+    EpisodeOptions opt;
+    const RunMetrics mem = RunEpisode(sc, Models(), opt);
+    opt.bridge = BridgeSpec::Parse("pty");
+    const RunMetrics pty = RunEpisode(sc, Models(), opt);
+    const std::string what = entry.path().filename().string();
+    EXPECT_EQ(pty.bridge, "pty");
+    EXPECT_EQ(pty.collided, mem.collided) << what;
+    EXPECT_EQ(pty.reached_goal, mem.reached_goal) << what;
+    EXPECT_NEAR(pty.min_clearance_m, mem.min_clearance_m, 0.005) << what;
+    EXPECT_FALSE(pty.link_lost) << what << ": " << pty.link_lost.value_or("");
+  }
+}
+
+}  // namespace
+}  // namespace ddp::twin

@@ -1,0 +1,118 @@
+// SweepMedia (twin/sweep/sweep_media.cc) and `twin sweep --media`: comparison rows take each
+// planner's frames at the multi run's times; a sweep with media writes a clip and a sheet per
+// case and a comparison sheet per scenario × truth, and its metrics are those without media.
+
+#include "twin/sweep/sweep_media.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/twin/crossing_scenario.h"
+#include "twin/io/model_paths.h"
+#include "twin/render/gl_context.h"
+#include "twin/render/png_io.h"
+#include "tests/test_paths.h"
+
+namespace ddp::twin {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+render::SheetFrame Frame(double t, std::uint8_t shade, const std::string& label = "") {
+  return {render::Image(4, 4, shade, shade, shade), t, label};
+}
+
+TEST(RowAtTimes, TakesTheFrameAtEachReferenceTimeElseTheLast) {
+  const std::vector<render::SheetFrame> reference = {Frame(0.0, 0, "start"),
+                                                     Frame(1.0, 0, "reveal"), Frame(3.0, 0, "end")};
+  // this run ended at 2 s; 1.0 s is within half a frame of 1.01 s at 30 fps
+  const std::vector<render::SheetFrame> frames = {Frame(0.0, 10), Frame(1.01, 20),
+                                                  Frame(2.0, 30, "end")};
+  const render::SheetRow row = RowAtTimes("conservative", frames, reference, 30.0);
+  EXPECT_EQ(row.title, "conservative");
+  ASSERT_EQ(row.frames.size(), 3u);
+  EXPECT_EQ(row.frames[0].image.rgb[0], 10);
+  EXPECT_EQ(row.frames[1].image.rgb[0], 20);
+  EXPECT_EQ(row.frames[1].label, "reveal");
+  EXPECT_EQ(row.frames[2].image.rgb[0], 30);  // ended before 3 s: its last frame
+  EXPECT_EQ(row.frames[2].time_s, 2.0);
+}
+
+TEST(SweepMediaStem, NamesScenarioTruthAndPlanner) {
+  SweepCase c{ParseScenario(testing::CrossingScenarioYaml("media", "1.0", "crosses"), "t.yaml",
+                            ModelsDir()),
+              planner::PlannerKind::kMostLikely};
+  EXPECT_EQ(SweepMedia::Stem(c), "media__ped-crosses__most_likely");
+}
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+int Twin(const std::string& args) {
+  const std::string cmd = Quote(ddp::test::BinDir() / "twin") + " " + args + " >/dev/null";
+  const int raw = std::system(cmd.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+TEST(SweepMediaCli, WritesClipsSheetsAndComparisonsWithUnchangedMetrics) {
+  try {
+    render::ProbeGl(render::GlBackend::kEgl);
+  } catch (const render::GlUnavailable& e) {
+    GTEST_SKIP() << "no EGL display on this machine: " << e.what();
+  }
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("twin_sweep_media_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scenario = dir / "crossing.yaml";
+  std::ofstream(scenario) << testing::CrossingScenarioYaml("media", "1.0", "crosses");
+
+  ASSERT_EQ(Twin("sweep " + Quote(scenario) + " --json " + Quote(dir / "plain.json")), 0);
+  ASSERT_EQ(Twin("sweep " + Quote(scenario) + " --json " + Quote(dir / "media.json") + " --media " +
+                 Quote(dir / "media")),
+            0);
+  json plain = json::parse(ReadAll(dir / "plain.json"));
+  json media = json::parse(ReadAll(dir / "media.json"));
+  ASSERT_EQ(plain.size(), 6u);  // 2 truths × 3 planners
+  for (json* all : {&plain, &media}) {
+    for (json& m : *all) {
+      m.erase("plan_ms");
+      m.erase("wall_time_s");
+    }
+  }
+  EXPECT_EQ(plain, media);
+
+  for (const char* truth : {"ped-walks_on", "ped-crosses"}) {
+    const std::string group = std::string("media__") + truth;
+    for (const char* planner : {"multi", "most_likely", "conservative"}) {
+      const std::string stem = group + "__" + planner;
+      EXPECT_GT(fs::file_size(dir / "media" / (stem + ".mp4")), 0u) << stem;
+      EXPECT_GT(fs::file_size(dir / "media" / (stem + ".png")), 0u) << stem;
+    }
+    // three rows of 320x240 tiles (640x480 frames shrunk by 2) with a caption strip each
+    const render::Image compare = render::ReadPng(dir / "media" / (group + "__compare.png"));
+    EXPECT_GT(compare.height, 3 * 240);
+    EXPECT_LT(compare.height, 3 * 300);
+    EXPECT_GT(compare.width, 2 * 320);
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ddp::twin

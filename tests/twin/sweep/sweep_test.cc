@@ -1,0 +1,181 @@
+#include "twin/sweep/sweep.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <set>
+#include <string>
+
+#include "tests/twin/crossing_scenario.h"
+#include "tests/twin/mujoco_test_fixture.h"
+#include "twin/io/model_paths.h"
+
+namespace ddp::twin {
+namespace {
+
+using ::testing::HasSubstr;
+
+Scenario Crossing() {
+  return ParseScenario(testing::CrossingScenarioYaml("crossing", "4.0", "crosses"), "crossing.yaml",
+                       ModelsDir());
+}
+
+TEST(Sweep, EveryTruthTimesEveryPlannerInAStableOrder) {
+  Scenario two = Crossing();
+  two.agents.push_back(two.agents[0]);
+  two.agents[1].name = "ped2";
+  const std::vector<SweepCase> cases = EnumerateSweep({Crossing(), two});
+  // 2 truths x 3 planners, then 2 x 2 truths x 3 planners
+  ASSERT_EQ(cases.size(), 6u + 12u);
+  EXPECT_EQ(cases[0].scenario.agents[0].truth, 0);
+  EXPECT_EQ(cases[0].planner, planner::PlannerKind::kMulti);
+  EXPECT_EQ(cases[1].planner, planner::PlannerKind::kMostLikely);
+  EXPECT_EQ(cases[2].planner, planner::PlannerKind::kConservative);
+  EXPECT_EQ(cases[3].scenario.agents[0].truth, 1);
+  // the last agent varies fastest
+  EXPECT_EQ(cases[6].scenario.TruthMap(),
+            (std::map<std::string, std::string>{{"ped", "walks_on"}, {"ped2", "walks_on"}}));
+  EXPECT_EQ(cases[9].scenario.TruthMap(),
+            (std::map<std::string, std::string>{{"ped", "walks_on"}, {"ped2", "crosses"}}));
+  std::set<std::string> distinct;
+  for (const SweepCase& c : cases) {
+    std::string key = c.scenario.agents.size() == 2 ? "two:" : "one:";
+    for (const auto& [a, f] : c.scenario.TruthMap()) key += a + "=" + f + ",";
+    distinct.insert(key + planner::ToString(c.planner));
+  }
+  EXPECT_EQ(distinct.size(), cases.size());
+}
+
+TEST(Sweep, ShardsPartitionTheCases) {
+  const std::vector<SweepCase> cases = EnumerateSweep({Crossing()});
+  size_t total = 0;
+  for (int s = 0; s < 4; ++s) {
+    const std::vector<SweepCase> part = Shard(cases, s, 4);
+    total += part.size();
+    for (size_t i = 0; i < part.size(); ++i) {
+      EXPECT_EQ(part[i].planner, cases[s + 4 * i].planner);
+    }
+  }
+  EXPECT_EQ(total, cases.size());
+}
+
+TEST(Sweep, ExpectationsApplyByPlannerAndTruth) {
+  Scenario sc = Crossing();
+  Expectation safe;
+  safe.planner = "multi";
+  safe.collided = false;
+  safe.min_clearance_m = 0.05;
+  Expectation arrives;
+  arrives.truth = std::map<std::string, std::string>{{"ped", "walks_on"}};
+  arrives.max_time_to_goal_s = 6.0;
+  sc.expectations = {safe, arrives};
+
+  RunMetrics m;
+  m.planner = "multi";
+  m.truth = {{"ped", "crosses"}};
+  m.collided = true;
+  m.min_clearance_m = 0.0;
+  const std::vector<std::string> failed = FailedExpectations(sc, m);
+  ASSERT_EQ(failed.size(), 1u);  // "arrives" is for the other truth
+  EXPECT_THAT(failed[0], HasSubstr("collided is true, expected false"));
+  EXPECT_THAT(failed[0], HasSubstr("min_clearance_m 0 < 0.05"));
+
+  m.planner = "most_likely";  // "safe" is for multi only
+  EXPECT_TRUE(FailedExpectations(sc, m).empty());
+  m.truth = {{"ped", "walks_on"}};
+  ASSERT_EQ(FailedExpectations(sc, m).size(), 1u);
+  EXPECT_THAT(FailedExpectations(sc, m)[0], HasSubstr("time_to_goal_s none > 6"));
+  m.time_to_goal_s = 5.5;
+  EXPECT_TRUE(FailedExpectations(sc, m).empty());
+}
+
+// A run of the crossing scenario by planner p under truth `ped=crosses`, seed 1.
+RunMetrics RunOf(const std::string& p, std::optional<double> t_goal) {
+  RunMetrics m;
+  m.scenario = "crossing";
+  m.planner = p;
+  m.truth = {{"ped", "crosses"}};
+  m.seed = 1;
+  m.reached_goal = t_goal.has_value();
+  m.time_to_goal_s = t_goal;
+  return m;
+}
+
+TEST(Sweep, StoppingSpeedAndBrakingChecks) {
+  Scenario sc = Crossing();
+  Expectation e;
+  e.min_speed_at_least_mps = 1.0;
+  e.stopped = false;
+  e.max_brake_decel_at_most_mps2 = 2.0;
+  e.max_brake_decel_at_least_mps2 = 0.5;
+  sc.expectations = {e};
+  RunMetrics m = RunOf("multi", 8.0);
+  m.min_speed_mps = 1.2;
+  m.max_brake_decel_mps2 = 1.0;
+  EXPECT_TRUE(FailedExpectations(sc, m).empty());
+  m.min_speed_mps = 0.04;  // came to rest (below kStoppedSpeedMps)
+  m.max_brake_decel_mps2 = 2.9;
+  const std::vector<std::string> failed = FailedExpectations(sc, m);
+  ASSERT_EQ(failed.size(), 1u);
+  EXPECT_THAT(failed[0], HasSubstr("min_speed_mps 0.04 < 1"));
+  EXPECT_THAT(failed[0], HasSubstr("stopped is true"));
+  EXPECT_THAT(failed[0], HasSubstr("max_brake_decel_mps2 2.9 > 2"));
+  m.max_brake_decel_mps2 = 0.1;
+  EXPECT_THAT(FailedExpectations(sc, m)[0], HasSubstr("max_brake_decel_mps2 0.1 < 0.5"));
+}
+
+TEST(Sweep, TimeToGoalRelativeToAnotherPlannersRunOfTheSameTruthAndSeed) {
+  Scenario sc = Crossing();
+  Expectation e;
+  e.planner = "multi";
+  e.time_to_goal_vs = TimeToGoalVs{"conservative", 0.9};
+  sc.expectations = {e};
+  const RunMetrics multi = RunOf("multi", 9.0);
+  RunMetrics other_seed = RunOf("conservative", 9.5);
+  other_seed.seed = 2;
+  RunMetrics other_truth = RunOf("conservative", 9.5);
+  other_truth.truth = {{"ped", "walks_on"}};
+  // only runs of another seed or truth: unchecked, not failed
+  ExpectationReport r = CheckExpectations(sc, multi, {multi, other_seed, other_truth});
+  EXPECT_TRUE(r.failed.empty());
+  ASSERT_EQ(r.unchecked.size(), 1u);
+  EXPECT_THAT(r.unchecked[0], HasSubstr("no conservative run"));
+  // 9.0 > 0.9 x 9.5
+  r = CheckExpectations(sc, multi, {multi, other_seed, RunOf("conservative", 9.5)});
+  ASSERT_EQ(r.failed.size(), 1u);
+  EXPECT_THAT(r.failed[0], HasSubstr("time_to_goal_s 9 > 0.9 x conservative's 9.5"));
+  EXPECT_TRUE(r.unchecked.empty());
+  // 9.0 <= 0.9 x 10.5; and the other planner never arriving is later than any time
+  EXPECT_TRUE(CheckExpectations(sc, multi, {RunOf("conservative", 10.5)}).failed.empty());
+  EXPECT_TRUE(CheckExpectations(sc, multi, {RunOf("conservative", std::nullopt)}).failed.empty());
+  // not arriving at all fails
+  EXPECT_EQ(CheckExpectations(sc, RunOf("multi", std::nullopt), {RunOf("conservative", 9.5)})
+                .failed.size(),
+            1u);
+}
+
+TEST(Sweep, AnyOfHoldsWhenOneOfItsChecksDoes) {
+  Scenario sc = Crossing();
+  Expectation e;
+  e.planner = "most_likely";
+  Expectation collides, brakes_hard;
+  collides.collided = true;
+  brakes_hard.max_brake_decel_at_least_mps2 = 2.5;
+  e.any_of = {collides, brakes_hard};
+  sc.expectations = {e};
+  RunMetrics m = RunOf("most_likely", 9.0);
+  m.max_brake_decel_mps2 = 1.0;
+  const std::vector<std::string> failed = FailedExpectations(sc, m);
+  ASSERT_EQ(failed.size(), 1u);
+  EXPECT_THAT(failed[0], HasSubstr("none of any_of holds: collided is false, expected true; or "
+                                   "max_brake_decel_mps2 1 < 2.5"));
+  m.collided = true;
+  EXPECT_TRUE(FailedExpectations(sc, m).empty());
+  m.collided = false;
+  m.max_brake_decel_mps2 = 2.8;
+  EXPECT_TRUE(FailedExpectations(sc, m).empty());
+}
+
+}  // namespace
+}  // namespace ddp::twin

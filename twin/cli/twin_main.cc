@@ -1,0 +1,483 @@
+// twin — runs scenarios of the MuJoCo twin with the planner in the loop.
+//   twin run SCENARIO.yaml [--planner P] [--truth AGENT=FUTURE]... [--seed N] [--json FILE]
+//            [--log FILE] [--solver NAME] [--realtime] [--margin M]
+//            [--bridge memory|pty|serial:DEVICE] [--perfect-localisation] [--vesc-latency S]
+//            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
+//            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
+//   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
+//              [--margin M]
+//   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
+//               [--noise L,..] [--shift S,..] [--speed K,..] [--latency S,..] [--margin M]
+//               [--no-plots]
+// Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or another
+// failure during the run; 2 bad input or usage (one line naming the file and field, the
+// option, or the --bridge that cannot be opened or does not answer), found before the run;
+// 3 the link to the car was lost during the run (the car was told to brake; the metrics are
+// still written); 4 the physics went unstable (one line with the simulated time; nothing is
+// written). Outputs (--json, --log) are written all or nothing (twin/io/output_files.h).
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "planner/io/cli_numbers.h"
+#include "planner/qp/qp_registry.h"
+#include "twin/clip/clip_session.h"
+#include "twin/episode/episode.h"
+#include "twin/io/model_paths.h"
+#include "twin/world/mujoco_errors.h"
+#include "twin/io/output_files.h"
+#include "twin/world/physics_guard.h"
+#include "twin/render/gl_context.h"
+#include "twin/render/mp4_encoder.h"
+#include "twin/report/report_command.h"
+#include "twin/scenario/scenario.h"
+#include "twin/io/shard_spec.h"
+#include "twin/sweep/sweep.h"
+#include "twin/sweep/sweep_media.h"
+#include "twin/io/yaml_fields.h"
+
+namespace {
+
+using namespace ddp;
+constexpr int kBadInput = 2;
+constexpr int kLinkLost = 3;
+constexpr int kPhysicsUnstable = 4;
+
+// The car link options of `twin run` (README, "Driving the real car").
+struct LinkChoice {
+  std::string bridge = "memory";
+  bool perfect_localisation = false;
+  double vesc_latency = 0.0;
+};
+
+// `twin run`'s arguments as typed; validated by Run.
+struct RunArgs {
+  std::string file, planner_name = "multi", json_out, log_out, margin;
+  std::vector<std::string> truths;
+  std::uint64_t seed_value = 0;
+  const CLI::Option* seed_opt = nullptr;  // given?
+  const CLI::Option* margin_opt = nullptr;
+  bool realtime = false;
+  LinkChoice link;
+  twin::ClipRequest clip;
+};
+
+// `twin sweep`'s arguments as typed; validated by Sweep.
+struct SweepArgs {
+  std::vector<std::string> files;
+  std::string json_out, shard, media_dir, margin;
+  const CLI::Option* margin_opt = nullptr;
+};
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+planner::PlannerKind ParsePlanner(const std::string& s) {
+  if (const auto kind = planner::PlannerKindFromString(s)) return *kind;
+  throw BadInput("--planner " + s + ": must be " + planner::kPlannerKindChoices);
+}
+
+std::string Fixed(double v, int digits = 2) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  std::string text = s.str();
+  // a value that rounds to zero prints as 0.00, not -0.00 (a car at rest settles at -2e-6 m/s)
+  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+  return text;
+}
+
+std::string TruthText(const std::map<std::string, std::string>& truth) {
+  std::string s;
+  for (const auto& [a, f] : truth) s += (s.empty() ? "" : ",") + a + "=" + f;
+  return s.empty() ? "-" : s;
+}
+
+std::string MarginText(const std::map<std::string, double>& margins) {
+  std::string s;
+  for (const auto& [a, v] : margins) s += (s.empty() ? "" : ", ") + a + " " + Fixed(v) + " m";
+  return s.empty() ? "-" : s;
+}
+
+void PrintSummary(const twin::RunMetrics& m) {
+  std::cout << "scenario      " << m.scenario << "\n"
+            << "planner       " << m.planner << " (QP backend " << m.solver << ")\n"
+            << "bridge        " << m.bridge << "; ego estimate: " << m.estimate << "\n"
+            << "truth         " << TruthText(m.truth) << "\n"
+            << "collided      "
+            << (m.collided ? "YES at " + Fixed(*m.first_collision_s) + " s" : "no") << "\n"
+            << "min clearance " << Fixed(m.min_clearance_m) << " m\n"
+            << "goal          "
+            << (m.reached_goal ? "reached at " + Fixed(*m.time_to_goal_s) + " s" : "not reached")
+            << " (progress " << Fixed(m.progress_m) << " m)\n"
+            << "speed         min " << Fixed(m.min_speed_mps) << " m/s, max decel "
+            << Fixed(m.max_decel_mps2) << " m/s² (braking before contact "
+            << Fixed(m.max_brake_decel_mps2) << "), rms jerk " << Fixed(m.rms_jerk_mps3)
+            << " m/s³\n"
+            << "margins       " << MarginText(m.margins_m) << "\n"
+            << "planning      " << m.cycles << " cycles, median " << Fixed(m.plan_ms.median, 3)
+            << " ms, p95 " << Fixed(m.plan_ms.p95, 3) << " ms, max " << Fixed(m.plan_ms.max, 3)
+            << " ms; " << m.fallbacks << " fallbacks, " << m.emergencies << " emergencies\n"
+            << "time          " << Fixed(m.sim_time_s) << " s simulated in " << Fixed(m.wall_time_s)
+            << " s (" << Fixed(m.sim_time_s / std::max(m.wall_time_s, 1e-9), 1) << "x real time)\n";
+}
+
+// clips: a missing ffmpeg or GL is a usage error found before the run (exit 2)
+void PreflightClip(const twin::render::ClipOptions& options) {
+  try {
+    twin::PreflightClip(options);
+  } catch (const twin::render::FfmpegUnavailable& e) {
+    throw BadInput(std::string("--clip: ") + e.what());
+  } catch (const twin::render::GlUnavailable& e) {
+    throw BadInput(std::string("--gl: ") + e.what());
+  }
+}
+
+void PrintClip(const twin::render::ClipSummary& s, const twin::render::ClipOptions& o) {
+  std::cout << "clip          " << s.frames << " frames at " << Fixed(o.fps, 0) << " fps ("
+            << Fixed(s.duration_s) << " s) by " << s.gl << "\n";
+}
+
+std::unique_ptr<twin::SweepMedia> MakeSweepMedia(const std::string& dir) {
+  const twin::render::ClipOptions base = twin::ParseClipRequest({});
+  try {
+    twin::render::CheckFfmpeg();
+    twin::render::ProbeGl(base.gl);
+  } catch (const std::runtime_error& e) {  // FfmpegUnavailable, GlUnavailable
+    throw BadInput(std::string("--media: ") + e.what());
+  }
+  return std::make_unique<twin::SweepMedia>(dir, base);
+}
+
+// The one line on stderr of a failed command; control characters escaped (input may hold
+// them), so it stays one line.
+int Report(const std::string& message, int status) {
+  std::cerr << "twin: " << twin::EscapeControl(message) << "\n";
+  return status;
+}
+
+// --margin M: one safety margin (m) for every agent instead of the scenario's; not given keeps
+// them, and given empty is an error like any other non-number.
+std::optional<double> ParseMargin(const CLI::Option* given, const std::string& text) {
+  if (!*given) return std::nullopt;
+  const std::optional<double> v = planner::ParseFiniteDouble(text);  // no NaN, inf, units, ""
+  if (!v || *v < 0.0) {
+    throw BadInput("--margin" + (text.empty() ? "" : " " + text) +
+                   ": must be a finite number >= 0 (m)");
+  }
+  return v;
+}
+
+twin::Scenario Load(const std::string& file, const std::filesystem::path& models,
+                    std::optional<double> margin) {
+  twin::Scenario sc = twin::LoadScenario(file, models);
+  if (margin) twin::OverrideMargins(sc, *margin);
+  return sc;
+}
+
+int Run(const RunArgs& args, const std::string& solver) {
+  const std::string& file = args.file;
+  const std::string& planner_name = args.planner_name;
+  const std::string& json_out = args.json_out;
+  const std::string& log_out = args.log_out;
+  const twin::ClipRequest& clip_request = args.clip;
+  const LinkChoice& link = args.link;
+  const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
+  const std::optional<double> margin = ParseMargin(args.margin_opt, args.margin);
+  twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
+  // every output path before the run: all of them written, or none (the clip and the sheet
+  // too; --frames is a directory, filled frame by frame: checked only)
+  twin::OutputFiles outputs;
+  if (!json_out.empty()) outputs.Add("--json", json_out);
+  if (!log_out.empty()) outputs.Add("--log", log_out);
+  if (!clip_request.clip.empty()) outputs.AddWrittenElsewhere("--clip", clip_request.clip);
+  if (!clip_request.sheet.empty()) outputs.AddWrittenElsewhere("--sheet", clip_request.sheet);
+  if (!clip_request.frames.empty()) outputs.Reserve("--frames", clip_request.frames, true);
+  const std::filesystem::path models = twin::ModelsDir();
+  twin::Scenario sc = Load(file, models, margin);
+  for (const std::string& t : args.truths) {
+    const size_t eq = t.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {
+      throw BadInput("--truth " + t + ": expected AGENT=FUTURE");
+    }
+    try {
+      twin::OverrideTruth(sc, t.substr(0, eq), t.substr(eq + 1));
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(file + ": --truth " + t + ": " + e.what());
+    }
+  }
+  twin::EpisodeOptions opt;
+  opt.planner = planner_kind;
+  opt.solver = solver;
+  if (*args.seed_opt) opt.seed = args.seed_value;
+  opt.realtime = args.realtime;
+  opt.bridge = twin::BridgeSpec::Parse(link.bridge);
+  opt.perfect_localisation = link.perfect_localisation;
+  opt.vesc.actuation_latency = link.vesc_latency;
+  outputs.Begin();  // the temporary files: a folder that cannot be written fails here
+  // the recorder writes the clip and the sheet into their temporaries; Commit renames them
+  if (!clip_request.clip.empty()) clip_options.mp4 = outputs.TemporaryOf("--clip");
+  if (!clip_request.sheet.empty()) clip_options.sheet = outputs.TemporaryOf("--sheet");
+  if (!log_out.empty()) {
+    std::ostream& log = outputs.Stream("--log");
+    opt.on_plan = [&log](const nlohmann::json& plan, double t) {
+      nlohmann::json line = plan;
+      line["t"] = t;
+      log << line.dump() << "\n";
+    };
+  }
+  // a clip: ffmpeg and GL checked before the run; the recording only reads it
+  std::unique_ptr<twin::ClipSession> clip;
+  if (clip_request.Any()) {
+    PreflightClip(clip_options);
+    clip = std::make_unique<twin::ClipSession>(
+        clip_options, twin::OverlayIdentity{sc.name, planner_name, TruthText(sc.TruthMap())});
+    clip->Attach(&opt);
+  }
+  const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
+  PrintSummary(m);
+  if (clip) PrintClip(clip->Finish(), clip_options);
+  if (!json_out.empty()) outputs.Stream("--json") << twin::ToJson(m).dump(2) << "\n";
+  outputs.Commit();
+  if (m.link_lost) {
+    std::cerr << "twin: link to the car lost at " << Fixed(m.sim_time_s) << " s: " << *m.link_lost
+              << " (brake commanded)\n";
+    return kLinkLost;
+  }
+  return 0;
+}
+
+int Sweep(const SweepArgs& args, const std::string& solver) {
+  const std::string& json_out = args.json_out;
+  const std::string& media_dir = args.media_dir;
+  const twin::ShardSpec shard = twin::ParseShard(args.shard);  // invalid_argument: exit 2
+  twin::OutputFiles outputs;
+  if (!json_out.empty()) outputs.Add("--json", json_out);
+  if (!media_dir.empty()) outputs.Reserve("--media", media_dir, true);
+  const std::optional<double> margin = ParseMargin(args.margin_opt, args.margin);
+  const std::filesystem::path models = twin::ModelsDir();
+  std::vector<twin::Scenario> scenarios;
+  for (const std::string& f : args.files) scenarios.push_back(Load(f, models, margin));
+  const std::vector<twin::SweepCase> cases =
+      twin::Shard(twin::EnumerateSweep(scenarios), shard.index, shard.count);
+  std::unique_ptr<twin::SweepMedia> media;
+  if (!media_dir.empty()) media = MakeSweepMedia(media_dir);
+  outputs.Begin();
+  // every run first: a relative expectation (time_to_goal_vs) compares with another run
+  std::vector<twin::RunMetrics> runs;
+  for (const twin::SweepCase& c : cases) {
+    twin::EpisodeOptions opt;
+    opt.planner = c.planner;
+    opt.solver = solver;
+    std::unique_ptr<twin::ClipSession> clip;
+    if (media) (clip = media->Begin(c))->Attach(&opt);
+    runs.push_back(twin::RunEpisode(c.scenario, models, opt));
+    if (media) media->End(c, *clip);
+  }
+  nlohmann::json all = nlohmann::json::array();
+  int failed = 0, unchecked = 0;
+  // the truth column is as wide as the widest truth of this sweep
+  size_t truth_w = 6;
+  for (const twin::SweepCase& c : cases) {
+    truth_w = std::max(truth_w, TruthText(c.scenario.TruthMap()).size() + 2);
+  }
+  const int tw = static_cast<int>(truth_w);
+  std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
+            << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(8) << "goal"
+            << std::setw(10) << "clear_m" << std::setw(9) << "t_goal" << std::setw(8) << "v_min"
+            << std::setw(8) << "brake"
+            << "result\n";
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const twin::RunMetrics& m = runs[i];
+    const twin::ExpectationReport check = twin::CheckExpectations(cases[i].scenario, m, runs);
+    const std::vector<std::string>& why = check.failed;
+    failed += !why.empty();
+    unchecked += !check.unchecked.empty();
+    nlohmann::json j = twin::ToJson(m);
+    j["expectations_failed"] = why;
+    j["expectations_unchecked"] = check.unchecked;
+    all.push_back(j);
+    std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
+              << std::setw(tw) << TruthText(m.truth) << std::setw(9) << (m.collided ? "YES" : "no")
+              << std::setw(8) << (m.reached_goal ? "yes" : "no") << std::setw(10)
+              << Fixed(m.min_clearance_m) << std::setw(9)
+              << (m.time_to_goal_s ? Fixed(*m.time_to_goal_s) : std::string("-")) << std::setw(8)
+              << Fixed(m.min_speed_mps) << std::setw(8) << Fixed(m.max_brake_decel_mps2)
+              << (why.empty() ? "ok" : "FAIL: " + why.front()) << "\n";
+    for (size_t k = 1; k < why.size(); ++k) std::cout << std::setw(tw + 90) << "" << why[k] << "\n";
+  }
+  std::cout << cases.size() - failed << " passed, " << failed << " failed";
+  if (unchecked > 0) {
+    std::cout << " (" << unchecked << " with relative expectations unchecked: their other run "
+              << "is in another shard)";
+  }
+  std::cout << "\n";
+  if (!json_out.empty()) outputs.Stream("--json") << all.dump(2) << "\n";
+  outputs.Commit();
+  return failed ? 1 : 0;
+}
+
+CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
+  CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
+  run->add_option("SCENARIO", a.file, "scenario YAML (interfaces.md §3)")->required();
+  run->add_option("--planner", a.planner_name, "multi|most_likely|conservative");
+  run->add_option("--truth", a.truths, "AGENT=FUTURE: which future the agent really follows");
+  a.seed_opt = run->add_option("--seed", a.seed_value, "seed of the observation noise");
+  run->add_option("--json", a.json_out, "write the run metrics (interfaces.md §4) to FILE");
+  run->add_option("--log", a.log_out, "write every cycle's plan as JSON lines to FILE");
+  run->add_option("--solver", solver, "QP backend");
+  run->add_flag("--realtime", a.realtime, "pace simulated time by the wall clock");
+  run->add_option("--bridge", a.link.bridge,
+                  "memory (default) | pty (the emulator behind a pseudo-terminal) | "
+                  "serial:DEVICE (a real car's VESC)");
+  run->add_flag("--perfect-localisation", a.link.perfect_localisation,
+                "feed the stack the physics' pose every tick (no noise, no latency)");
+  a.margin_opt =
+      run->add_option("--margin", a.margin,
+                      "safety margin (m) around every agent, instead of the scenario's per agent");
+  run->add_option("--vesc-latency", a.link.vesc_latency,
+                  "actuation latency of the emulated VESC (s, in [0, 10], default 0)")
+      ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
+  twin::ClipRequest& clip = a.clip;
+  run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
+  run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
+  run->add_option("--sheet", clip.sheet, "contact sheet PNG: start, reveal, closest approach, end");
+  run->add_option("--size", clip.size, "WxH, even (default 640x480)");
+  run->add_option("--fps", clip.fps, "frames per simulated second, (0, 240] (default 30)");
+  run->add_option("--camera", clip.camera, "chase|top|side (default chase)");
+  run->add_option("--quality", clip.quality, "fast|pretty (default fast)");
+  run->add_option("--overlay", clip.overlay, "all|none|hud,st,paths,speed (default all)");
+  run->add_option("--gl", clip.gl, "egl|osmesa (default egl)");
+  return run;
+}
+
+CLI::App* AddSweepCommand(CLI::App& app, SweepArgs& a, std::string& solver) {
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "run every scenario x truth x planner, check expectations");
+  sweep->add_option("SCENARIOS", a.files, "scenario YAML files")->required();
+  sweep->add_option("--json", a.json_out, "write the list of run metrics to FILE");
+  sweep->add_option("--shard", a.shard, "I/N: run only cases i with i mod N = I (0-based)");
+  sweep->add_option("--solver", solver, "QP backend");
+  sweep->add_option("--media", a.media_dir, "write a clip and sheet per case, comparison sheets");
+  a.margin_opt = sweep->add_option("--margin", a.margin,
+                                   "safety margin (m) around every agent of every scenario");
+  return sweep;
+}
+
+// twin report (twin/report/report_command.h): the options as typed, validated there
+CLI::App* AddReportCommand(CLI::App& app, twin::ReportRequest& r, std::string& solver) {
+  CLI::App* report = app.add_subcommand("report",
+                                        "the claims report: every scenario x truth x "
+                                        "planner x seed, robustness, plots");
+  report->add_option("SCENARIOS", r.scenarios, "scenario YAML files")->required();
+  // --seeds and --out are required; RunReport says so in one line naming them
+  report->add_option("--seeds", r.seeds, "seeds per scenario x truth (1-1000)");
+  report->add_option("--out", r.out, "directory for report.md, runs.json, plots/");
+  report->add_option("--shard", r.shard, "I/N: only groups g with g mod N = I");
+  report->add_option("--solver", solver, "QP backend");
+  report->add_option("--jobs", r.jobs, "parallel processes (default: one per core)");
+  report->add_option("--noise", r.noise, "observation noise factors, or none (3)");
+  report->add_option("--shift", r.shift, "truth time shifts in s, or none (-0.5,0.5)");
+  report->add_option("--speed", r.speed, "truth speed factors, or none (0.7,1.3)");
+  report->add_option("--latency", r.latency, "VESC actuation latencies in s (0.1)");
+  report->add_option("--margin", r.margin, "safety margin (m) around every agent");
+  report->add_flag("--no-plots", r.no_plots, "write report.md without plots");
+  return report;
+}
+
+// The exit status and one line for the exception being handled (call only inside a catch).
+int ReportCurrentException() {
+  try {
+    throw;
+  } catch (const twin::InputError& e) {
+    return Report(e.what(), kBadInput);
+  } catch (const twin::BridgeSetupError& e) {
+    return Report(e.what(), kBadInput);
+  } catch (const BadInput& e) {
+    return Report(e.what(), kBadInput);
+  } catch (const std::invalid_argument& e) {  // OutputPathError, ClipRequest, --truth, ...
+    return Report(e.what(), kBadInput);
+  } catch (const twin::PhysicsWarning& e) {
+    return Report(
+        "physics went unstable at simulated t = " + Fixed(e.sim_time(), 3) + " s: " + e.what(),
+        kPhysicsUnstable);
+  } catch (const twin::PhysicsUnstable& e) {  // its message names the simulated time
+    return Report(
+        "physics went unstable at simulated t = " + Fixed(e.sim_time(), 3) + " s: " + e.detail(),
+        kPhysicsUnstable);
+  } catch (const twin::MujocoError& e) {  // World::Step adds the simulated time
+    return Report(std::string("physics failed: ") + e.what(), kPhysicsUnstable);
+  } catch (const std::exception& e) {
+    return Report(e.what(), 1);
+  }
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{
+      "The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
+  app.require_subcommand(1);
+  // a usage error is one line, like every other bad input (CLI11 adds "Run with --help")
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "twin: " + twin::EscapeControl(e.what()) + "\n";
+  });
+  std::string solver;
+  app.add_option("--solver", solver, "QP backend (default: the first of the built-in list)");
+  RunArgs run_args;
+  const CLI::App* run = AddRunCommand(app, run_args, solver);
+  SweepArgs sweep_args;
+  AddSweepCommand(app, sweep_args, solver);
+  twin::ReportRequest report_req;
+  const CLI::App* report = AddReportCommand(app, report_req, solver);
+  for (int i = 0; i < argc; ++i) {
+    report_req.command_line += (i ? " " : "") + std::string(i ? argv[i] : "twin");
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  try {
+    if (!solver.empty()) {
+      try {
+        planner::MakeQpSolver(solver);  // fail early on an unknown backend
+      } catch (const std::invalid_argument& e) {
+        throw BadInput(std::string("--solver: ") + e.what());
+      }
+    }
+    if (*run) return Run(run_args, solver);
+    if (*report) {
+      report_req.solver = solver;
+      return twin::RunReport(report_req, std::cout, std::cerr);
+    }
+    return Sweep(sweep_args, solver);
+  } catch (...) {
+    return ReportCurrentException();
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Main catches what a run throws; this is the last net, so that no exception leaves main
+  try {
+    return Main(argc, argv);
+  } catch (...) {
+    std::cerr << "twin: internal error\n";
+    return 1;
+  }
+}

@@ -1,0 +1,147 @@
+#include "twin/clip/clip_session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "twin/render/gl_context.h"
+#include "twin/render/mp4_encoder.h"
+
+namespace ddp::twin {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// a parse error of a render library parser, prefixed with the option when it does not say it
+template <typename F>
+auto Named(const char* option, const std::string& value, F parse) {
+  try {
+    return parse(value);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    if (what.rfind(option, 0) == 0) throw;
+    throw std::invalid_argument(std::string(option) + " '" + value + "': " + what);
+  }
+}
+
+double ParseFps(const std::string& text) {
+  char* end = nullptr;
+  const double fps = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(fps) || fps <= 0.0 ||
+      fps > 240.0) {
+    throw std::invalid_argument("--fps '" + text + "': expected a number in (0, 240]");
+  }
+  return fps;
+}
+
+// the file's directory must exist: a typo fails before the run, not after it
+void RequireDirectoryOf(const char* option, const fs::path& file) {
+  if (file.empty()) return;
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  if (!fs::is_directory(dir)) {
+    throw std::invalid_argument(std::string(option) + " " + file.string() + ": no directory " +
+                                dir.string());
+  }
+}
+
+}  // namespace
+
+render::ClipOptions ParseClipRequest(const ClipRequest& r) {
+  render::ClipOptions o;
+  o.mp4 = r.clip;
+  o.frames_dir = r.frames;
+  o.sheet = r.sheet;
+  o.render.size = render::ParseFrameSize(r.size);
+  o.fps = ParseFps(r.fps);
+  o.render.camera = Named("--camera", r.camera, render::ParseCameraMode);
+  o.render.quality = render::ParseQuality(r.quality);
+  o.render.overlays = render::ParseOverlays(r.overlay);
+  o.gl = Named("--gl", r.gl, render::ParseGlBackend);
+  if (!o.mp4.empty() && o.mp4.extension() != ".mp4") {
+    throw std::invalid_argument("--clip " + r.clip + ": expected a .mp4 file");
+  }
+  if (!o.sheet.empty() && o.sheet.extension() != ".png") {
+    throw std::invalid_argument("--sheet " + r.sheet + ": expected a .png file");
+  }
+  if (r.Any()) render::ValidateClipOptions(o);  // fps, size; an output is asked for
+  return o;
+}
+
+void PreflightClip(const render::ClipOptions& o) {
+  RequireDirectoryOf("--clip", o.mp4);
+  RequireDirectoryOf("--sheet", o.sheet);
+  if (!o.frames_dir.empty() && fs::exists(o.frames_dir) && !fs::is_directory(o.frames_dir)) {
+    throw std::invalid_argument("--frames " + o.frames_dir.string() + ": not a directory");
+  }
+  if (!o.mp4.empty()) render::CheckFfmpeg();
+  render::ProbeGl(o.gl);
+}
+
+ClipSession::ClipSession(render::ClipOptions options, OverlayIdentity identity)
+    : options_(std::move(options)), overlay_(std::move(identity)) {}
+
+ClipSession::~ClipSession() = default;
+
+void ClipSession::Attach(EpisodeOptions* episode) {
+  auto step = std::move(episode->on_step);
+  episode->on_step = [this, step](const World& world, double t) {
+    if (step) step(world, t);
+    OnStep(world, t);
+  };
+  auto stack = std::move(episode->on_stack);
+  episode->on_stack = [this, stack](const planner::AutonomyStack& s, double t) {
+    if (stack) stack(s, t);
+    OnStack(s, t);
+  };
+}
+
+void ClipSession::OnStep(const World& world, double t) {
+  if (!recorder_) {
+    recorder_ = std::make_unique<render::ClipRecorder>(world.model(), world.timestep(), options_);
+    overlay_.OnStart(world.Ego().speed);  // the t = 0 frame comes before the first tick
+  }
+  t_last_ = t;
+  const bool rendered = recorder_->OnPhysicsStep(world.data(), t, overlay_.frame());
+  if (rendered && reveal_pending_) {
+    recorder_->KeepFrame("reveal");
+    reveal_pending_ = false;
+  }
+  // the closest approach: the latest frame at a new minimum of the clearance
+  double clearance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < world.agent_count(); ++i) clearance = std::min(clearance, world.Clearance(i));
+  if (clearance < min_clearance_) {
+    min_clearance_ = clearance;
+    recorder_->KeepFrame("closest approach");
+  }
+}
+
+void ClipSession::OnStack(const planner::AutonomyStack& stack, double t) {
+  overlay_.OnStack(stack, t);
+  const planner::StackWatch& w = stack.watch();
+  if (!w.planned || !std::isnan(reveal_s_)) return;
+  // revealed: the first cycle whose reveal time is 0 after one that was still uncertain
+  const double reveal = w.problem.decision.reveal_time;
+  if (w.problem.futures.size() > 1 && reveal > 0.0) {
+    uncertain_seen_ = true;
+  } else if (uncertain_seen_ && reveal <= 0.0) {
+    reveal_s_ = t;
+    reveal_pending_ = true;
+  }
+}
+
+render::ClipSummary ClipSession::Finish() {
+  if (!recorder_) throw std::logic_error("ClipSession::Finish: the episode never ran");
+  return recorder_->Finish(t_last_);
+}
+
+std::vector<render::SheetFrame> ClipSession::KeptFrames() const {
+  return recorder_ ? recorder_->KeptFrames() : std::vector<render::SheetFrame>{};
+}
+
+}  // namespace ddp::twin

@@ -1,0 +1,85 @@
+#pragma once
+
+/// @file
+/// A clip of one episode, recorded while it simulates: the command-line options parsed into
+/// render::ClipOptions, the checks that must pass before a run starts (ffmpeg, GL, output
+/// directories), and the episode hooks that feed a render::ClipRecorder: frames at their
+/// exact times (on_step), overlays from the typed plan (on_stack, OverlayBuilder), and the
+/// sheet's key frames (start, the reveal, the closest approach, the end). The hooks only read
+/// the run, so its metrics and plans are the same bits as without a clip.
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "twin/episode/episode.h"
+#include "twin/clip/overlay_builder.h"
+#include "twin/render/clip_recorder.h"
+
+namespace ddp::twin {
+
+/// The clip options as the command line spells them (empty paths: not asked for).
+struct ClipRequest {
+  std::string clip;    ///< --clip FILE.mp4
+  std::string frames;  ///< --frames DIR (numbered PNGs)
+  std::string sheet;   ///< --sheet FILE.png (contact sheet of the key frames)
+  std::string size = "640x480";
+  std::string fps = "30";
+  std::string camera = "chase";
+  std::string quality = "fast";
+  std::string overlay = "all";
+  std::string gl = "egl";
+
+  /// Whether any output was asked for (otherwise a run renders nothing and loads no GL).
+  bool Any() const { return !clip.empty() || !frames.empty() || !sheet.empty(); }
+};
+
+/// Parses and validates every option; throws std::invalid_argument with one line naming
+/// the option (`--fps 0: ...`). Touches no file, GL or ffmpeg.
+render::ClipOptions ParseClipRequest(const ClipRequest& request);
+
+/// What must hold before a run with a clip starts: the output directories exist, ffmpeg
+/// with libx264 runs (for an MP4) and a GL context of the backend can be made. Throws
+/// std::invalid_argument (a missing directory, naming the option), render::FfmpegUnavailable
+/// or render::GlUnavailable, each with one line. Writes nothing.
+void PreflightClip(const render::ClipOptions& options);
+
+/// Records one episode. Attach before RunEpisode, Finish after it; not copyable.
+class ClipSession final {
+ public:
+  ClipSession(render::ClipOptions options, OverlayIdentity identity);
+  ~ClipSession();
+  ClipSession(const ClipSession&) = delete;
+  ClipSession& operator=(const ClipSession&) = delete;
+
+  /// Adds the clip's on_step and on_stack hooks to `episode` (after any already set). The
+  /// recorder (GL context, ffmpeg) starts at the first on_step, before the first physics step.
+  void Attach(EpisodeOptions* episode);
+
+  /// Ends the recording at the last physics step's time: closes the MP4 (renamed into place)
+  /// and writes the sheet. Throws std::logic_error when the episode never ran.
+  render::ClipSummary Finish();
+
+  /// The key frames in time order (valid after Finish): for comparison sheets.
+  std::vector<render::SheetFrame> KeptFrames() const;
+
+  /// Sim time of the first planning cycle that found the future revealed after having been
+  /// uncertain (its reveal time 0), if any.
+  double reveal_s() const { return reveal_s_; }
+
+ private:
+  void OnStep(const World& world, double t);
+  void OnStack(const planner::AutonomyStack& stack, double t);
+
+  render::ClipOptions options_;
+  OverlayBuilder overlay_;
+  std::unique_ptr<render::ClipRecorder> recorder_;
+  double t_last_ = 0.0;
+  double min_clearance_ = std::numeric_limits<double>::infinity();
+  bool uncertain_seen_ = false;
+  bool reveal_pending_ = false;
+  double reveal_s_ = std::numeric_limits<double>::quiet_NaN();
+};
+
+}  // namespace ddp::twin

@@ -1,0 +1,200 @@
+#include "twin/episode/episode.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+
+#include "bridge/actuator_bridge.h"
+#include "planner/io/plan_json.h"
+#include "planner/stack/autonomy_stack.h"
+#include "twin/sense/agent_sensor.h"
+#include "twin/car/car_config.h"
+#include "twin/car/car_link.h"
+#include "twin/sense/localisation_sensor.h"
+#include "twin/episode/metrics_recorder.h"
+#include "twin/car/vesc_emulator.h"
+#include "twin/world/world.h"
+
+namespace ddp::twin {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Steps of the physics clock per control period; the rates must divide the timestep.
+int StepsPer(double rate_hz, double timestep, const char* what) {
+  const double ratio = 1.0 / (rate_hz * timestep);
+  const int n = static_cast<int>(std::lround(ratio));
+  if (n < 1 || std::abs(ratio - n) > 1e-6) {
+    throw std::invalid_argument(std::string(what) +
+                                " must be a whole number of physics steps (timestep " +
+                                std::to_string(timestep) + " s)");
+  }
+  return n;
+}
+
+// Tracking ticks of a run of duration s at rate_hz, counted in 64 bits: an int overflowed at
+// duration 42949673 s (50 Hz), wrapping to a run of 0 cycles. More ticks than a double counts
+// exactly (2^53) is no run at all.
+std::int64_t TrackTicks(double duration, double rate_hz) {
+  const double ticks = std::ceil(duration * rate_hz - 1e-9);
+  if (!(ticks >= 0.0 && ticks <= 9007199254740992.0)) {
+    throw std::invalid_argument("duration " + std::to_string(duration) + " s at " +
+                                std::to_string(rate_hz) + " Hz: not a countable number of ticks");
+  }
+  return static_cast<std::int64_t>(ticks);
+}
+
+// The stack's configuration for this scenario and car: what the car knows before the run.
+planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
+                                     const EpisodeOptions& opt) {
+  planner::StackConfig c(sc.ego.path);
+  c.ego_footprint = {car.geometry.footprint_length, car.geometry.footprint_width,
+                     car.geometry.rear_axle_to_centre};
+  for (const ScenarioAgent& a : sc.agents) {
+    planner::AgentModel model{a.name, {}, {a.length, a.width, 0.0}, a.margin};
+    for (const AgentFuture& f : a.futures) {
+      model.hypotheses.push_back({f.name, f.probability, f.Motion()});
+    }
+    c.agents.push_back(std::move(model));
+  }
+  c.limits = sc.ego.limits;
+  c.weights = sc.ego.weights;
+  c.planner = opt.planner;
+  c.planner_options.solver = opt.solver;
+  c.prediction.observation_noise = sc.observation_noise.position;
+  c.tracking.wheelbase = car.calibration.wheelbase;
+  c.tracking.max_steering = car.calibration.max_steering_angle;
+  c.plan_rate_hz = opt.plan_rate_hz;
+  c.track_rate_hz = opt.track_rate_hz;
+  c.horizon_s = opt.horizon_s;
+  const planner::Point2 p0 = sc.ego.path.PointAt(0.0);
+  c.start.pose = {p0.x(), p0.y(), sc.ego.path.HeadingAt(0.0)};
+  c.start.speed = sc.ego.speed;
+  c.start.localised = true;
+  return c;
+}
+
+// What identifies a run in its metrics: scenario, planner, truth, seed, bridge and estimate.
+RunMetrics RunIdentity(const Scenario& sc, const EpisodeOptions& opt, std::uint64_t seed,
+                       const LocalisationSettings& localisation) {
+  RunMetrics id;
+  id.scenario = sc.name;
+  id.planner = planner::ToString(opt.planner);
+  id.truth = sc.TruthMap();
+  id.seed = seed;
+  id.bridge = opt.bridge.ToString();
+  // a real car has no twin truth to localise from: odometry from the surveyed start pose
+  id.estimate = opt.bridge.real_car() ? "odometry from the start pose"
+                                      : "odometry + localisation (" + localisation.Describe() + ")";
+  for (const ScenarioAgent& a : sc.agents) id.margins_m[a.name] = a.margin;
+  return id;
+}
+
+// The link's time: simulated in lock-step (so runs stay deterministic), the wall clock with
+// --realtime (a real controller's deadlines are in real seconds).
+bridge::VescLink::Clock LinkClock(bool realtime, const World& world, Clock::time_point start) {
+  if (realtime) {
+    return [start] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  }
+  return [&world] { return world.time(); };
+}
+
+}  // namespace
+
+RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_dir,
+                      const EpisodeOptions& opt) {
+  const auto wall_start = Clock::now();
+  const CarConfig car = LoadCarConfig(models_dir / "car.yaml");
+  World world(models_dir, sc.scene_file, sc.Bodies());
+  const int steps_per_track = StepsPer(opt.track_rate_hz, world.timestep(), "track rate");
+  StepsPer(opt.plan_rate_hz, 1.0 / opt.track_rate_hz, "plan rate");
+  const bool real_car = opt.bridge.real_car();
+
+  // the world: agents on their true scripts from t = 0 (the first observation sees them
+  // there), the ego at the start of its path
+  planner::StackConfig config = MakeStackConfig(sc, car, opt);
+  for (int i = 0; i < static_cast<int>(sc.agents.size()); ++i) {
+    world.SetAgentMotion(i, DeviateMotion(sc.agents[i].Truth().Motion(), opt.truth_deviation));
+  }
+  world.Reset(config.start.pose, sc.ego.speed);
+  // the car: VESC frames to the emulator (or the real car), the bridge, the autonomy stack.
+  // Lock-step runs keep the link on simulated time, so they stay deterministic.
+  CarLink car_link(opt.bridge, car, world, LinkClock(opt.realtime, world, wall_start), opt.vesc);
+  car_link.Connect();
+  bridge::ActuatorBridge actuators(car.calibration, car_link.link());
+  planner::AutonomyStack stack(std::move(config));
+  // what the twin measures: perception of the agents and of the ego, the metrics on the truth
+  const std::uint64_t seed = opt.seed ? *opt.seed : sc.seed.value_or(0);
+  AgentSensor sensor(sc.observation_noise, seed);
+  LocalisationSettings localisation = sc.localisation;
+  if (opt.perfect_localisation) localisation.perfect = true;
+  LocalisationSensor localiser(localisation, seed);
+  MetricsRecorder metrics(RunIdentity(sc, opt, seed, localisation), opt.plan_rate_hz);
+
+  const planner::Path& path = sc.ego.path;
+  double s_start = 0.0, s_now = 0.0;
+  std::optional<std::string> lost;
+  const std::int64_t total_tracks = TrackTicks(sc.duration, opt.track_rate_hz);
+  if (opt.on_step) opt.on_step(world, world.time());
+  for (std::int64_t tick = 0; tick <= total_tracks; ++tick) {
+    const double now = world.time();
+    car_link.BeforeRead();
+    planner::TickInput in{now, std::nullopt, std::nullopt, {}};
+    try {
+      in.odometry = actuators.ReadOdometry();
+    } catch (const bridge::LinkLostError& e) {
+      lost = e.status().reason;
+      break;
+    }
+    const EgoTruth truth = world.Ego();
+    if (!real_car) in.localisation = localiser.Observe(now, truth.pose);
+    // progress: the physics' truth in the twin; the car's own estimate on a real car
+    s_now = real_car ? stack.watch().ego_s : path.Project({truth.pose.x, truth.pose.y}).s;
+    if (tick == 0) s_start = real_car ? 0.0 : s_now;
+    if (s_now >= sc.ego.goal) {
+      metrics.OnGoal(now);
+      break;
+    }
+    if (tick == total_tracks) break;
+
+    if (stack.PlansThisTick()) in.observations = sensor.ObserveAll(world);
+    const bridge::DriveCommand cmd = stack.Tick(in);
+    if (opt.on_stack) opt.on_stack(stack, now);
+    try {
+      actuators.Send(cmd);
+    } catch (const bridge::LinkLostError& e) {
+      lost = e.status().reason;
+      break;
+    }
+    car_link.AfterSend();
+    if (stack.watch().planned) {
+      const planner::StackWatch& w = stack.watch();
+      metrics.OnPlan(w.plan, now, truth.speed);
+      if (opt.on_plan) opt.on_plan(planner::PlanToJson(w.plan), now);
+    }
+    // a real car: the world shows it where the stack believes it is, among virtual agents
+    if (real_car) world.PlaceEgo(stack.watch().ego.pose, stack.watch().ego.speed, cmd.steering);
+    for (int k = 0; k < steps_per_track; ++k) {
+      car_link.BeforePhysicsStep(world.time());
+      metrics.OnStep(world.Step(1));
+      if (opt.on_step) opt.on_step(world, world.time());
+    }
+    metrics.OnTick(world.Ego().speed);
+    if (opt.on_tick) opt.on_tick(world, world.time());
+    if (opt.realtime) {
+      std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(world.time())));
+    }
+  }
+  if (lost) metrics.OnLinkLost(*lost);
+  const planner::Horizon& h = stack.horizon();
+  return metrics.Finish(s_now - s_start, world.time(), h.steps * h.dt, stack.solver(),
+                        std::chrono::duration<double>(Clock::now() - wall_start).count());
+}
+
+}  // namespace ddp::twin

@@ -1,0 +1,69 @@
+#pragma once
+
+/// @file
+/// One closed-loop episode (ARCHITECTURE.md, "One tick of the loop"): MuJoCo physics at the
+/// model's timestep; at 10 Hz observation → prediction → ST obstacles → plan; at 50 Hz
+/// pure-pursuit and speed tracking → DriveCommand → bridge → VESC emulation → actuators.
+/// All in simulated time, lock-step and deterministic; the planner sees only observations.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "planner/core/planning_problem.h"
+#include "planner/stack/autonomy_stack.h"
+#include "twin/car/car_link.h"
+#include "twin/episode/run_metrics.h"
+#include "twin/scenario/scenario.h"
+#include "twin/scenario/truth_deviation.h"
+#include "twin/world/world.h"
+
+namespace ddp::twin {
+
+/// How an episode runs: the planner and its backend, the loop's rates, and hooks to observe it.
+struct EpisodeOptions {
+  planner::PlannerKind planner = planner::PlannerKind::kMulti;
+  std::string solver;                 ///< QP backend; empty: the default
+  std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (observation noise)
+  bool realtime = false;              ///< pace simulated time by the wall clock
+  /// Which link carries the VESC frames (--bridge): memory (default), pty, serial:DEVICE.
+  BridgeSpec bridge;
+  /// The emulated controller (memory and pty): command timeout, actuation latency, ...
+  VescEmulatorOptions vesc;
+  /// Feed the stack the physics' pose every tick (overrides the scenario's localisation).
+  bool perfect_localisation = false;
+  /// Every agent plays its truth deviated (later, sooner, slower, faster than scripted); the
+  /// planner's hypotheses stay as written (twin report's robustness section).
+  TruthDeviation truth_deviation;
+  double plan_rate_hz = 10.0;      ///< planning cycles per simulated second
+  double track_rate_hz = 50.0;     ///< tracking ticks per simulated second
+  double horizon_s = 5.0;          ///< planning horizon (50 steps of 0.1 s)
+  /// Called after every planning cycle with the plan JSON (interfaces.md §2) and sim time.
+  std::function<void(const nlohmann::json& plan, double t)> on_plan;
+  /// Called after every tracking tick (50 Hz), once that tick's physics steps are done, with
+  /// the world and its sim time: the seam for an off-screen renderer or recorder. A run makes
+  /// sim_time_s · track_rate_hz calls, the last at sim_time_s; none for the state at t = 0.
+  /// It runs inside the loop (before realtime pacing); the reference is valid during the call.
+  std::function<void(const World& world, double t)> on_tick;
+  /// Called after every tracking tick's stack update (before that tick's physics steps),
+  /// with the stack: its watch() has the problem, the ST obstacles per hypothesis, the plan
+  /// and the command; beliefs() and config() the agents' hypotheses and posteriors. The seam
+  /// for renderers and loggers that need the typed plan. Read-only: a run with it gives the
+  /// same bits as one without.
+  std::function<void(const planner::AutonomyStack& stack, double t)> on_stack;
+  /// Called once at t = 0 before the first physics step and after every physics step, with
+  /// the world and its time: frames at exact times (physics-step resolution). Read-only.
+  std::function<void(const World& world, double t)> on_step;
+};
+
+/// Runs the scenario with its agents following their truth. Throws InputError for bad
+/// options, BridgeSetupError when the link cannot be set up, ModelLoadError / PhysicsWarning
+/// from the world (a run that goes unstable ends with a clear message instead of producing
+/// nonsense). A link lost during the run ends it early: the metrics' link_lost says why.
+RunMetrics RunEpisode(const Scenario& scenario, const std::filesystem::path& models_dir,
+                      const EpisodeOptions& options);
+
+}  // namespace ddp::twin

@@ -1,0 +1,230 @@
+#include "twin/report/report_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "twin/report/claims.h"
+#include "twin/io/model_paths.h"
+#include "twin/io/output_files.h"
+#include "twin/report/process_pool.h"
+#include "twin/report/report_markdown.h"
+#include "twin/report/report_plots.h"
+#include "twin/report/report_case.h"
+#include "twin/report/robustness.h"
+#include "twin/scenario/scenario.h"
+#include "twin/io/shard_spec.h"
+
+namespace ddp::twin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMaxSeeds = 1000;
+
+[[noreturn]] void Bad(const std::string& option, const std::string& value, const std::string& why) {
+  throw ReportUsageError(option + ": '" + value + "': " + why);
+}
+
+int WholeNumber(const std::string& option, const std::string& text, int lo, int hi) {
+  const std::string why =
+      "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  if (text.empty()) throw ReportUsageError(option + ": required; " + why);
+  if (text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) {
+    Bad(option, text, why);
+  }
+  const int v = std::stoi(text);
+  if (v < lo || v > hi) Bad(option, text, why);
+  return v;
+}
+
+// "a,b,c" of finite numbers each passing `ok`, or "none" for no levels.
+std::vector<double> Levels(const std::string& option, const std::string& text, bool (*ok)(double),
+                           const std::string& rule) {
+  std::vector<double> levels;
+  if (text == "none") return levels;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v) || !ok(v)) {
+      Bad(option, text, "expected a comma-separated list of numbers " + rule + ", or none");
+    }
+    levels.push_back(v);
+  }
+  if (levels.empty()) Bad(option, text, "expected levels, or none");
+  return levels;
+}
+
+// DIR exists (made here if its parent does) and takes files.
+void PrepareOut(const std::string& out) {
+  if (out.empty()) throw ReportUsageError("--out: required; the directory for the report");
+  const fs::path dir(out);
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) Bad("--out", out, "exists and is not a directory");
+  } else {
+    const fs::path parent = fs::absolute(dir).parent_path();
+    if (!fs::is_directory(parent, ec)) Bad("--out", out, "its parent directory does not exist");
+    if (!fs::create_directory(dir, ec) || ec) Bad("--out", out, "cannot create it");
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) Bad("--out", out, "cannot write there");
+}
+
+// The request's options, checked: every one before any input is read or any case run.
+struct ReportOptions {
+  int seeds = 0;
+  int jobs = 1;
+  ShardSpec shard;
+  std::vector<Perturbation> perturbations;
+  std::optional<double> margin;
+  std::string terminal;  ///< gnuplot's, unless no_plots
+};
+
+ReportOptions CheckRequest(const ReportRequest& req) {
+  ReportOptions o;
+  o.seeds = WholeNumber("--seeds", req.seeds, 1, kMaxSeeds);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.jobs = req.jobs.empty() ? cores : WholeNumber("--jobs", req.jobs, 1, 256);
+  try {
+    o.shard = ParseShard(req.shard);
+  } catch (const std::invalid_argument& e) {
+    throw ReportUsageError(e.what());
+  }
+  for (double v : Levels(
+           "--noise", req.noise, [](double x) { return x >= 0.0; }, ">= 0")) {
+    o.perturbations.push_back({"noise", v});
+  }
+  for (double v : Levels(
+           "--shift", req.shift, [](double) { return true; }, "(s)")) {
+    o.perturbations.push_back({"shift", v});
+  }
+  for (double v : Levels(
+           "--speed", req.speed, [](double x) { return x > 0.0; }, "> 0")) {
+    o.perturbations.push_back({"speed", v});
+  }
+  for (double v : Levels(
+           "--latency", req.latency, [](double x) { return x >= 0.0 && x <= 1.0; },
+           "in [0, 1] s")) {
+    o.perturbations.push_back({"latency", v});
+  }
+  if (!req.margin.empty()) {
+    char* end = nullptr;
+    const double v = std::strtod(req.margin.c_str(), &end);
+    if (end != req.margin.c_str() + req.margin.size() || !std::isfinite(v) || v < 0.0) {
+      Bad("--margin", req.margin, "must be a finite number >= 0 (m)");
+    }
+    o.margin = v;
+  }
+  PrepareOut(req.out);
+  if (!req.no_plots) {
+    try {
+      o.terminal = FindGnuplotTerminal();
+    } catch (const GnuplotUnavailable& e) {
+      throw ReportUsageError(std::string("plots: ") + e.what() +
+                             "; pass --no-plots to write the report without them");
+    }
+  }
+  return o;
+}
+
+// Every case in `jobs` child processes (twin/report/process_pool), in the cases' order whatever order
+// they finish in; progress in tenths on `log`.
+std::vector<CaseResult> RunCases(const std::vector<ReportCase>& cases, const fs::path& models,
+                                 const std::string& solver, int jobs, std::ostream& log) {
+  log << "twin report: " << cases.size() << " runs on " << std::min<size_t>(jobs, cases.size())
+      << " processes\n";
+  size_t finished = 0;
+  const size_t step = std::max<size_t>(1, cases.size() / 10);
+  const std::vector<std::string> texts = RunJobs(
+      cases.size(), jobs,
+      [&](size_t i) { return ToJson(RunReportCase(cases[i], models, solver)).dump(); },
+      [&](size_t) {
+        if (++finished % step == 0 || finished == cases.size()) {
+          log << "twin report: " << finished << "/" << cases.size() << " runs\n";
+        }
+      });
+  std::vector<CaseResult> results;
+  results.reserve(texts.size());
+  for (const std::string& t : texts)
+    results.push_back(CaseResultFromJson(nlohmann::json::parse(t)));
+  return results;
+}
+
+// How the report was made, for its Method section.
+ReportMethod MethodOf(const ReportRequest& req, const ReportOptions& o,
+                      const std::vector<Scenario>& scenarios, const std::vector<ReportRun>& runs) {
+  ReportMethod method;
+  method.command = req.command_line;
+  for (const Scenario& s : scenarios) method.scenarios.push_back(s.name);
+  method.seeds = o.seeds;
+  method.shard = req.shard;
+  method.runs = runs.size();
+  method.perturbations = o.perturbations;
+  method.brake_metric = !runs.empty() && runs.front().metrics.contains("max_brake_decel_mps2")
+                            ? "max_brake_decel_mps2"
+                            : "max_decel_mps2";
+  return method;
+}
+
+}  // namespace
+
+int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ReportOptions o = CheckRequest(req);
+  const fs::path dir(req.out);
+  // report.md and runs.json all or nothing (twin/io/output_files), their temporaries made before
+  // any run; the plots are files of their own in plots/, written as they are drawn
+  OutputFiles outputs;
+  outputs.Add("--out (runs.json)", dir / "runs.json");
+  outputs.Add("--out (report.md)", dir / "report.md");
+  if (!req.no_plots) outputs.Reserve("--out (plots/)", dir / "plots", true);
+  const fs::path models = ModelsDir();
+  std::vector<Scenario> scenarios;
+  for (const std::string& f : req.scenarios) {
+    scenarios.push_back(LoadScenario(f, models));
+    if (o.margin) OverrideMargins(scenarios.back(), *o.margin);
+  }
+  outputs.Begin();
+
+  const std::vector<ReportCase> cases = ShardReport(
+      EnumerateReport(scenarios, o.seeds, o.perturbations), o.shard.index, o.shard.count);
+  const std::vector<CaseResult> results = RunCases(cases, models, req.solver, o.jobs, log);
+  std::vector<ReportRun> runs;
+  nlohmann::json all = nlohmann::json::array();
+  for (const CaseResult& r : results) {
+    runs.push_back(r.run);
+    all.push_back(ToJson(r.run));
+  }
+  const ReportMethod method = MethodOf(req, o, scenarios, runs);
+  const ClaimsReport claims = ComputeClaims(runs, method.claim_options);
+  const std::vector<RobustnessRow> robustness = ComputeRobustness(runs);
+  std::vector<PlotFiles> plots;
+  if (!req.no_plots) plots = WritePlots(dir, results, o.terminal);
+  outputs.Stream("--out (runs.json)") << all.dump(1) << "\n";
+  outputs.Stream("--out (report.md)") << ReportMarkdown(method, claims, robustness, plots);
+  outputs.Commit();
+
+  for (const ClaimRow& r : claims.claims) {
+    out << r.id << "  " << ToString(r.verdict) << "  " << r.claim << ": " << r.why << "\n";
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  size_t pictures = 0;
+  for (const PlotFiles& p : plots) pictures += 1 + (p.st_png ? 1 : 0);
+  out << "wrote " << (dir / "report.md").string() << ", " << (dir / "runs.json").string() << " ("
+      << runs.size() << " runs) and " << pictures << " plot(s) in " << wall << " s wall time, "
+      << o.jobs << " job(s)\n";
+  return 0;
+}
+
+}  // namespace ddp::twin

@@ -1,0 +1,47 @@
+#pragma once
+
+/// @file
+/// `twin report SCENARIOS... --seeds N --out DIR`: runs every scenario × truth × planner ×
+/// seed (and each robustness perturbation), in parallel child processes, and writes
+/// DIR/report.md, DIR/runs.json and DIR/plots/ (README, "The claims report"). report.md and
+/// runs.json are written all or nothing (twin/io/output_files: their temporaries are made before
+/// the first run; a failed run leaves both as they were). twin_main.cc only parses the command
+/// line into a ReportRequest.
+
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ddp::twin {
+
+/// A bad option of `twin report`; what() is one line naming it (the CLI exits 2).
+struct ReportUsageError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// The options as typed (validated by RunReport, so every message names its option).
+struct ReportRequest {
+  std::vector<std::string> scenarios;
+  std::string seeds;
+  std::string out;
+  std::string shard;  ///< "I/N" or empty
+  std::string solver;
+  std::string jobs;  ///< empty: one per core
+  /// Robustness levels, comma-separated, or "none".
+  std::string noise = "3";
+  std::string shift = "-0.5,0.5";
+  std::string speed = "0.7,1.3";
+  std::string latency = "0.1";
+  std::string margin;  ///< one safety margin (m) for every agent; empty: the scenarios' own
+  bool no_plots = false;
+  std::string command_line;  ///< written into the report
+};
+
+/// Validates the request (ReportUsageError), finds gnuplot unless no_plots (a missing one is
+/// a ReportUsageError, found before any run), loads the scenarios (InputError), runs and
+/// writes the report. Progress goes to `log`, the verdicts and the files written to `out`.
+/// Returns 0 once the report is written: a claim that fails is a finding, not an error.
+int RunReport(const ReportRequest& request, std::ostream& out, std::ostream& log);
+
+}  // namespace ddp::twin

@@ -1,0 +1,424 @@
+#include "twin/scenario/scenario.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "planner/core/planning_problem.h"
+#include "twin/io/model_paths.h"
+#include "twin/scenario/scenario_limits.h"
+#include "twin/io/yaml_fields.h"
+
+namespace ddp::twin {
+namespace {
+
+constexpr double kProbabilityTolerance = 1e-6;  // interfaces.md §3
+constexpr double kSameStart = 1e-9;             // m: "paths of one agent share their start"
+
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+double AtLeast(const Field& f, double lo) {
+  const double v = f.Number();
+  if (!(v >= lo)) f.Fail("must be >= " + Fmt(lo) + ", got " + Fmt(v));
+  return v;
+}
+
+double Positive(const Field& f) {
+  const double v = f.Number();
+  if (!(v > 0.0)) f.Fail("must be > 0, got " + Fmt(v));
+  return v;
+}
+
+std::string NonEmptyString(const Field& f) {
+  std::string s = f.String();
+  if (s.empty()) f.Fail("must not be empty");
+  return s;
+}
+
+planner::Point2 ParsePoint(const Field& f) {
+  if (!f.IsSequence() || f.Size() != 2) f.Fail("expected a point [x, y]");
+  return {f.At(0).Number(), f.At(1).Number()};
+}
+
+planner::Path ParsePath(const Field& f) {
+  if (!f.IsSequence()) f.Fail("expected a list of points [[x, y], ...]");
+  if (f.Size() < 2) f.Fail("needs at least two points");
+  std::vector<planner::Point2> points;
+  for (size_t i = 0; i < f.Size(); ++i) points.push_back(ParsePoint(f.At(i)));
+  for (size_t i = 1; i < points.size(); ++i) {
+    if (points[i] == points[i - 1]) {
+      f.At(i).Fail("repeats the previous point (the heading would be undefined)");
+    }
+  }
+  try {
+    return planner::Path(std::move(points));
+  } catch (const std::invalid_argument& e) {
+    f.Fail(e.what());
+  }
+}
+
+planner::SpeedProfile ParseSpeed(const Field& f) {
+  if (f.IsScalar()) return planner::SpeedProfile::Constant(AtLeast(f, 0.0));
+  if (!f.IsSequence() || f.Size() == 0) {
+    f.Fail("expected a speed (m/s) or a list of [t, v] knots");
+  }
+  std::vector<planner::SpeedKnot> knots;
+  for (size_t i = 0; i < f.Size(); ++i) {
+    const Field k = f.At(i);
+    if (!k.IsSequence() || k.Size() != 2) k.Fail("expected a knot [t, v]");
+    const double t = k.At(0).Number();
+    if (i > 0 && !(t > knots.back().t)) k.At(0).Fail("times must be strictly increasing");
+    knots.push_back({t, AtLeast(k.At(1), 0.0)});
+  }
+  return planner::SpeedProfile::Piecewise(std::move(knots));
+}
+
+planner::Limits ParseLimits(const std::optional<Field>& f) {
+  planner::Limits l;
+  if (!f) return l;
+  f->CheckKeys({"v_max", "a_min", "a_max", "j_min", "j_max"});
+  // ranges: planner::ValidateLimits, the one validation `plan` uses too (CheckScenarioLimits)
+  if (auto v = f->Find("v_max")) l.v_max = v->Number();
+  if (auto v = f->Find("a_max")) l.a_max = v->Number();
+  if (auto v = f->Find("j_max")) l.j_max = v->Number();
+  if (auto v = f->Find("a_min")) l.a_min = v->Number();
+  if (auto v = f->Find("j_min")) l.j_min = v->Number();
+  return l;
+}
+
+planner::Weights ParseWeights(const std::optional<Field>& f) {
+  planner::Weights w;
+  if (!f) return w;
+  f->CheckKeys({"v_ref", "w_v", "w_a", "w_j", "w_s"});
+  // ranges: planner::ValidateWeights (CheckScenarioLimits)
+  if (auto v = f->Find("v_ref")) w.v_ref = v->Number();
+  if (auto v = f->Find("w_v")) w.w_v = v->Number();
+  if (auto v = f->Find("w_a")) w.w_a = v->Number();
+  if (auto v = f->Find("w_j")) w.w_j = v->Number();
+  if (auto v = f->Find("w_s")) w.w_s = v->Number();
+  return w;
+}
+
+EgoTask ParseEgo(const Field& f) {
+  f.CheckKeys({"path", "speed", "goal", "limits", "weights"});
+  return EgoTask{ParsePath(f.Get("path")), AtLeast(f.Get("speed"), 0.0), Positive(f.Get("goal")),
+                 ParseLimits(f.Find("limits")), ParseWeights(f.Find("weights"))};
+}
+
+AgentFuture ParseFuture(const Field& f, bool only_future) {
+  f.CheckKeys({"name", "probability", "path", "speed"});
+  std::string name = NonEmptyString(f.Get("name"));
+  double p = 1.0;
+  // a lone future is certain; with several, each must say how likely it is
+  const std::optional<Field> pf = only_future ? f.Find("probability") : f.Get("probability");
+  if (pf) {
+    p = pf->Number();
+    if (!(p >= 0.0 && p <= 1.0)) pf->Fail("must lie in [0, 1], got " + Fmt(p));
+  }
+  return AgentFuture{std::move(name), p, ParsePath(f.Get("path")), ParseSpeed(f.Get("speed"))};
+}
+
+ScenarioAgent ParseAgent(const Field& f) {
+  f.CheckKeys({"name", "type", "size", "futures", "truth", "margin"});
+  ScenarioAgent a;
+  a.name = NonEmptyString(f.Get("name"));
+  const Field type = f.Get("type");
+  const std::optional<AgentKind> kind = ParseKind(type.String());
+  if (!kind) type.Fail("must be pedestrian or car, got '" + type.String() + "'");
+  a.kind = *kind;
+  const Field size = f.Get("size");
+  if (!size.IsSequence() || size.Size() != 2) size.Fail("expected [length, width] (m)");
+  a.length = Positive(size.At(0));
+  a.width = Positive(size.At(1));
+  const std::optional<Field> margin = f.Find("margin");
+  a.margin = margin ? AtLeast(*margin, 0.0) : DefaultMargin(a.kind);
+
+  const Field futures = f.Get("futures");
+  if (!futures.IsSequence() || futures.Size() == 0) futures.Fail("needs at least one future");
+  const bool only = futures.Size() == 1;
+  double sum = 0.0;
+  for (size_t j = 0; j < futures.Size(); ++j) {
+    AgentFuture future = ParseFuture(futures.At(j), only);
+    if (a.FutureIndex(future.name) >= 0) {
+      futures.At(j).Get("name").Fail("future '" + future.name + "' is named twice");
+    }
+    const planner::Point2 start = future.path.points().front();
+    if (j > 0 && (start - a.futures.front().path.points().front()).norm() > kSameStart) {
+      const planner::Point2 s0 = a.futures.front().path.points().front();
+      futures.At(j).Get("path").At(0).Fail("does not start where " + futures.At(0).path() +
+                                           ".path starts (" + Fmt(s0.x()) + ", " + Fmt(s0.y()) +
+                                           "): an agent's paths share their start");
+    }
+    sum += future.probability;
+    a.futures.push_back(std::move(future));
+  }
+  if (std::abs(sum - 1.0) > kProbabilityTolerance) {
+    futures.Fail("probabilities sum to " + Fmt(sum) + ", not 1 (within 1e-6)");
+  }
+
+  if (const std::optional<Field> truth = only ? f.Find("truth") : f.Get("truth")) {
+    const std::string name = truth->String();
+    a.truth = a.FutureIndex(name);
+    if (a.truth < 0) {
+      std::string known;
+      for (const auto& fu : a.futures) known += (known.empty() ? "" : ", ") + fu.name;
+      truth->Fail("'" + name + "' names no future of agent '" + a.name + "' (" + known + ")");
+    }
+  }
+  return a;
+}
+
+ObservationNoise ParseNoise(const std::optional<Field>& f) {
+  ObservationNoise n;
+  if (!f) return n;
+  f->CheckKeys({"position", "heading"});
+  if (auto v = f->Find("position")) n.position = AtLeast(*v, 0.0);
+  if (auto v = f->Find("heading")) n.heading = AtLeast(*v, 0.0);
+  return n;
+}
+
+LocalisationSettings ParseLocalisation(const std::optional<Field>& f) {
+  LocalisationSettings l;
+  if (!f) return l;
+  f->CheckKeys({"perfect", "rate_hz", "position_noise", "heading_noise", "latency_s"});
+  if (auto v = f->Find("perfect")) l.perfect = v->Bool();
+  if (auto v = f->Find("rate_hz")) l.rate_hz = Positive(*v);
+  if (auto v = f->Find("position_noise")) l.position_noise = AtLeast(*v, 0.0);
+  if (auto v = f->Find("heading_noise")) l.heading_noise = AtLeast(*v, 0.0);
+  if (auto v = f->Find("latency_s")) l.latency_s = AtLeast(*v, 0.0);
+  return l;
+}
+
+TimeToGoalVs ParseTimeToGoalVs(const Field& f) {
+  f.CheckKeys({"planner", "at_most_ratio"});
+  TimeToGoalVs vs;
+  const Field p = f.Get("planner");
+  vs.planner = p.String();
+  if (!planner::PlannerKindFromString(vs.planner)) {
+    p.Fail("must be multi, most_likely or conservative, got '" + vs.planner + "'");
+  }
+  vs.at_most_ratio = Positive(f.Get("at_most_ratio"));
+  return vs;
+}
+
+// The checks of an expectation (everything but which runs it applies to); true if any.
+bool ParseChecks(const Field& f, Expectation* e) {
+  if (auto v = f.Find("collided")) e->collided = v->Bool();
+  if (auto v = f.Find("reached_goal")) e->reached_goal = v->Bool();
+  if (auto v = f.Find("min_clearance_m")) e->min_clearance_m = AtLeast(*v, 0.0);
+  if (auto v = f.Find("max_time_to_goal_s")) e->max_time_to_goal_s = Positive(*v);
+  if (auto v = f.Find("min_speed_at_least_mps")) e->min_speed_at_least_mps = AtLeast(*v, 0.0);
+  if (auto v = f.Find("stopped")) e->stopped = v->Bool();
+  if (auto v = f.Find("max_brake_decel_at_most_mps2")) {
+    e->max_brake_decel_at_most_mps2 = AtLeast(*v, 0.0);
+  }
+  if (auto v = f.Find("max_brake_decel_at_least_mps2")) {
+    e->max_brake_decel_at_least_mps2 = AtLeast(*v, 0.0);
+  }
+  if (auto v = f.Find("time_to_goal_vs")) {
+    if (!v->IsMap()) v->Fail("expected {planner: P, at_most_ratio: R}");
+    e->time_to_goal_vs = ParseTimeToGoalVs(*v);
+  }
+  if (auto list = f.Find("any_of")) {
+    if (!list->IsSequence() || list->Size() == 0) list->Fail("expected a non-empty list of checks");
+    for (size_t i = 0; i < list->Size(); ++i) {
+      const Field item = list->At(i);
+      if (!item.IsMap()) item.Fail("expected a mapping of checks");
+      item.CheckKeys({"collided", "reached_goal", "min_clearance_m", "max_time_to_goal_s",
+                      "min_speed_at_least_mps", "stopped", "max_brake_decel_at_most_mps2",
+                      "max_brake_decel_at_least_mps2", "time_to_goal_vs", "any_of"});
+      for (const char* scope : {"planner", "truth"}) {
+        if (item.Find(scope)) item.Get(scope).Fail("belongs to the expectation, not to any_of");
+      }
+      Expectation sub;
+      if (!ParseChecks(item, &sub)) item.Fail("checks nothing");
+      e->any_of.push_back(std::move(sub));
+    }
+  }
+  return e->collided || e->reached_goal || e->min_clearance_m || e->max_time_to_goal_s ||
+         e->min_speed_at_least_mps || e->stopped || e->max_brake_decel_at_most_mps2 ||
+         e->max_brake_decel_at_least_mps2 || e->time_to_goal_vs || !e->any_of.empty();
+}
+
+Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& agents) {
+  f.CheckKeys({"planner", "truth", "collided", "reached_goal", "min_clearance_m",
+               "max_time_to_goal_s", "min_speed_at_least_mps", "stopped",
+               "max_brake_decel_at_most_mps2", "max_brake_decel_at_least_mps2", "time_to_goal_vs",
+               "any_of"});
+  Expectation e;
+  if (auto p = f.Find("planner")) {
+    const std::string name = p->String();
+    if (name != "any" && !planner::PlannerKindFromString(name)) {
+      p->Fail("must be multi, most_likely, conservative or any, got '" + name + "'");
+    }
+    if (name != "any") e.planner = name;
+  }
+  if (auto t = f.Find("truth")) {
+    if (t->IsScalar()) {
+      if (t->String() != "any") t->Fail("expected any or a mapping agent: future");
+    } else {
+      if (!t->IsMap()) t->Fail("expected any or a mapping agent: future");
+      std::map<std::string, std::string> truth;
+      for (const auto& kv : t->node()) {
+        const std::string agent = kv.first.as<std::string>();
+        const std::optional<Field> value = t->Find(agent);
+        if (!value) t->Fail("agent '" + agent + "' needs a future");
+        const std::string future = value->String();
+        const ScenarioAgent* match = nullptr;
+        for (const auto& a : agents) {
+          if (a.name == agent) match = &a;
+        }
+        if (match == nullptr) value->Fail("names no agent of the scenario");
+        if (match->FutureIndex(future) < 0) {
+          value->Fail("'" + future + "' names no future of agent '" + agent + "'");
+        }
+        truth[agent] = future;
+      }
+      e.truth = std::move(truth);
+    }
+  }
+  if (!ParseChecks(f, &e)) {
+    f.Fail(
+        "checks nothing: give collided, reached_goal, min_clearance_m, max_time_to_goal_s, "
+        "min_speed_at_least_mps, stopped, max_brake_decel_at_most_mps2, "
+        "max_brake_decel_at_least_mps2, time_to_goal_vs or any_of");
+  }
+  if (e.time_to_goal_vs && e.planner && *e.planner == e.time_to_goal_vs->planner) {
+    f.Get("time_to_goal_vs").Get("planner").Fail("compares the planner with itself");
+  }
+  return e;
+}
+
+}  // namespace
+
+int ScenarioAgent::FutureIndex(const std::string& future) const {
+  for (size_t j = 0; j < futures.size(); ++j) {
+    if (futures[j].name == future) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+bool Expectation::AppliesTo(const std::string& run_planner,
+                            const std::map<std::string, std::string>& run_truth) const {
+  if (planner && *planner != run_planner) return false;
+  if (!truth) return true;
+  for (const auto& [agent, future] : *truth) {
+    const auto it = run_truth.find(agent);
+    if (it == run_truth.end() || it->second != future) return false;
+  }
+  return true;
+}
+
+std::map<std::string, std::string> Scenario::TruthMap() const {
+  std::map<std::string, std::string> m;
+  for (const auto& a : agents) m[a.name] = a.Truth().name;
+  return m;
+}
+
+std::vector<AgentBody> Scenario::Bodies() const {
+  std::vector<AgentBody> bodies;
+  for (const auto& a : agents) bodies.push_back(a.Body());
+  return bodies;
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& file_label,
+                       const std::filesystem::path& models_dir) {
+  const Field root = Field::Parse(text, file_label);
+  if (!root.IsMap()) root.Fail("expected a mapping of keys to values at the top level");
+  root.CheckKeys({"name", "description", "scene", "duration", "ego", "agents", "expectations",
+                  "observation_noise", "seed", "localisation"});
+  std::string name = NonEmptyString(root.Get("name"));
+  std::string description;
+  if (auto d = root.Find("description")) description = d->String();
+  const Field scene = root.Get("scene");
+  std::filesystem::path scene_file;
+  try {
+    scene_file = ScenePath(models_dir, scene.String());
+  } catch (const std::invalid_argument& e) {
+    scene.Fail(e.what());
+  }
+  const double duration = Positive(root.Get("duration"));
+  EgoTask ego = ParseEgo(root.Get("ego"));
+
+  std::vector<ScenarioAgent> agents;
+  if (auto list = root.Find("agents")) {
+    if (!list->IsSequence()) list->Fail("expected a list of agents");
+    for (size_t i = 0; i < list->Size(); ++i) {
+      ScenarioAgent a = ParseAgent(list->At(i));
+      for (const auto& other : agents) {
+        if (other.name == a.name)
+          list->At(i).Get("name").Fail("agent '" + a.name + "' is named twice");
+      }
+      agents.push_back(std::move(a));
+    }
+  }
+
+  std::vector<Expectation> expectations;
+  if (auto list = root.Find("expectations")) {
+    if (!list->IsSequence()) list->Fail("expected a list of expectations");
+    for (size_t i = 0; i < list->Size(); ++i) {
+      expectations.push_back(ParseExpectation(list->At(i), agents));
+    }
+  }
+  std::optional<std::uint64_t> seed;
+  if (auto s = root.Find("seed")) {
+    const std::int64_t v = s->Integer();
+    if (v < 0) s->Fail("must be >= 0");
+    seed = static_cast<std::uint64_t>(v);
+  }
+  Scenario sc{std::move(name),
+              std::move(description),
+              scene.String(),
+              std::move(scene_file),
+              duration,
+              std::move(ego),
+              std::move(agents),
+              ParseNoise(root.Find("observation_noise")),
+              ParseLocalisation(root.Find("localisation")),
+              seed,
+              std::move(expectations),
+              std::filesystem::path()};
+  CheckScenarioLimits(sc, root);  // twin/scenario/scenario_limits.h: sizes and physical ranges
+  return sc;
+}
+
+Scenario LoadScenario(const std::filesystem::path& file, const std::filesystem::path& models_dir) {
+  Scenario s = ParseScenario(ReadTextFile(file, kMaxYamlBytes), file.string(), models_dir);
+  s.source = file;
+  return s;
+}
+
+double DefaultMargin(AgentKind kind) {
+  // models/scenarios/README.md, "Margins": sensing (ego and agent, 95 %) plus the agent's
+  // own freedom (a pedestrian sidesteps and swings its arms; a car's box is its body)
+  return kind == AgentKind::kPedestrian ? 0.15 : 0.10;
+}
+
+void OverrideMargins(Scenario& scenario, double margin) {
+  if (!(std::isfinite(margin) && margin >= 0.0)) {
+    throw std::invalid_argument("margin must be a finite number >= 0");
+  }
+  for (auto& a : scenario.agents) a.margin = margin;
+}
+
+void OverrideTruth(Scenario& scenario, const std::string& agent, const std::string& future) {
+  for (auto& a : scenario.agents) {
+    if (a.name != agent) continue;
+    const int j = a.FutureIndex(future);
+    if (j < 0) {
+      throw std::invalid_argument("agent '" + agent + "' has no future '" + future + "'");
+    }
+    a.truth = j;
+    return;
+  }
+  throw std::invalid_argument("scenario '" + scenario.name + "' has no agent '" + agent + "'");
+}
+
+}  // namespace ddp::twin

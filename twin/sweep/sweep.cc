@@ -1,0 +1,158 @@
+#include "twin/sweep/sweep.h"
+
+#include <sstream>
+#include <utility>
+
+namespace ddp::twin {
+
+std::vector<SweepCase> EnumerateSweep(const std::vector<Scenario>& scenarios) {
+  std::vector<SweepCase> cases;
+  for (const Scenario& sc : scenarios) {
+    // odometer over the agents' futures
+    std::vector<int> pick(sc.agents.size(), 0);
+    while (true) {
+      Scenario s = sc;
+      for (size_t i = 0; i < s.agents.size(); ++i) s.agents[i].truth = pick[i];
+      for (planner::PlannerKind k :
+           {planner::PlannerKind::kMulti, planner::PlannerKind::kMostLikely,
+            planner::PlannerKind::kConservative}) {
+        cases.push_back({s, k});
+      }
+      int i = static_cast<int>(pick.size()) - 1;
+      while (i >= 0 && ++pick[i] == static_cast<int>(sc.agents[i].futures.size())) {
+        pick[i] = 0;
+        --i;
+      }
+      if (i < 0) break;
+    }
+  }
+  return cases;
+}
+
+std::vector<SweepCase> Shard(std::vector<SweepCase> cases, int shard, int n) {
+  std::vector<SweepCase> out;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    if (static_cast<int>(i % static_cast<size_t>(n)) == shard) out.push_back(std::move(cases[i]));
+  }
+  return out;
+}
+
+namespace {
+
+std::string Bool(bool b) { return b ? "true" : "false"; }
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The run of `planner` with the same scenario, truth and seed as m, if the sweep has it.
+const RunMetrics* Peer(const std::vector<RunMetrics>& sweep, const RunMetrics& m,
+                       const std::string& planner) {
+  for (const RunMetrics& r : sweep) {
+    if (r.planner == planner && r.scenario == m.scenario && r.truth == m.truth && r.seed == m.seed) {
+      return &r;
+    }
+  }
+  return nullptr;
+}
+
+// The checks of e that m violates (one message each); *unchecked when a relative check has
+// no other run to compare with.
+std::vector<std::string> Violations(const Expectation& e, const RunMetrics& m,
+                                    const std::vector<RunMetrics>& sweep, std::string* unchecked) {
+  std::vector<std::string> why;
+  if (e.collided && *e.collided != m.collided) {
+    why.push_back("collided is " + Bool(m.collided) + ", expected " + Bool(*e.collided));
+  }
+  if (e.reached_goal && *e.reached_goal != m.reached_goal) {
+    why.push_back("reached_goal is " + Bool(m.reached_goal) + ", expected " + Bool(*e.reached_goal));
+  }
+  if (e.min_clearance_m && !(m.min_clearance_m >= *e.min_clearance_m)) {
+    why.push_back("min_clearance_m " + Num(m.min_clearance_m) + " < " + Num(*e.min_clearance_m));
+  }
+  if (e.max_time_to_goal_s && !(m.time_to_goal_s && *m.time_to_goal_s <= *e.max_time_to_goal_s)) {
+    why.push_back("time_to_goal_s " + (m.time_to_goal_s ? Num(*m.time_to_goal_s) : "none") + " > " +
+                  Num(*e.max_time_to_goal_s));
+  }
+  if (e.min_speed_at_least_mps && !(m.min_speed_mps >= *e.min_speed_at_least_mps)) {
+    why.push_back("min_speed_mps " + Num(m.min_speed_mps) + " < " + Num(*e.min_speed_at_least_mps));
+  }
+  if (e.stopped && *e.stopped != (m.min_speed_mps <= kStoppedSpeedMps)) {
+    why.push_back("stopped is " + Bool(!*e.stopped) + " (min_speed_mps " + Num(m.min_speed_mps) +
+                  "), expected " + Bool(*e.stopped));
+  }
+  if (e.max_brake_decel_at_most_mps2 &&
+      !(m.max_brake_decel_mps2 <= *e.max_brake_decel_at_most_mps2)) {
+    why.push_back("max_brake_decel_mps2 " + Num(m.max_brake_decel_mps2) + " > " +
+                  Num(*e.max_brake_decel_at_most_mps2));
+  }
+  if (e.max_brake_decel_at_least_mps2 &&
+      !(m.max_brake_decel_mps2 >= *e.max_brake_decel_at_least_mps2)) {
+    why.push_back("max_brake_decel_mps2 " + Num(m.max_brake_decel_mps2) + " < " +
+                  Num(*e.max_brake_decel_at_least_mps2));
+  }
+  if (e.time_to_goal_vs) {
+    const TimeToGoalVs& vs = *e.time_to_goal_vs;
+    const RunMetrics* other = Peer(sweep, m, vs.planner);
+    if (other == nullptr) {
+      *unchecked = "time_to_goal_vs " + vs.planner + ": no " + vs.planner +
+                   " run of the same truth and seed in this sweep";
+    } else if (!m.time_to_goal_s) {
+      why.push_back("time_to_goal_s none, expected at most " + Num(vs.at_most_ratio) + " x " +
+                    vs.planner + "'s");
+    } else if (other->time_to_goal_s &&
+               !(*m.time_to_goal_s <= vs.at_most_ratio * *other->time_to_goal_s)) {
+      // the other planner not reaching the goal at all is later than any time
+      why.push_back("time_to_goal_s " + Num(*m.time_to_goal_s) + " > " + Num(vs.at_most_ratio) +
+                    " x " + vs.planner + "'s " + Num(*other->time_to_goal_s));
+    }
+  }
+  if (!e.any_of.empty()) {
+    std::vector<std::string> each;
+    bool held = false;
+    for (const Expectation& alt : e.any_of) {
+      std::string alt_unchecked;
+      const std::vector<std::string> v = Violations(alt, m, sweep, &alt_unchecked);
+      if (!alt_unchecked.empty() && unchecked->empty()) *unchecked = alt_unchecked;
+      if (v.empty() && alt_unchecked.empty()) held = true;
+      std::string joined;
+      for (const std::string& w : v) joined += (joined.empty() ? "" : " and ") + w;
+      if (!joined.empty()) each.push_back(joined);
+    }
+    if (held) {
+      unchecked->clear();
+    } else if (unchecked->empty()) {
+      std::string joined;
+      for (const std::string& w : each) joined += (joined.empty() ? "" : "; or ") + w;
+      why.push_back("none of any_of holds: " + joined);
+    }
+  }
+  return why;
+}
+
+}  // namespace
+
+ExpectationReport CheckExpectations(const Scenario& sc, const RunMetrics& m,
+                                    const std::vector<RunMetrics>& sweep) {
+  ExpectationReport report;
+  for (const Expectation& e : sc.expectations) {
+    if (!e.AppliesTo(m.planner, m.truth)) continue;
+    std::string unchecked;
+    const std::vector<std::string> why = Violations(e, m, sweep, &unchecked);
+    if (!why.empty()) {
+      std::string w;
+      for (const std::string& x : why) w += (w.empty() ? "" : "; ") + x;
+      report.failed.push_back(w);
+    }
+    if (!unchecked.empty()) report.unchecked.push_back(unchecked);
+  }
+  return report;
+}
+
+std::vector<std::string> FailedExpectations(const Scenario& sc, const RunMetrics& m) {
+  return CheckExpectations(sc, m, {}).failed;
+}
+
+}  // namespace ddp::twin
