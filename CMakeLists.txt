@@ -17,6 +17,7 @@ option(DDPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DDPLAN_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(DDPLAN_BUILD_TWIN "Build the MuJoCo twin (needs libmujoco-dev)" ON)
 option(DDPLAN_WITH_IPOPT "Build the Ipopt reference QP backend (ddplan_qp_ipopt)" ON)
+option(DDPLAN_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang++)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -35,6 +36,13 @@ if(DDPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # with clang and the fuzz targets on, one build serves both (scripts/test.sh): every object
+  # also carries libFuzzer's coverage instrumentation (the sanitizer runtime supplies its hooks
+  # for the test binaries), so tests/fuzz links the same libraries instead of compiling the
+  # planner a second time
+  if(DDPLAN_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 find_package(PkgConfig REQUIRED)

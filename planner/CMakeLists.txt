@@ -14,14 +14,14 @@ target_link_libraries(ddplan_planner
 # tree_ipm registers itself from a file nothing calls into: keep it in every binary
 target_link_options(ddplan_planner INTERFACE "LINKER:--undefined=ddplan_qp_tree_ipm_registered")
 # The tree IPM passes the compiler's vector types (tree_ipm_bounds.h) between its own inline
-# helpers; GCC notes that their ABI differs across instruction sets, which matters only for
+# helpers; GCC and clang note that their ABI differs across instruction sets, which matters only for
 # functions other translation units call (none: the entry points take pointers). AVX-512F
 # includes FMA on its 512-bit registers, so without -ffp-contract=off the compiler would
 # contract a·b + c in that variant and not in the baseline, and the two would round apart.
 set_source_files_properties(qp/tree_ipm/tree_ipm_qp_solver.cc PROPERTIES COMPILE_OPTIONS
-  "$<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>")
+  "-Wno-psabi")
 set_source_files_properties(qp/tree_ipm/tree_ipm_bounds.cc PROPERTIES COMPILE_OPTIONS
-  "$<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>;-ffp-contract=off")
+  "-Wno-psabi;-ffp-contract=off")
 
 # The reference backend (Ipopt + MUMPS): its own library, so a car build can leave it out
 # (-DDDPLAN_WITH_IPOPT=OFF). Linking it registers "ipopt" as a QP solver name.

@@ -1,73 +1,114 @@
 #!/usr/bin/env bash
-# Builds and runs every test: the Release build (tests, benchmarks built but not timed) and an
-# ASan+UBSan build of the same tests, then bounded libFuzzer runs of the VESC decoder, the
+# Builds and runs every test: the Release build (tests, benchmarks built but not timed), the
+# car's build without Ipopt, clang-tidy, and one clang build with ASan + UBSan and libFuzzer's
+# coverage that runs the same tests again and bounded libFuzzer runs of the VESC decoder, the
 # problem parser + planner and the scenario parser (FUZZ_SECONDS each, default 30; 0 skips
-# them). Usage: scripts/test.sh [--no-sanitize]
+# them). Prints where the time went at the end.
+#
+# Usage: scripts/test.sh [--no-sanitize | --quick]
+#   --no-sanitize  everything but the sanitizer + fuzz build
+#   --quick        the loop after a one-file change: the Release build's test binaries and
+#                  the binaries they run, then ctest (README "Tests" has the times)
+#
+# ccache (scripts/install-deps.sh installs it) serves repeated builds, also from another clone
+# on the same machine (CCACHE_BASEDIR is the clone), and scripts/clang_tidy_cached.py skips
+# files whose preprocessed text ran clean before; either cache may be empty (a new machine).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${DDPLAN_JOBS:-$(nproc)}
-sanitize=1
-[ "${1:-}" = "--no-sanitize" ] && sanitize=0
+mode=all
+case "${1:-}" in
+  "") ;;
+  --no-sanitize) mode=no-sanitize ;;
+  --quick) mode=quick ;;
+  *) echo "usage: scripts/test.sh [--no-sanitize | --quick]" >&2; exit 2 ;;
+esac
 
-echo "== Release build"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$jobs"
-echo "== Release tests"
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+  # (the cache's size is ccache's default, 5 GB, unless the user configured one)
+fi
+
+timings=()
+stage_start=$SECONDS
+stage() {  # stage NAME: ends the previous stage's clock and starts NAME's
+  local now=$SECONDS
+  if [ -n "${stage_name:-}" ]; then timings+=("$(printf '%5d s  %s' $((now - stage_start)) "$stage_name")"); fi
+  stage_name=$1
+  stage_start=$now
+  if [ -n "$1" ]; then echo "== $1"; fi
+}
+report_times() {
+  stage ""
+  echo "== where the time went (wall, $jobs jobs)"
+  printf '%s\n' "${timings[@]}"
+  echo "$(printf '%5d s' "$SECONDS")  in all"
+}
+trap report_times EXIT
+
+stage "Release build"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
+if [ "$mode" = quick ]; then
+  # what the tests run: the test binaries, and plan, twin and render_probe for the CLI tests
+  cmake --build build -j"$jobs" --target planner_tests bridge_tests twin_tests render_tests \
+    plan twin render_probe
+else
+  cmake --build build -j"$jobs"
+fi
+stage "Release tests"
 ctest --test-dir build --output-on-failure -j"$jobs"
+[ "$mode" = quick ] && exit 0
 
-# the car's build: planner and bridge without Ipopt/MUMPS (tree_ipm alone)
-echo "== planner without Ipopt (-DDDPLAN_WITH_IPOPT=OFF)"
+# the car's build: planner and bridge without Ipopt/MUMPS (tree_ipm alone); its objects are the
+# Release build's (ccache), so this is mostly linking
+stage "planner without Ipopt (-DDDPLAN_WITH_IPOPT=OFF)"
 cmake -S . -B build-noipopt -DCMAKE_BUILD_TYPE=Release -DDDPLAN_WITH_IPOPT=OFF \
-  -DDDPLAN_BUILD_TWIN=OFF -DDDPLAN_BUILD_BENCHMARKS=OFF >/dev/null
+  -DDDPLAN_BUILD_TWIN=OFF -DDDPLAN_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
 cmake --build build-noipopt -j"$jobs"
 ctest --test-dir build-noipopt --output-on-failure -j"$jobs"
 build-noipopt/bin/plan models/problems/pedestrian_80_20.json --compact >/dev/null
 
 # STYLE.md: clang-tidy runs clean (.clang-tidy says which checks and why); the compile
 # commands are GCC's, hence the unknown-warning-option flag
+stage "clang-tidy"
 if command -v clang-tidy >/dev/null; then
-  echo "== clang-tidy"
-  find planner bridge twin -name '*.cc' -print0 | sort -z |
-    xargs -0 -P"$jobs" -n4 clang-tidy -p build --quiet --extra-arg=-Wno-unknown-warning-option
+  scripts/clang_tidy_cached.py build -j "$jobs"
 else
-  echo "== clang-tidy not installed: skipped (scripts/install-deps.sh installs it)"
+  echo "clang-tidy not installed: skipped (scripts/install-deps.sh installs it)"
 fi
+[ "$mode" = no-sanitize ] && exit 0
 
-if [ "$sanitize" = 1 ]; then
-  echo "== ASan + UBSan build"
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDDPLAN_SANITIZE=ON \
-    -DDDPLAN_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build build-asan -j"$jobs"
-  echo "== ASan + UBSan tests"
-  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
-  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^twin_sweep$'
-  # the full sweep ran in Release; instrumented, every 8th case of it
-  echo "== ASan + UBSan: one shard of the twin sweep"
-  build-asan/bin/twin sweep models/scenarios/*.yaml --shard 0/8
-fi
+# One clang build for both: ASan + UBSan on every object, libFuzzer's coverage too (harmless
+# for the tests: the sanitizer runtime supplies its hooks), so the fuzz targets link the same
+# libraries. -O1 and line tables only: the sanitizers see as much, the build is shorter and
+# stack traces still name file and line.
+stage "ASan + UBSan + libFuzzer build (clang)"
+cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
+  -DDDPLAN_SANITIZE=ON -DDDPLAN_FUZZ=ON -DDDPLAN_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+cmake --build build-asan -j"$jobs"
+stage "ASan + UBSan tests"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^twin_sweep$'
+# the full sweep ran in Release; instrumented, every 8th case of it
+stage "ASan + UBSan: one shard of the twin sweep"
+build-asan/bin/twin sweep models/scenarios/*.yaml --shard 0/8
 
 # libFuzzer: FUZZ_SECONDS per target (default 30; 0 skips the stage; a nightly run sets it
-# long). 30 s each keeps the stage (one clang build of the planner and the parsers, three
-# runs) near 3 min on 2 cores, inside the 30 min CI budget; README "Tests" has the numbers.
+# long). Each target from its seed corpus in the tree (only read; new inputs go to the build
+# dir); a crash, sanitizer report, checker violation or an input slower than 20 s exits non-zero.
 fuzz_seconds=${FUZZ_SECONDS:-30}
 if [ "$fuzz_seconds" != 0 ]; then
-  # its own clang build: libFuzzer needs clang, and only the fuzz targets are built
-  echo "== libFuzzer build (clang)"
-  cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DDDPLAN_FUZZ=ON -DDDPLAN_BUILD_TWIN=OFF -DDDPLAN_BUILD_BENCHMARKS=OFF \
-    -DDDPLAN_WITH_IPOPT=OFF >/dev/null
-  cmake --build build-fuzz -j"$jobs" --target vesc_decoder_fuzz problem_planner_fuzz \
-    scenario_parser_fuzz
-  # each target from its seed corpus in the tree (only read; new inputs go to the build dir);
-  # a crash, sanitizer report, checker violation or an input slower than 20 s exits non-zero
   fuzz() {
     local target=$1 seconds=$2
     shift 2
-    echo "== libFuzzer: ${target} for ${seconds} s"
-    mkdir -p "build-fuzz/corpus/${target}"
-    "build-fuzz/bin/${target}_fuzz" -max_total_time="$seconds" -timeout=20 -print_final_stats=1 \
-      -artifact_prefix=build-fuzz/ "$@" "build-fuzz/corpus/${target}" "tests/fuzz/corpus/${target}"
+    stage "libFuzzer: ${target} for ${seconds} s"
+    mkdir -p "build-asan/corpus/${target}"
+    "build-asan/bin/${target}_fuzz" -max_total_time="$seconds" -timeout=20 -print_final_stats=1 \
+      -artifact_prefix=build-asan/ "$@" "build-asan/corpus/${target}" "tests/fuzz/corpus/${target}"
   }
   fuzz vesc_decoder "$fuzz_seconds"
   fuzz problem_planner "$fuzz_seconds" -dict=tests/fuzz/corpus/problem_planner.dict

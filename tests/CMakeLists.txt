@@ -24,7 +24,15 @@ function(ddplan_layer_tests name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} ddplan_test_paths GTest::gtest
                         GTest::gtest_main GTest::gmock ddplan_warnings)
-  target_compile_definitions(${name} PRIVATE DDPLAN_WITH_IPOPT=$<BOOL:${DDPLAN_WITH_IPOPT}>)
+  # DDPLAN_WITH_IPOPT only on the files that read it, so the car's build (-DDDPLAN_WITH_IPOPT=OFF)
+  # shares every other test object with the full build through ccache
+  foreach(src IN LISTS srcs)
+    file(STRINGS ${src} reads_ipopt REGEX "DDPLAN_WITH_IPOPT" LIMIT_COUNT 1)
+    if(reads_ipopt)
+      set_property(SOURCE ${src} APPEND PROPERTY COMPILE_DEFINITIONS
+                   DDPLAN_WITH_IPOPT=$<BOOL:${DDPLAN_WITH_IPOPT}>)
+    endif()
+  endforeach()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -52,7 +60,6 @@ if(DDPLAN_BUILD_BENCHMARKS)
 endif()
 
 # libFuzzer targets: clang only, so off unless asked for (scripts/test.sh builds them apart)
-option(DDPLAN_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang++)" OFF)
 if(DDPLAN_FUZZ)
   add_subdirectory(fuzz)
 endif()

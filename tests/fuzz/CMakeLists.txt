@@ -30,23 +30,30 @@ ddplan_add_fuzz_target(vesc_decoder_fuzz SOURCES vesc_decoder_fuzz.cc
   ${PROJECT_SOURCE_DIR}/bridge/vesc_fw_version.cc
   ${PROJECT_SOURCE_DIR}/bridge/vesc_values.cc)
 
-# The planner, compiled again with the fuzzer's instrumentation (coverage, ASan, UBSan), for the
-# problem and scenario targets; tree_ipm's per-file options as in planner/CMakeLists.txt.
-file(GLOB_RECURSE ddplan_fuzz_planner_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/*.cc)
-list(FILTER ddplan_fuzz_planner_sources EXCLUDE REGEX "_main\\.cc$")
-list(FILTER ddplan_fuzz_planner_sources EXCLUDE REGEX "/qp/ipopt/")
-add_library(ddplan_planner_fuzz STATIC ${ddplan_fuzz_planner_sources})
-target_include_directories(ddplan_planner_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(ddplan_planner_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
-  -fno-sanitize-recover=undefined -fno-omit-frame-pointer ${DDPLAN_FUZZ_OPT})
-target_link_libraries(ddplan_planner_fuzz
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ddplan_bridge PRIVATE ddplan_warnings)
-target_link_options(ddplan_planner_fuzz INTERFACE "LINKER:--undefined=ddplan_qp_tree_ipm_registered")
-# (clang, like GCC, notes the vector types' ABI across instruction sets: see there why it is moot)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/planner/qp/tree_ipm/tree_ipm_qp_solver.cc
-  PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
-set_source_files_properties(${PROJECT_SOURCE_DIR}/planner/qp/tree_ipm/tree_ipm_bounds.cc
-  PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
+# The planner with the fuzzer's instrumentation (coverage, ASan, UBSan), for the problem and
+# scenario targets: in a sanitizer build (-DDDPLAN_SANITIZE=ON, scripts/test.sh) the build's own
+# library already is; otherwise it is compiled again here, with tree_ipm's per-file options as in
+# planner/CMakeLists.txt.
+if(DDPLAN_SANITIZE)
+  add_library(ddplan_planner_fuzz INTERFACE)
+  target_link_libraries(ddplan_planner_fuzz INTERFACE ddplan_planner)
+else()
+  file(GLOB_RECURSE ddplan_fuzz_planner_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/*.cc)
+  list(FILTER ddplan_fuzz_planner_sources EXCLUDE REGEX "_main\\.cc$")
+  list(FILTER ddplan_fuzz_planner_sources EXCLUDE REGEX "/qp/ipopt/")
+  add_library(ddplan_planner_fuzz STATIC ${ddplan_fuzz_planner_sources})
+  target_include_directories(ddplan_planner_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(ddplan_planner_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer ${DDPLAN_FUZZ_OPT})
+  target_link_libraries(ddplan_planner_fuzz
+    PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ddplan_bridge PRIVATE ddplan_warnings)
+  target_link_options(ddplan_planner_fuzz INTERFACE "LINKER:--undefined=ddplan_qp_tree_ipm_registered")
+  # (clang, like GCC, notes the vector types' ABI across instruction sets: see there why it is moot)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/planner/qp/tree_ipm/tree_ipm_qp_solver.cc
+    PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/planner/qp/tree_ipm/tree_ipm_bounds.cc
+    PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
+endif()
 
 # bytes → ParseProblem → SpeedPlanner (tree_ipm) → the test-side plan checker
 ddplan_add_fuzz_target(problem_planner_fuzz
