@@ -4,6 +4,7 @@
 # gnuplot-nox draws the plots of `twin report` (its pngcairo terminal).
 # clang builds the libFuzzer targets; its fuzzer runtime (libclang_rt.fuzzer) is in
 # libclang-rt-14-dev on Debian 12, only recommended by clang, hence libclang-rt-dev by name.
+# ccache serves the repeated builds of scripts/test.sh (its objects are shared between clones).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
@@ -15,6 +16,7 @@ packages=(
   gnuplot-nox
   clang-tidy python3
   clang libclang-rt-dev
+  ccache
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
