@@ -21,11 +21,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/skip_or_fail.h"
 #include "tests/twin/crossing_scenario.h"
+#include "tests/twin/twin_cli_runner.h"
 #include "twin/render/contact_sheet.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/png_io.h"
-#include "tests/twin/twin_cli_runner.h"
 
 namespace ddp::twin {
 namespace {
@@ -140,8 +141,9 @@ const std::string& NoEglReason() {
   return why;
 }
 
-#define REQUIRE_EGL() \
-  if (!NoEglReason().empty()) GTEST_SKIP() << "no EGL display on this machine: " << NoEglReason()
+#define REQUIRE_EGL()         \
+  if (!NoEglReason().empty()) \
+  DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << NoEglReason()
 
 class ClipCliTest : public ::testing::Test {
  protected:
@@ -294,7 +296,8 @@ TEST_F(ClipCliTest, MetricsFailingAfterTheRunLeaveNoClip) {
                          " --clip " + Quote(Out("c.mp4")) + " --gl osmesa --size 32x24 --fps 5",
                      "PATH=" + Quote(dir_ / "bin") + ":\"$PATH\"");
   // not probed in this process: after an EGL context, an OSMesa probe here can fail
-  if (r.status == 2 && r.err.rfind("twin: --gl", 0) == 0) GTEST_SKIP() << "no OSMesa: " << r.err;
+  if (r.status == 2 && r.err.rfind("twin: --gl", 0) == 0)
+    DDPLAN_SKIP_OR_FAIL() << "no OSMesa: " << r.err;
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find("--json"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("clip "), std::string::npos) << "the clip was not recorded: " << r.out;

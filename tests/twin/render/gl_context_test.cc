@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gl_test_support.h"
+#include "tests/skip_or_fail.h"
 
 namespace ddp::twin::render {
 namespace {
@@ -58,7 +59,7 @@ TEST(GlContextTest, OsmesaRendersTheSameFrameAsEgl) {
   const std::string probe = DDPLAN_RENDER_PROBE;
   const fs::path egl = dir / "egl.rgb", osmesa = dir / "osmesa.rgb";
   const int egl_rc = std::system((probe + " --gl egl " + egl.string() + " > /dev/null").c_str());
-  if (WEXITSTATUS(egl_rc) == 3) GTEST_SKIP() << "no EGL display on this machine";
+  if (WEXITSTATUS(egl_rc) == 3) DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine";
   ASSERT_EQ(egl_rc, 0);
   ASSERT_EQ(std::system((probe + " --gl osmesa " + osmesa.string() + " > /dev/null").c_str()), 0);
   const std::vector<char> a = ReadAll(egl), b = ReadAll(osmesa);

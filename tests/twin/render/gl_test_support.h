@@ -1,12 +1,13 @@
 #pragma once
 
 // One EGL context per test process, shared by the GL tests; a test skips (with the reason)
-// only where no EGL display exists at all.
+// only where no EGL display exists at all, and fails there under CI (tests/skip_or_fail.h).
 
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "tests/skip_or_fail.h"
 #include "twin/render/gl_context.h"
 
 namespace ddp::twin::render::testing {
@@ -32,8 +33,10 @@ inline GlContext* SharedEgl(std::string* why) {
 
 }  // namespace ddp::twin::render::testing
 
-// skips the test where this machine has no EGL display
-#define DDPLAN_REQUIRE_EGL(gl)                                        \
-  std::string gl##_why;                                               \
-  ::ddp::twin::render::GlContext* gl = testing::SharedEgl(&gl##_why); \
-  if (gl == nullptr) GTEST_SKIP() << "no EGL display on this machine: " << gl##_why
+// skips the test where this machine has no EGL display (fails it under CI)
+// (gl names the variable it declares: it cannot be parenthesised there)
+#define DDPLAN_REQUIRE_EGL(gl)                                                  \
+  std::string gl##_why;                                                         \
+  ::ddp::twin::render::GlContext* gl = /* NOLINT(bugprone-macro-parentheses) */ \
+      testing::SharedEgl(&gl##_why);                                            \
+  if ((gl) == nullptr) DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << gl##_why

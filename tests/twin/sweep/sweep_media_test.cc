@@ -16,11 +16,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/skip_or_fail.h"
+#include "tests/test_paths.h"
 #include "tests/twin/crossing_scenario.h"
 #include "twin/io/model_paths.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/png_io.h"
-#include "tests/test_paths.h"
 
 namespace ddp::twin {
 namespace {
@@ -74,7 +75,7 @@ TEST(SweepMediaCli, WritesClipsSheetsAndComparisonsWithUnchangedMetrics) {
   try {
     render::ProbeGl(render::GlBackend::kEgl);
   } catch (const render::GlUnavailable& e) {
-    GTEST_SKIP() << "no EGL display on this machine: " << e.what();
+    DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << e.what();
   }
   const fs::path dir =
       fs::path(::testing::TempDir()) / ("twin_sweep_media_" + std::to_string(::getpid()));

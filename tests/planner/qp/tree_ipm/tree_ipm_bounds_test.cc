@@ -8,6 +8,7 @@
 
 #include "planner/qp/tree_ipm/tree_ipm_qp_solver.h"
 #include "tests/planner/qp_test_problems.h"
+#include "tests/skip_or_fail.h"
 
 namespace ddp::planner::tree_ipm {
 namespace {
@@ -71,7 +72,7 @@ bool SameBytes(const std::vector<NodeBounds>& a, const std::vector<NodeBounds>& 
 // The property the dispatch rests on: each pass of the wide variant writes exactly the
 // bytes the baseline writes, and returns exactly its sums.
 TEST(TreeIpmBounds, VariantsWriteIdenticalBits) {
-  if (!CpuHasAvx512()) GTEST_SKIP() << "this CPU runs only the baseline variant";
+  if (!CpuHasAvx512()) DDPLAN_SKIP_OR_FAIL() << "this CPU runs only the baseline variant";
   const BoundPasses wide = SelectBoundPasses(8), base = SelectBoundPasses(2);
   std::mt19937 rng(7);
   for (int trial = 0; trial < 20; ++trial) {
@@ -100,7 +101,7 @@ TEST(TreeIpmBounds, VariantsWriteIdenticalBits) {
 
 // And so whole solves: the same verdict, iterations, cost and trajectories to the bit.
 TEST(TreeIpmBounds, SolvesAreIdenticalAcrossVariants) {
-  if (!CpuHasAvx512()) GTEST_SKIP() << "this CPU runs only the baseline variant";
+  if (!CpuHasAvx512()) DDPLAN_SKIP_OR_FAIL() << "this CPU runs only the baseline variant";
   TreeIpmOptions narrow;
   narrow.max_vector_lanes = 2;
   TreeIpmQpSolver wide_solver, base_solver(narrow);
