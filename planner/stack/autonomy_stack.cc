@@ -9,15 +9,6 @@ namespace ddp::planner {
 
 namespace {
 
-int TicksPerPlan(double plan_rate_hz, double track_rate_hz) {
-  const double ratio = track_rate_hz / plan_rate_hz;
-  const int n = static_cast<int>(std::lround(ratio));
-  if (!(plan_rate_hz > 0.0) || !(track_rate_hz > 0.0) || n < 1 || std::abs(ratio - n) > 1e-6) {
-    throw std::invalid_argument("stack plan_rate_hz must divide track_rate_hz");
-  }
-  return n;
-}
-
 std::vector<AgentBelief> MakeBeliefs(const StackConfig& c) {
   std::vector<AgentBelief> beliefs;
   for (const AgentModel& a : c.agents) beliefs.emplace_back(a.name, a.hypotheses, c.prediction);
@@ -36,9 +27,8 @@ int BranchToFollow(const Plan& plan) {
 
 AutonomyStack::AutonomyStack(StackConfig config)
     : config_(std::move(config)),
-      horizon_{1.0 / config_.plan_rate_hz,
-               static_cast<int>(std::lround(config_.horizon_s * config_.plan_rate_hz))},
-      ticks_per_plan_(TicksPerPlan(config_.plan_rate_hz, config_.track_rate_hz)),
+      horizon_{1.0 / config_.rates.plan_rate_hz, static_cast<int>(config_.rates.HorizonSteps())},
+      ticks_per_plan_(TicksPerPlan(config_.rates)),
       estimator_(config_.start),
       beliefs_(MakeBeliefs(config_)),
       planner_(config_.planner_options),

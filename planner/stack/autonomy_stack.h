@@ -27,6 +27,7 @@
 #include "planner/predict/st_geometry.h"
 #include "planner/stack/ego_estimator.h"
 #include "planner/stack/problem_assembly.h"
+#include "planner/stack/stack_rates.h"
 
 namespace ddp::planner {
 
@@ -55,10 +56,8 @@ struct StackConfig {
   PlannerOptions planner_options;
   PredictionParams prediction;
   TrackingParams tracking;
-  double plan_rate_hz = 10.0;      ///< planning cycles per second
-  double track_rate_hz = 50.0;     ///< ticks per second (one Tick call each)
-  double horizon_s = 5.0;          ///< planning horizon (s)
-  EgoEstimate start;               ///< the ego's known start pose and speed
+  StackRates rates;   ///< planning and tracking rates, horizon
+  EgoEstimate start;  ///< the ego's known start pose and speed
 };
 
 /// The inputs of one tick: what the car can know at `now`.

@@ -25,16 +25,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Steps of the physics clock per control period; the rates must divide the timestep.
-int StepsPer(double rate_hz, double timestep, const char* what) {
-  const double ratio = 1.0 / (rate_hz * timestep);
-  const int n = static_cast<int>(std::lround(ratio));
-  if (n < 1 || std::abs(ratio - n) > 1e-6) {
-    throw std::invalid_argument(std::string(what) +
-                                " must be a whole number of physics steps (timestep " +
+// Physics steps per tracking tick: the tracking rate must divide the physics rate.
+int StepsPerTrack(double track_rate_hz, double timestep) {
+  const std::optional<int> n = planner::WholePeriods(1.0 / (track_rate_hz * timestep));
+  if (!n) {
+    throw std::invalid_argument("track rate must be a whole number of physics steps (timestep " +
                                 std::to_string(timestep) + " s)");
   }
-  return n;
+  return *n;
 }
 
 // Tracking ticks of a run of duration s at rate_hz, counted in 64 bits: an int overflowed at
@@ -69,9 +67,7 @@ planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
   c.prediction.observation_noise = sc.observation_noise.position;
   c.tracking.wheelbase = car.calibration.wheelbase;
   c.tracking.max_steering = car.calibration.max_steering_angle;
-  c.plan_rate_hz = opt.plan_rate_hz;
-  c.track_rate_hz = opt.track_rate_hz;
-  c.horizon_s = opt.horizon_s;
+  c.rates = opt.rates;
   const planner::Point2 p0 = sc.ego.path.PointAt(0.0);
   c.start.pose = {p0.x(), p0.y(), sc.ego.path.HeadingAt(0.0)};
   c.start.speed = sc.ego.speed;
@@ -111,8 +107,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   const auto wall_start = Clock::now();
   const CarConfig car = LoadCarConfig(models_dir / "car.yaml");
   World world(models_dir, sc.scene_file, sc.Bodies());
-  const int steps_per_track = StepsPer(opt.track_rate_hz, world.timestep(), "track rate");
-  StepsPer(opt.plan_rate_hz, 1.0 / opt.track_rate_hz, "plan rate");
+  const int steps_per_track = StepsPerTrack(opt.rates.track_rate_hz, world.timestep());
   const bool real_car = opt.bridge.real_car();
 
   // the world: agents on their true scripts from t = 0 (the first observation sees them
@@ -122,24 +117,25 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
     world.SetAgentMotion(i, DeviateMotion(sc.agents[i].Truth().Motion(), opt.truth_deviation));
   }
   world.Reset(config.start.pose, sc.ego.speed);
+  // before the link: rates that do not divide fail here, not after a handshake
+  planner::AutonomyStack stack(std::move(config));
   // the car: VESC frames to the emulator (or the real car), the bridge, the autonomy stack.
   // Lock-step runs keep the link on simulated time, so they stay deterministic.
   CarLink car_link(opt.bridge, car, world, LinkClock(opt.realtime, world, wall_start), opt.vesc);
   car_link.Connect();
   bridge::ActuatorBridge actuators(car.calibration, car_link.link());
-  planner::AutonomyStack stack(std::move(config));
   // what the twin measures: perception of the agents and of the ego, the metrics on the truth
   const std::uint64_t seed = opt.seed ? *opt.seed : sc.seed.value_or(0);
   AgentSensor sensor(sc.observation_noise, seed);
   LocalisationSettings localisation = sc.localisation;
   if (opt.perfect_localisation) localisation.perfect = true;
   LocalisationSensor localiser(localisation, seed);
-  MetricsRecorder metrics(RunIdentity(sc, opt, seed, localisation), opt.plan_rate_hz);
+  MetricsRecorder metrics(RunIdentity(sc, opt, seed, localisation), opt.rates.plan_rate_hz);
 
   const planner::Path& path = sc.ego.path;
   double s_start = 0.0, s_now = 0.0;
   std::optional<std::string> lost;
-  const std::int64_t total_tracks = TrackTicks(sc.duration, opt.track_rate_hz);
+  const std::int64_t total_tracks = TrackTicks(sc.duration, opt.rates.track_rate_hz);
   if (opt.on_step) opt.on_step(world, world.time());
   for (std::int64_t tick = 0; tick <= total_tracks; ++tick) {
     const double now = world.time();

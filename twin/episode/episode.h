@@ -15,6 +15,7 @@
 
 #include "planner/core/planning_problem.h"
 #include "planner/stack/autonomy_stack.h"
+#include "planner/stack/stack_rates.h"
 #include "twin/car/car_link.h"
 #include "twin/episode/run_metrics.h"
 #include "twin/scenario/scenario.h"
@@ -38,14 +39,14 @@ struct EpisodeOptions {
   /// Every agent plays its truth deviated (later, sooner, slower, faster than scripted); the
   /// planner's hypotheses stay as written (twin report's robustness section).
   TruthDeviation truth_deviation;
-  double plan_rate_hz = 10.0;      ///< planning cycles per simulated second
-  double track_rate_hz = 50.0;     ///< tracking ticks per simulated second
-  double horizon_s = 5.0;          ///< planning horizon (50 steps of 0.1 s)
+  /// The loop's clocks in simulated time (the stack's own: planning cycles and tracking
+  /// ticks per simulated second, the horizon).
+  planner::StackRates rates;
   /// Called after every planning cycle with the plan JSON (interfaces.md §2) and sim time.
   std::function<void(const nlohmann::json& plan, double t)> on_plan;
   /// Called after every tracking tick (50 Hz), once that tick's physics steps are done, with
   /// the world and its sim time: the seam for an off-screen renderer or recorder. A run makes
-  /// sim_time_s · track_rate_hz calls, the last at sim_time_s; none for the state at t = 0.
+  /// sim_time_s · rates.track_rate_hz calls, the last at sim_time_s; none for the state at t = 0.
   /// It runs inside the loop (before realtime pacing); the reference is valid during the call.
   std::function<void(const World& world, double t)> on_tick;
   /// Called after every tracking tick's stack update (before that tick's physics steps),

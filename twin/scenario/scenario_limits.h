@@ -14,6 +14,7 @@
 #include <cstddef>
 
 #include "planner/core/input_limits.h"
+#include "planner/stack/stack_rates.h"
 #include "twin/scenario/scenario.h"
 #include "twin/io/yaml_fields.h"
 
@@ -23,10 +24,13 @@ namespace ddp::twin {
 namespace scenario_limits {
 
 /// The most ST bands one agent's future puts on one cycle's problem: one per run of
-/// consecutive horizon samples its footprint blocks, at most ⌈(N+1)/2⌉ = 26 over the 51
-/// samples of the twin's 5 s horizon at 10 Hz (EpisodeOptions). Every cycle's problem must
-/// pass the planner's limits, or the run would stop mid-way on a planner field path.
-inline constexpr std::size_t kMaxBandsPerAgentFuture = 26;
+/// consecutive horizon samples its footprint blocks, at most ⌈(N+1)/2⌉ over the N+1 samples
+/// of the loop's horizon (planner::StackRates, which EpisodeOptions runs: 5 s at 10 Hz, 51
+/// samples, 26 bands). Every cycle's problem must pass the planner's limits, or the run
+/// would stop mid-way on a planner field path.
+inline constexpr std::size_t kMaxBandsPerAgentFuture =
+    (static_cast<std::size_t>(planner::StackRates{}.HorizonSteps()) + 2) / 2;
+static_assert(kMaxBandsPerAgentFuture == 26, "the limits below are documented for 26");
 /// Agents in one scenario (five_agents has 5). Each is a MuJoCo body and a belief per cycle;
 /// one joint future carries at most kMaxAgents × 26 = 832 obstacles, within
 /// planner::kMaxObstaclesPerFuture.

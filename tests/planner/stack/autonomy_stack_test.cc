@@ -90,7 +90,7 @@ TEST(AutonomyStack, ObservationsMoveTheBeliefs) {
 
 TEST(AutonomyStack, RejectsRatesThatDoNotDivide) {
   StackConfig c = Config(false);
-  c.plan_rate_hz = 15.0;
+  c.rates.plan_rate_hz = 15.0;
   EXPECT_THROW(AutonomyStack{c}, std::invalid_argument);
   c = Config(false);
   c.planner_options.solver = "no_such_backend";

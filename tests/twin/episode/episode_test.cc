@@ -240,7 +240,7 @@ TEST_F(EpisodeTest, OnTickIsCalledAfterEveryTrackingTick) {
   for (const double rate : {50.0, 100.0}) {
     std::vector<double> times;
     EpisodeOptions opt;
-    opt.track_rate_hz = rate;
+    opt.rates.track_rate_hz = rate;
     opt.on_tick = [&times](const World& w, double t) {
       EXPECT_DOUBLE_EQ(w.time(), t);
       times.push_back(t);
