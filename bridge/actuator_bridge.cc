@@ -26,20 +26,6 @@ std::optional<Odometry> ActuatorBridge::ReadOdometry() {
   return odometry_;
 }
 
-void ActuatorBridge::ResetPose(double x, double y, double yaw) {
-  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) {
-    throw std::invalid_argument("odometry reset pose must be finite");
-  }
-  reset_x_ = x;
-  reset_y_ = y;
-  reset_yaw_ = yaw;
-  if (odometry_) {
-    odometry_->x = x;
-    odometry_->y = y;
-    odometry_->yaw = yaw;
-  }
-}
-
 void ActuatorBridge::Integrate(const MotorTelemetry& telemetry) {
   Odometry next;
   next.stamp = telemetry.stamp;
@@ -47,10 +33,7 @@ void ActuatorBridge::Integrate(const MotorTelemetry& telemetry) {
   next.steering = SteeringFromServo(telemetry.servo, calibration_);
   next.yaw_rate = next.speed * std::tan(next.steering) / calibration_.wheelbase;
   if (!odometry_) {
-    // the first sample only anchors the time base: no interval to integrate over yet
-    next.x = reset_x_;
-    next.y = reset_y_;
-    next.yaw = reset_yaw_;
+    // the first sample only anchors the time base (at the frame's origin): no interval yet
     odometry_ = next;
     return;
   }

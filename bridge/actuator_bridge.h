@@ -23,13 +23,11 @@ class ActuatorBridge final {
   /// std::invalid_argument if the command is not finite.
   void Send(const DriveCommand& command);
 
-  /// Reads every pending telemetry sample in order and integrates the pose through each;
-  /// returns the odometry at the newest, or nothing if no sample was pending.
+  /// Reads every pending telemetry sample in order and integrates the pose through each, from
+  /// the origin of the odometry frame at the first; returns the odometry at the newest, or
+  /// nothing if no sample was pending.
   /// Throws std::runtime_error if a sample's stamp is older than the previous one's.
   std::optional<Odometry> ReadOdometry();
-
-  /// Places the odometry frame: the next samples integrate from this rear-axle pose.
-  void ResetPose(double x, double y, double yaw);
 
   /// The most recent odometry, or nothing before the first telemetry sample.
   const std::optional<Odometry>& last_odometry() const { return odometry_; }
@@ -44,9 +42,6 @@ class ActuatorBridge final {
   ActuatorLink& link_;
   std::optional<ActuatorTargets> targets_;
   std::optional<Odometry> odometry_;
-  double reset_x_ = 0.0;
-  double reset_y_ = 0.0;
-  double reset_yaw_ = 0.0;
 };
 
 }  // namespace ddp::bridge

@@ -1,9 +1,10 @@
 #pragma once
 
 /// @file
-/// The transport-level seam between the bridge and a motor controller. The VESC link
-/// implements it over protocol frames on a serial device; the twin's emulator implements
-/// it in process. Nothing above this interface knows which one it talks to.
+/// The seam between the bridge and a motor controller link. bridge::VescLink implements it
+/// over VESC frames on a Transport: the car's serial device, or (in the twin) a MemoryPipe or
+/// pty whose other end is the twin's VESC emulator, so every run speaks the byte protocol.
+/// Nothing above this interface knows which transport it talks to.
 
 #include <cstdint>
 #include <optional>
@@ -62,7 +63,7 @@ class ActuatorLink {
   /// The oldest telemetry sample not yet read, or nothing when none is pending.
   virtual std::optional<MotorTelemetry> PollTelemetry() = 0;
 
-  /// The link's state. A link without a failure mode (in process) is always ready.
+  /// The link's state. A link without a failure mode (a test double) is always ready.
   virtual LinkStatus Status() const { return {}; }
 };
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "bridge/in_process_link.h"
+#include "tests/bridge/in_process_link.h"
 
 namespace ddp::bridge {
 namespace {
@@ -64,14 +64,13 @@ TEST(ActuatorBridgeTest, ClampedSteeringIsWhatOdometryReports) {
 TEST(ActuatorBridgeTest, ForwardCommandMovesForwardAlongTheHeading) {
   InProcessLink link;
   ActuatorBridge bridge(AckermannCalibration{}, link);
-  bridge.ResetPose(2.0, 3.0, M_PI / 2);
   bridge.Send({1.0, 0.0});
   for (int k = 0; k <= 50; ++k) link.PublishTelemetry(EchoTargets(link, 0.02 * k));
   const Odometry odom = *bridge.ReadOdometry();
   EXPECT_DOUBLE_EQ(odom.speed, 1.0);
-  EXPECT_NEAR(odom.x, 2.0, 1e-12);
-  EXPECT_NEAR(odom.y, 4.0, 1e-12);
-  EXPECT_NEAR(odom.yaw, M_PI / 2, 1e-12);
+  EXPECT_NEAR(odom.x, 1.0, 1e-12);  // from the frame's origin, along its x axis
+  EXPECT_EQ(odom.y, 0.0);
+  EXPECT_EQ(odom.yaw, 0.0);
   EXPECT_NEAR(odom.stamp, 1.0, 1e-12);
 }
 
@@ -138,20 +137,6 @@ TEST(ActuatorBridgeTest, StampGoingBackwardsIsAnError) {
   link.PublishTelemetry(EchoTargets(link, 1.0));
   link.PublishTelemetry(EchoTargets(link, 0.5));
   EXPECT_THROW(bridge.ReadOdometry(), std::runtime_error);
-}
-
-TEST(ActuatorBridgeTest, ResetPoseMovesTheFrameMidRun) {
-  InProcessLink link;
-  ActuatorBridge bridge(AckermannCalibration{}, link);
-  bridge.Send({1.0, 0.0});
-  link.PublishTelemetry(EchoTargets(link, 0.0));
-  link.PublishTelemetry(EchoTargets(link, 1.0));
-  EXPECT_NEAR(bridge.ReadOdometry()->x, 1.0, 1e-12);
-  bridge.ResetPose(-5.0, 0.0, M_PI);
-  link.PublishTelemetry(EchoTargets(link, 2.0));
-  const Odometry odom = *bridge.ReadOdometry();
-  EXPECT_NEAR(odom.x, -6.0, 1e-12);
-  EXPECT_NEAR(odom.y, 0.0, 1e-12);
 }
 
 }  // namespace

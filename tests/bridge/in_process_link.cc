@@ -1,4 +1,4 @@
-#include "bridge/in_process_link.h"
+#include "tests/bridge/in_process_link.h"
 
 #include <stdexcept>
 

@@ -1,9 +1,10 @@
 #pragma once
 
 /// @file
-/// A lock-step, in-memory ActuatorLink: the stack sends targets and reads telemetry on one
-/// side; the world (the twin's motor emulator) reads the targets and publishes telemetry on
-/// the other. No threads and no clock, so a run through it is deterministic.
+/// A test double of an ActuatorLink, below the VESC protocol: a test sends targets and reads
+/// telemetry through the ActuatorBridge on one side, and plays the controller on the other
+/// (reads the targets, publishes telemetry). No bytes, threads or clock. The product never
+/// uses it: every twin run goes through bridge::VescLink and the byte codec.
 
 #include <cstddef>
 #include <cstdint>
@@ -21,17 +22,16 @@ class InProcessLink final : public ActuatorLink {
   /// otherwise); beyond that the oldest is dropped, as an overrun receive buffer loses data.
   explicit InProcessLink(std::size_t telemetry_capacity = 256);
 
-  // stack side
+  // bridge side
   /// Stores the targets as the latest and counts them.
   void SendTargets(const ActuatorTargets& targets) override;
   /// Oldest unread telemetry sample, first in first out.
   std::optional<MotorTelemetry> PollTelemetry() override;
 
-  // world side
+  // controller side (the test)
   /// The most recent targets sent, or nothing before the first send.
   std::optional<ActuatorTargets> LatestTargets() const { return latest_targets_; }
-  /// How many targets have been sent so far; the world compares it between its steps to
-  /// tell a fresh command from a stale one (to emulate the firmware's command timeout).
+  /// How many targets have been sent so far.
   std::uint64_t targets_sequence() const { return targets_sequence_; }
   /// Queues a telemetry sample for the stack to read.
   void PublishTelemetry(const MotorTelemetry& telemetry);
