@@ -76,14 +76,12 @@ void BM_PhysicsSteps(benchmark::State& state) {
   World world(models, models / "scenes" / "street.xml", {});
   const planner::Pose2 start{0.0, -0.3, 0.0};
   world.Reset(start, 1.5);
-  world.SetTargets(1.5, 0.0);
   int since_reset = 0;
   const auto begin = std::chrono::steady_clock::now();
   for (auto _ : state) {
     if (++since_reset == 10000) {  // 10 s at 1.5 m/s: stay on the street
       world.Reset(start, 1.5);
-      world.SetTargets(1.5, 0.0);
-      since_reset = 0;
+          since_reset = 0;
     }
     benchmark::DoNotOptimize(world.Step(1));
   }

@@ -109,7 +109,6 @@ void BM_Clip10s(benchmark::State& state) {
     rec.OnPhysicsStep(world->data(), world->time(), overlay);
     const int steps = static_cast<int>(std::lround(10.0 / world->timestep()));
     for (int k = 1; k <= steps; ++k) {
-      world->SetTargets(2.0, 0.0);
       world->Step(1);
       if (k % 10 == 0) {  // the 50 Hz tick: speed trace and plan overlays move with the car
         overlay = testing::MakeTestOverlay(world->Ego().pose.x);

@@ -217,18 +217,9 @@ void World::PlaceCar(const planner::Pose2& pose, double speed, double steering) 
   // free-joint angular velocity is in the body frame: the kinematic yaw rate v tanδ / L
   d->qvel[vadr + 5] = speed * std::tan(delta) / wheelbase_;
   for (const int j : wheel_joints_) d->qvel[m->jnt_dofadr[j]] = speed / rolling_radius_;
-  SetTargets(speed, delta);
-}
-
-void World::SetTargets(double wheel_speed, double steering) {
-  if (!std::isfinite(wheel_speed) || !std::isfinite(steering)) {
-    throw std::invalid_argument("World::SetTargets: targets must be finite");
-  }
-  const mjtNum* r = model_->actuator_ctrlrange;
-  data_->ctrl[drive_act_] = std::clamp(wheel_speed, r[2 * drive_act_], r[2 * drive_act_ + 1]);
-  data_->ctrl[steer_act_] = std::clamp(steering, r[2 * steer_act_], r[2 * steer_act_ + 1]);
-  model_->actuator_forcerange[2 * drive_act_] = -drive_force_limit_;
-  model_->actuator_forcerange[2 * drive_act_ + 1] = drive_force_limit_;
+  // the actuators hold the placed state: rolling on at speed with the full current limit
+  SetDrive(speed, drive_force_limit_);
+  SetSteering(delta);
 }
 
 void World::SetDrive(double wheel_speed, double max_force) {

@@ -2,8 +2,9 @@
 
 /// @file
 /// The physical world of a run: the MuJoCo model (car + scene + agent bodies, immutable once
-/// loaded) and its state (mutable). A runner resets it, sets the car's actuator targets, steps
-/// it, reads the ego's state, and learns which agents touched the ego and how close they came.
+/// loaded) and its state (mutable). A runner resets it, sets the car's actuators (SetDrive,
+/// SetSteering: what the VESC emulator drives), steps it, reads the ego's state, and learns
+/// which agents touched the ego and how close they came.
 
 #include <mujoco/mujoco.h>
 
@@ -65,10 +66,6 @@ class World final {
   /// holding both; scripted agents go to their t = 0 pose.
   void Reset(const planner::Pose2& pose, double speed, double steering = 0.0);
 
-  /// Actuator targets: wheel surface speed (m/s, the VESC speed loop's set point) and steering
-  /// angle (rad, the servo's set point); each is clamped to its actuator's range.
-  void SetTargets(double wheel_speed, double steering);
-
   /// Puts the car at pose (rear axle, resting height) rolling at speed with steering, now,
   /// without touching time or agents: a real car's estimated pose mirrored into the world, so
   /// contacts and clearances are computed against virtual agents.
@@ -78,7 +75,7 @@ class World final {
   /// tractive force capped at `max_force` (N, clamped to [0, the model's motor current
   /// limit]). A cap of 0 lets the car coast; set point 0 with a cap brakes with that force
   /// (SET_CURRENT_BRAKE); a set point beyond reach with a cap pushes with that force
-  /// (SET_CURRENT). SetTargets restores the model's cap.
+  /// (SET_CURRENT). Reset and PlaceEgo restore the model's cap.
   void SetDrive(double wheel_speed, double max_force);
   /// Sets only the steering servo's set point (rad, clamped).
   void SetSteering(double steering);

@@ -23,7 +23,6 @@ inline std::unique_ptr<World> MakeTestWorld() {
   world->Reset({-2.0, -0.3, 0.0}, 2.0);
   world->SetAgentPose(0, {1.5, 0.75, -1.5707963});
   world->SetAgentPose(1, {6.0, 0.3, 3.14159265});
-  world->SetTargets(2.0, 0.0);
   world->Step(100);  // 0.2 s: rolling, wheels turned
   return world;
 }

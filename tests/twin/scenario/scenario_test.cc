@@ -359,7 +359,6 @@ TEST_P(ShippedScenarioTest, LoadsAndEveryFutureIsPlayable) {
   // agents do not start on top of the ego
   w.Reset({start.x(), start.y(), s.ego.path.HeadingAt(0.0)}, s.ego.speed);
   for (int i = 0; i < w.agent_count(); ++i) EXPECT_GT(w.Clearance(i), 0.5) << s.agents[i].name;
-  w.SetTargets(s.ego.speed, 0.0);
   const StepReport r = w.Step(200);
   EXPECT_FALSE(r.AnyContact());
 }

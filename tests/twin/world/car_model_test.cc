@@ -52,7 +52,7 @@ double ModelBrakingDistance(double v0) {
 // Distance the car rolls from speed v0 with the speed target at 0 (the brake of the speed loop)
 double MeasureBrakingDistance(World& w, double v0) {
   w.Reset({0.0, -0.3, 0.0}, v0);
-  w.SetTargets(0.0, 0.0);
+  w.SetDrive(0.0, w.drive_force_limit());  // the speed loop brakes toward 0
   const double x0 = w.Ego().pose.x;
   for (int k = 0; k < Steps(w, 2.0) && w.Ego().speed > 1e-3; ++k) w.Step(1);
   return w.Ego().pose.x - x0;
@@ -61,7 +61,7 @@ double MeasureBrakingDistance(World& w, double v0) {
 TEST_F(CarModelTest, TopSpeedIsTheErpmLimitLessTheRollingRadiusLoss) {
   World w = MakeWorld();
   w.Reset({-20.0, -0.3, 0.0}, 0.0);
-  w.SetTargets(100.0, 0.0);  // clamped to the ERPM limit's surface speed
+  w.SetDrive(100.0, w.drive_force_limit());  // clamped to the ERPM limit's surface speed
   w.Step(Steps(w, 2.5));
   const EgoTruth e = w.Ego();
   // the loop holds ω·r at the limit; the car moves at ω·r_eff (tyre compression)
@@ -76,7 +76,7 @@ TEST_F(CarModelTest, TopSpeedIsTheErpmLimitLessTheRollingRadiusLoss) {
 TEST_F(CarModelTest, AccelerationIsForceLimited) {
   World w = MakeWorld();
   w.Reset({0.0, -0.3, 0.0}, 0.0);
-  w.SetTargets(3.0, 0.0);
+  w.SetDrive(3.0, w.drive_force_limit());
   w.Step(Steps(w, 0.2));  // saturated all along: 0.2 s · 6.07 m/s² ≈ 1.2 m/s < 3 − F/kv
   const double m_eff = kMass + 4.0 * kWheelInertia / (kRadius * kRadius);
   const double expected = kForceLimit / m_eff * 0.2;
@@ -111,7 +111,8 @@ TEST_F(CarModelTest, BrakingDistanceConvergesWithTimestep) {
 TEST_F(CarModelTest, TurningRadiusAtFullLockIsKinematic) {
   World w = MakeWorld();
   w.Reset({0.0, -0.3, 0.0}, 0.0);
-  w.SetTargets(1.0, 1.0);  // clamped to the servo range 0.4189
+  w.SetDrive(1.0, w.drive_force_limit());
+  w.SetSteering(1.0);  // clamped to the servo range 0.4189
   w.Step(Steps(w, 3.0));
   const EgoTruth e = w.Ego();
   const double radius = e.speed / e.yaw_rate;
@@ -125,7 +126,7 @@ TEST_F(CarModelTest, TurningRadiusAtFullLockIsKinematic) {
 TEST_F(CarModelTest, TurnsRightAsMirrorOfLeft) {
   World w = MakeWorld();
   w.Reset({0.0, 0.0, 0.0}, 1.0);
-  w.SetTargets(1.0, -0.2);
+  w.SetSteering(-0.2);  // rolling at 1 m/s since Reset
   w.Step(Steps(w, 2.0));
   const EgoTruth e = w.Ego();
   EXPECT_LT(e.yaw_rate, 0.0);
@@ -135,7 +136,7 @@ TEST_F(CarModelTest, TurnsRightAsMirrorOfLeft) {
 TEST_F(CarModelTest, SteeringSlewsAtTheServoRate) {
   World w = MakeWorld();
   w.Reset({0.0, -0.3, 0.0}, 0.0);
-  w.SetTargets(0.0, kMaxSteer);
+  w.SetSteering(kMaxSteer);
   double t_lo = -1.0, t_hi = -1.0;
   for (int k = 0; k < Steps(w, 0.5); ++k) {
     w.Step(1);
@@ -154,9 +155,10 @@ TEST_F(CarModelTest, HardManoeuvresRaiseNoWarnings) {
   // top speed into full lock: the car slides (μg < v²/R) but the simulation stays sound
   World w = MakeWorld();
   w.Reset({0.0, -0.3, 0.0}, 5.0);
-  w.SetTargets(5.0, kMaxSteer);
+  w.SetSteering(kMaxSteer);  // rolling at 5 m/s since Reset
   w.Step(Steps(w, 1.0));
-  w.SetTargets(0.0, -kMaxSteer);
+  w.SetDrive(0.0, w.drive_force_limit());
+  w.SetSteering(-kMaxSteer);
   w.Step(Steps(w, 1.0));
   const EgoTruth e = w.Ego();
   EXPECT_TRUE(std::isfinite(e.pose.x) && std::isfinite(e.speed));

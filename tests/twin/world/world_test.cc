@@ -91,10 +91,13 @@ TEST_F(WorldTest, ResetWithSteeringStartsOnTheArc) {
 TEST_F(WorldTest, TargetsAreClampedToTheActuatorRanges) {
   World w(Models(), Scene("street"), {});
   w.Reset({0.0, -0.3, 0.0}, 0.0);
-  w.SetTargets(50.0, -2.0);
+  w.SetDrive(50.0, 2.0 * w.drive_force_limit());
+  w.SetSteering(-2.0);
   EXPECT_DOUBLE_EQ(w.data().ctrl[0], 5.039);
   EXPECT_DOUBLE_EQ(w.data().ctrl[1], -0.4189);
-  EXPECT_THROW(w.SetTargets(std::nan(""), 0.0), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(w.model().actuator_forcerange[1], w.drive_force_limit());
+  EXPECT_THROW(w.SetDrive(std::nan(""), 1.0), std::invalid_argument);
+  EXPECT_THROW(w.SetSteering(std::nan("")), std::invalid_argument);
 }
 
 TEST_F(WorldTest, DetectsAPedestrianInTheCarsWay) {
@@ -253,7 +256,8 @@ TEST(WorldWarningTest, InstabilityEndsTheRunWithAPhysicsWarning) {
   try {
     World w(ModelsDir(), ModelsDir() / "scenes" / "street.xml", {}, options);
     w.Reset({0.0, -0.3, 0.0}, 5.0);
-    w.SetTargets(-5.0, 0.4189);
+    w.SetDrive(-5.0, w.drive_force_limit());
+    w.SetSteering(0.4189);
     for (int k = 0; k < 400; ++k) w.Step(1);
   } catch (const PhysicsWarning& e) {
     warned = true;
