@@ -34,7 +34,7 @@ std::string BridgeSpec::ToString() const {
 
 CarLink::CarLink(const BridgeSpec& spec, const CarConfig& car, World& world,
                  bridge::VescLink::Clock clock, const VescEmulatorOptions& emulator)
-    : spec_(spec), clock_(std::move(clock)) {
+    : spec_(spec), world_(world), clock_(std::move(clock)) {
   bridge::VescLinkOptions lo;
   lo.erpm_at_rest = car.calibration.speed_to_erpm_offset;
   bridge::Transport* car_end = nullptr;
@@ -63,9 +63,13 @@ CarLink::CarLink(const BridgeSpec& spec, const CarConfig& car, World& world,
     emulator_ = std::make_unique<VescEmulator>(car.hardware, *emulator_end_, world, emulator);
   }
   link_ = std::make_unique<bridge::VescLink>(*car_end, clock_, lo);
+  bridge_ = std::make_unique<bridge::ActuatorBridge>(car.calibration, *link_);
+  if (emulator_) world_.SetController([this](double now) { StepEmulator(now); });
 }
 
-CarLink::~CarLink() = default;
+CarLink::~CarLink() {
+  if (emulator_) world_.SetController(nullptr);
+}
 
 void CarLink::Connect() {
   // lock-step: the emulator answers within the same instant; a real controller has the
@@ -90,17 +94,14 @@ void CarLink::Connect() {
                          ": the controller does not answer FW_VERSION");
 }
 
-void CarLink::BeforePhysicsStep(double now) {
-  if (!emulator_) return;
+void CarLink::StepEmulator(double now) {
   // a pty delivers asynchronously (the kernel's flip buffer): give the frames a moment
   if (pty_ && sent_) emulator_end_->WaitReadable(0.005);
   sent_ = false;
   emulator_->Apply(now);
 }
 
-void CarLink::AfterSend() { sent_ = true; }
-
-void CarLink::BeforeRead() {
+std::optional<bridge::DriveCommand> CarLink::Tick(const Decide& decide) {
   // the 50 Hz GET_VALUES poll goes out now and, as a VESC answers within a millisecond or
   // two, the reply is read in the same tick: odometry describes the car at this tick
   link_->Service();
@@ -109,6 +110,11 @@ void CarLink::BeforeRead() {
     emulator_->Apply(clock_());
   }
   if (serial_) serial_->WaitReadable(emulator_ ? 0.005 : 0.002);
+  const std::optional<bridge::DriveCommand> command = decide(bridge_->ReadOdometry());
+  if (!command) return std::nullopt;
+  bridge_->Send(*command);
+  sent_ = true;
+  return command;
 }
 
 }  // namespace ddp::twin

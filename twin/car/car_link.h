@@ -7,13 +7,18 @@
 ///                  path end to end (rehearsal);
 ///   serial:PATH  — the real car's VESC on a serial device; the twin then only mirrors the
 ///                  car's estimated pose among virtual agents.
-/// It owns the transports, the bridge::VescLink (the ActuatorLink the stack's bridge drives)
-/// and, for memory and pty, the emulator; it does the start-up handshake (FW_VERSION).
+/// It owns the transports, the bridge::VescLink, the bridge::ActuatorBridge the stack's
+/// commands go out through and, for memory and pty, the emulator, which it sets as the world's
+/// controller: the emulator steps with the physics, so a tick is one call (Tick).
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "bridge/actuator_bridge.h"
+#include "bridge/drive_command.h"
 #include "bridge/memory_pipe.h"
 #include "bridge/pty_transport.h"
 #include "bridge/serial_transport.h"
@@ -47,8 +52,9 @@ class BridgeSetupError : public std::runtime_error {
 class CarLink final {
  public:
   /// Opens the transports and the link; `clock` is the link's time (sim time in lock-step,
-  /// a steady clock with --realtime). For memory and pty the emulator drives `world`.
-  /// Throws BridgeSetupError.
+  /// a steady clock with --realtime). For memory and pty the emulator drives `world`, as its
+  /// controller (World::SetController) until the link goes. Throws BridgeSetupError,
+  /// std::invalid_argument for a bad calibration.
   CarLink(const BridgeSpec& spec, const CarConfig& car, World& world, bridge::VescLink::Clock clock,
           const VescEmulatorOptions& emulator = {});
   ~CarLink();
@@ -60,25 +66,33 @@ class CarLink final {
   /// Throws BridgeSetupError naming --bridge when it does not answer.
   void Connect();
 
-  /// Before each physics step: the emulator's turn (nothing for a real car).
-  void BeforePhysicsStep(double now);
-  /// After the bridge sent a tick's frames (over a pty the emulator then waits for them).
-  void AfterSend();
-  /// Before reading odometry: the link's poll goes out and the emulator answers it (over a
-  /// pty, waiting briefly for the kernel to deliver), so the tick reads fresh telemetry.
-  void BeforeRead();
+  /// Turns a tick's odometry (if a sample arrived) into its command, or nothing to send none.
+  using Decide =
+      std::function<std::optional<bridge::DriveCommand>(const std::optional<bridge::Odometry>&)>;
+  /// One tracking tick of the car, the episode's one call: the link's poll goes out and the
+  /// car answers it (the emulator at once; over a pty or a serial line within a few ms of
+  /// wall time), so the odometry `decide` gets describes the car now; the command it returns
+  /// goes out (the emulator acts on it at the next physics step). Returns that command.
+  /// Throws bridge::LinkLostError once the link is down.
+  std::optional<bridge::DriveCommand> Tick(const Decide& decide);
 
   bridge::VescLink& link() { return *link_; }
   VescEmulator* emulator() { return emulator_.get(); }
   const BridgeSpec& spec() const { return spec_; }
 
  private:
+  // the world's controller: the emulator's physics step (over a pty, after a send, it first
+  // waits for the frames)
+  void StepEmulator(double now);
+
   BridgeSpec spec_;
+  World& world_;
   bridge::VescLink::Clock clock_;
   std::unique_ptr<bridge::MemoryPipe> pipe_;
   std::unique_ptr<bridge::PtyTransport> pty_;        // the emulator's end (pty master)
   std::unique_ptr<bridge::SerialTransport> serial_;  // the car's end (device or pty slave)
   std::unique_ptr<bridge::VescLink> link_;
+  std::unique_ptr<bridge::ActuatorBridge> bridge_;
   std::unique_ptr<VescEmulator> emulator_;
   bridge::Transport* emulator_end_ = nullptr;
   bool sent_ = false;

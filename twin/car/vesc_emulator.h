@@ -34,9 +34,10 @@ class VescEmulator final {
   VescEmulator(const CarHardware& hardware, bridge::Transport& transport, World& world,
                const VescEmulatorOptions& options = {});
 
-  /// One physics step of the controller (call before each World::Step): the motor's values
-  /// for the next GET_VALUES reply, the frames that arrived, and the actuator inputs of the
-  /// command in force. False once the transport has failed.
+  /// One step of the controller at `now`: the motor's values for the next GET_VALUES reply,
+  /// the frames that arrived, and the actuator inputs of the command in force. CarLink calls
+  /// it as the world's controller (before each physics step) and when a poll goes out.
+  /// False once the transport has failed.
   bool Apply(double now);
 
   /// Whether the firmware's command timeout has stopped the motor.

@@ -1,22 +1,25 @@
 #include "twin/episode/episode.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
-#include "bridge/actuator_bridge.h"
+#include "bridge/drive_command.h"
+#include "bridge/vesc_link.h"
 #include "planner/io/plan_json.h"
 #include "planner/stack/autonomy_stack.h"
-#include "twin/sense/agent_sensor.h"
+#include "planner/stack/stack_rates.h"
 #include "twin/car/car_config.h"
 #include "twin/car/car_link.h"
-#include "twin/sense/localisation_sensor.h"
+#include "twin/episode/ego_source.h"
 #include "twin/episode/metrics_recorder.h"
-#include "twin/car/vesc_emulator.h"
+#include "twin/sense/agent_sensor.h"
 #include "twin/world/world.h"
 
 namespace ddp::twin {
@@ -77,16 +80,14 @@ planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
 
 // What identifies a run in its metrics: scenario, planner, truth, seed, bridge and estimate.
 RunMetrics RunIdentity(const Scenario& sc, const EpisodeOptions& opt, std::uint64_t seed,
-                       const LocalisationSettings& localisation) {
+                       const EgoSource& ego) {
   RunMetrics id;
   id.scenario = sc.name;
   id.planner = planner::ToString(opt.planner);
   id.truth = sc.TruthMap();
   id.seed = seed;
   id.bridge = opt.bridge.ToString();
-  // a real car has no twin truth to localise from: odometry from the surveyed start pose
-  id.estimate = opt.bridge.real_car() ? "odometry from the start pose"
-                                      : "odometry + localisation (" + localisation.Describe() + ")";
+  id.estimate = ego.Describe();
   for (const ScenarioAgent& a : sc.agents) id.margins_m[a.name] = a.margin;
   return id;
 }
@@ -108,7 +109,6 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   const CarConfig car = LoadCarConfig(models_dir / "car.yaml");
   World world(models_dir, sc.scene_file, sc.Bodies());
   const int steps_per_track = StepsPerTrack(opt.rates.track_rate_hz, world.timestep());
-  const bool real_car = opt.bridge.real_car();
 
   // the world: agents on their true scripts from t = 0 (the first observation sees them
   // there), the ego at the start of its path
@@ -123,60 +123,56 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   // Lock-step runs keep the link on simulated time, so they stay deterministic.
   CarLink car_link(opt.bridge, car, world, LinkClock(opt.realtime, world, wall_start), opt.vesc);
   car_link.Connect();
-  bridge::ActuatorBridge actuators(car.calibration, car_link.link());
   // what the twin measures: perception of the agents and of the ego, the metrics on the truth
   const std::uint64_t seed = opt.seed ? *opt.seed : sc.seed.value_or(0);
   AgentSensor sensor(sc.observation_noise, seed);
   LocalisationSettings localisation = sc.localisation;
   if (opt.perfect_localisation) localisation.perfect = true;
-  LocalisationSensor localiser(localisation, seed);
-  MetricsRecorder metrics(RunIdentity(sc, opt, seed, localisation), opt.rates.plan_rate_hz);
+  const std::unique_ptr<EgoSource> ego =
+      MakeEgoSource(opt.bridge.real_car(), sc.ego.path, localisation, seed);
+  MetricsRecorder metrics(RunIdentity(sc, opt, seed, *ego), opt.rates.plan_rate_hz);
 
-  const planner::Path& path = sc.ego.path;
   double s_start = 0.0, s_now = 0.0;
   std::optional<std::string> lost;
   const std::int64_t total_tracks = TrackTicks(sc.duration, opt.rates.track_rate_hz);
   if (opt.on_step) opt.on_step(world, world.time());
   for (std::int64_t tick = 0; tick <= total_tracks; ++tick) {
     const double now = world.time();
-    car_link.BeforeRead();
-    planner::TickInput in{now, std::nullopt, std::nullopt, {}};
+    EgoTruth truth;
+    // the car's half of the tick: its odometry in, the stack's command out (none: the end)
+    const auto decide = [&](const std::optional<bridge::Odometry>& odometry)
+        -> std::optional<bridge::DriveCommand> {
+      truth = world.Ego();
+      const EgoSource::Reading reading = ego->Sense(now, truth, stack.watch());
+      s_now = reading.s;
+      if (tick == 0) s_start = s_now;
+      if (s_now >= sc.ego.goal) {
+        metrics.OnGoal(now);
+        return std::nullopt;
+      }
+      if (tick == total_tracks) return std::nullopt;
+      planner::TickInput in{now, reading.localisation, odometry, {}};
+      if (stack.PlansThisTick()) in.observations = sensor.ObserveAll(world);
+      const bridge::DriveCommand cmd = stack.Tick(in);
+      if (opt.on_stack) opt.on_stack(stack, now);
+      return cmd;
+    };
+    std::optional<bridge::DriveCommand> cmd;
     try {
-      in.odometry = actuators.ReadOdometry();
+      cmd = car_link.Tick(decide);
     } catch (const bridge::LinkLostError& e) {
       lost = e.status().reason;
       break;
     }
-    const EgoTruth truth = world.Ego();
-    if (!real_car) in.localisation = localiser.Observe(now, truth.pose);
-    // progress: the physics' truth in the twin; the car's own estimate on a real car
-    s_now = real_car ? stack.watch().ego_s : path.Project({truth.pose.x, truth.pose.y}).s;
-    if (tick == 0) s_start = real_car ? 0.0 : s_now;
-    if (s_now >= sc.ego.goal) {
-      metrics.OnGoal(now);
-      break;
-    }
-    if (tick == total_tracks) break;
-
-    if (stack.PlansThisTick()) in.observations = sensor.ObserveAll(world);
-    const bridge::DriveCommand cmd = stack.Tick(in);
-    if (opt.on_stack) opt.on_stack(stack, now);
-    try {
-      actuators.Send(cmd);
-    } catch (const bridge::LinkLostError& e) {
-      lost = e.status().reason;
-      break;
-    }
-    car_link.AfterSend();
+    if (!cmd) break;
     if (stack.watch().planned) {
       const planner::StackWatch& w = stack.watch();
       metrics.OnPlan(w.plan, now, truth.speed);
       if (opt.on_plan) opt.on_plan(planner::PlanToJson(w.plan), now);
     }
-    // a real car: the world shows it where the stack believes it is, among virtual agents
-    if (real_car) world.PlaceEgo(stack.watch().ego.pose, stack.watch().ego.speed, cmd.steering);
+    ego->Mirror(world, stack.watch(), cmd->steering);
+    // the emulated car steps with the physics (the world's controller)
     for (int k = 0; k < steps_per_track; ++k) {
-      car_link.BeforePhysicsStep(world.time());
       metrics.OnStep(world.Step(1));
       if (opt.on_step) opt.on_step(world, world.time());
     }

@@ -283,6 +283,10 @@ void World::SetAgentMotion(int agent, planner::AgentMotion motion) {
   ThrowOnPhysicsWarning(*data_);
 }
 
+void World::SetController(std::function<void(double time)> controller) {
+  controller_ = std::move(controller);
+}
+
 StepReport World::Step(int steps) {
   if (steps < 0) throw std::invalid_argument("World::Step: steps must be >= 0");
   const mjModel* m = model_.get();
@@ -291,6 +295,7 @@ StepReport World::Step(int steps) {
   report.first_contact.assign(agents_.size(), std::nullopt);
   report.min_clearance.assign(agents_.size(), std::numeric_limits<double>::infinity());
   for (int k = 0; k < steps; ++k) {
+    if (controller_) controller_(d->time);
     // step2 integrates the state step1 evaluated; step1 then evaluates the new state, so
     // kinematics and contacts always describe the current time
     try {

@@ -3,12 +3,14 @@
 /// @file
 /// The physical world of a run: the MuJoCo model (car + scene + agent bodies, immutable once
 /// loaded) and its state (mutable). A runner resets it, sets the car's actuators (SetDrive,
-/// SetSteering: what the VESC emulator drives), steps it, reads the ego's state, and learns
-/// which agents touched the ego and how close they came.
+/// SetSteering: what the VESC emulator drives), steps it (with a controller stepped before
+/// each physics step, if one is set), reads the ego's state, and learns which agents touched
+/// the ego and how close they came.
 
 #include <mujoco/mujoco.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -92,7 +94,13 @@ class World final {
   /// at PoseAt(0) by Reset.
   void SetAgentMotion(int agent, planner::AgentMotion motion);
 
-  /// Advances `steps` physics steps (moving scripted agents first in each). Throws
+  /// The car's controller, stepped with the physics: called before each physics step with
+  /// the time of the state it steps from (the twin's VESC emulator; as a simulator steps its
+  /// sim driver, so no loop interleaves its calls with the steps). Empty for none; whoever
+  /// sets one clears it before it goes out of scope.
+  void SetController(std::function<void(double time)> controller);
+
+  /// Advances `steps` physics steps (the controller, then scripted agents, first in each). Throws
   /// PhysicsWarning the step MuJoCo flags a warning (instability, full contact buffer, NaN),
   /// PhysicsUnstable (twin/world/physics_guard.h) the step the car leaves physical bounds.
   StepReport Step(int steps);
@@ -148,6 +156,7 @@ class World final {
   std::unique_ptr<mjData, DataDeleter> data_;
   std::vector<AgentBody> agents_;
   std::vector<std::optional<planner::AgentMotion>> motions_;
+  std::function<void(double)> controller_;
   std::vector<planner::Pose2> agent_poses_;
   std::vector<int> geom_agent_;  // per geom: agent index, or -1
   std::vector<bool> geom_ego_;   // per geom: part of the ego car

@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
+#include "bridge/drive_command.h"
 #include "bridge/vesc_commands.h"
 #include "bridge/vesc_decoder.h"
 #include "bridge/vesc_firmware_model.h"
@@ -47,19 +49,26 @@ TEST_F(CarLinkTest, MemoryAndPtyHandshakeAndCarryTelemetry) {
     link.Connect();
     ASSERT_EQ(link.link().Status().state, bridge::LinkState::kReady) << kind;
     ASSERT_TRUE(link.link().firmware()) << kind;
-    int samples = 0;
+    int with_odometry = 0;
+    std::optional<bridge::Odometry> last;
     for (int tick = 0; tick < 25; ++tick) {
-      link.BeforeRead();
-      while (link.link().PollTelemetry()) ++samples;
-      link.link().SendTargets({ErpmForSurfaceSpeed(car_.hardware, 1.0), 0.5304});
-      link.AfterSend();
-      for (int k = 0; k < 10; ++k) {
-        link.BeforePhysicsStep(world.time());
-        world.Step(1);
-      }
+      const auto sent = link.Tick([&](const std::optional<bridge::Odometry>& odometry) {
+        if (odometry) ++with_odometry;
+        last = odometry;
+        return std::optional<bridge::DriveCommand>({1.0, 0.0});
+      });
+      ASSERT_TRUE(sent) << kind;
+      // the emulator is the world's controller: it acts on the command as the physics steps
+      world.Step(10);
     }
-    EXPECT_GE(samples, 23) << kind;  // one GET_VALUES reply per 50 Hz tick
+    EXPECT_GE(with_odometry, 23) << kind;  // one GET_VALUES reply per 50 Hz tick
     EXPECT_NEAR(world.Ego().wheel_speed, 1.0, 0.1) << kind;
+    ASSERT_TRUE(last) << kind;
+    EXPECT_NEAR(last->speed, 1.0, 0.1) << kind;  // the emulator's ERPM, through the codec
+    // a tick that decides to send nothing sends nothing (the run is over)
+    EXPECT_FALSE(link.Tick([](const std::optional<bridge::Odometry>&) {
+      return std::optional<bridge::DriveCommand>();
+    })) << kind;
   }
 }
 

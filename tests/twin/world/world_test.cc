@@ -6,6 +6,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "tests/twin/mujoco_test_fixture.h"
 #include "twin/world/mujoco_errors.h"
@@ -98,6 +99,25 @@ TEST_F(WorldTest, TargetsAreClampedToTheActuatorRanges) {
   EXPECT_DOUBLE_EQ(w.model().actuator_forcerange[1], w.drive_force_limit());
   EXPECT_THROW(w.SetDrive(std::nan(""), 1.0), std::invalid_argument);
   EXPECT_THROW(w.SetSteering(std::nan("")), std::invalid_argument);
+}
+
+TEST_F(WorldTest, TheControllerIsSteppedBeforeEveryPhysicsStep) {
+  World w(Models(), Scene("street"), {});
+  w.Reset({0.0, -0.3, 0.0}, 0.0);
+  std::vector<double> times;
+  w.SetController([&](double t) {
+    times.push_back(t);
+    if (times.size() == 2) w.SetDrive(1.0, w.drive_force_limit());  // acts on the next step
+  });
+  w.Step(1);
+  EXPECT_EQ(w.data().ctrl[0], 0.0);
+  w.Step(2);
+  EXPECT_EQ(w.data().ctrl[0], 1.0);
+  ASSERT_EQ(times.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(times[k], k * w.timestep()) << k;
+  w.SetController(nullptr);
+  w.Step(1);
+  EXPECT_EQ(times.size(), 3u);
 }
 
 TEST_F(WorldTest, DetectsAPedestrianInTheCarsWay) {
