@@ -2,12 +2,15 @@
 
 /// @file
 /// The physical world of a run: the MuJoCo model (car + scene + agent bodies, immutable once
-/// loaded) and its state (mutable). A runner resets it, sets the car's actuator targets, steps
-/// it, reads the ego's state, and learns which agents touched the ego and how close they came.
+/// loaded) and its state (mutable). A runner resets it, sets the car's actuators (SetDrive,
+/// SetSteering: what the VESC emulator drives), steps it (with a controller stepped before
+/// each physics step, if one is set), reads the ego's state, and learns which agents touched
+/// the ego and how close they came.
 
 #include <mujoco/mujoco.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,10 +68,6 @@ class World final {
   /// holding both; scripted agents go to their t = 0 pose.
   void Reset(const planner::Pose2& pose, double speed, double steering = 0.0);
 
-  /// Actuator targets: wheel surface speed (m/s, the VESC speed loop's set point) and steering
-  /// angle (rad, the servo's set point); each is clamped to its actuator's range.
-  void SetTargets(double wheel_speed, double steering);
-
   /// Puts the car at pose (rear axle, resting height) rolling at speed with steering, now,
   /// without touching time or agents: a real car's estimated pose mirrored into the world, so
   /// contacts and clearances are computed against virtual agents.
@@ -78,7 +77,7 @@ class World final {
   /// tractive force capped at `max_force` (N, clamped to [0, the model's motor current
   /// limit]). A cap of 0 lets the car coast; set point 0 with a cap brakes with that force
   /// (SET_CURRENT_BRAKE); a set point beyond reach with a cap pushes with that force
-  /// (SET_CURRENT). SetTargets restores the model's cap.
+  /// (SET_CURRENT). Reset and PlaceEgo restore the model's cap.
   void SetDrive(double wheel_speed, double max_force);
   /// Sets only the steering servo's set point (rad, clamped).
   void SetSteering(double steering);
@@ -95,7 +94,13 @@ class World final {
   /// at PoseAt(0) by Reset.
   void SetAgentMotion(int agent, planner::AgentMotion motion);
 
-  /// Advances `steps` physics steps (moving scripted agents first in each). Throws
+  /// The car's controller, stepped with the physics: called before each physics step with
+  /// the time of the state it steps from (the twin's VESC emulator; as a simulator steps its
+  /// sim driver, so no loop interleaves its calls with the steps). Empty for none; whoever
+  /// sets one clears it before it goes out of scope.
+  void SetController(std::function<void(double time)> controller);
+
+  /// Advances `steps` physics steps (the controller, then scripted agents, first in each). Throws
   /// PhysicsWarning the step MuJoCo flags a warning (instability, full contact buffer, NaN),
   /// PhysicsUnstable (twin/world/physics_guard.h) the step the car leaves physical bounds.
   StepReport Step(int steps);
@@ -151,6 +156,7 @@ class World final {
   std::unique_ptr<mjData, DataDeleter> data_;
   std::vector<AgentBody> agents_;
   std::vector<std::optional<planner::AgentMotion>> motions_;
+  std::function<void(double)> controller_;
   std::vector<planner::Pose2> agent_poses_;
   std::vector<int> geom_agent_;  // per geom: agent index, or -1
   std::vector<bool> geom_ego_;   // per geom: part of the ego car
