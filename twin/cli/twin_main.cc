@@ -26,7 +26,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,17 +34,18 @@
 #include "twin/clip/clip_session.h"
 #include "twin/episode/episode.h"
 #include "twin/io/model_paths.h"
-#include "twin/world/mujoco_errors.h"
+#include "twin/io/number_format.h"
 #include "twin/io/output_files.h"
-#include "twin/world/physics_guard.h"
+#include "twin/io/shard_spec.h"
+#include "twin/io/yaml_fields.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
 #include "twin/report/report_command.h"
 #include "twin/scenario/scenario.h"
-#include "twin/io/shard_spec.h"
 #include "twin/sweep/sweep.h"
 #include "twin/sweep/sweep_media.h"
-#include "twin/io/yaml_fields.h"
+#include "twin/world/mujoco_errors.h"
+#include "twin/world/physics_guard.h"
 
 namespace {
 
@@ -89,15 +89,6 @@ planner::PlannerKind ParsePlanner(const std::string& s) {
   throw BadInput("--planner " + s + ": must be " + planner::kPlannerKindChoices);
 }
 
-std::string Fixed(double v, int digits = 2) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  std::string text = s.str();
-  // a value that rounds to zero prints as 0.00, not -0.00 (a car at rest settles at -2e-6 m/s)
-  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
-  return text;
-}
-
 std::string TruthText(const std::map<std::string, std::string>& truth) {
   std::string s;
   for (const auto& [a, f] : truth) s += (s.empty() ? "" : ",") + a + "=" + f;
@@ -106,7 +97,8 @@ std::string TruthText(const std::map<std::string, std::string>& truth) {
 
 std::string MarginText(const std::map<std::string, double>& margins) {
   std::string s;
-  for (const auto& [a, v] : margins) s += (s.empty() ? "" : ", ") + a + " " + Fixed(v) + " m";
+  for (const auto& [a, v] : margins)
+    s += (s.empty() ? "" : ", ") + a + " " + twin::FormatFixed(v) + " m";
   return s.empty() ? "-" : s;
 }
 
@@ -116,21 +108,27 @@ void PrintSummary(const twin::RunMetrics& m) {
             << "bridge        " << m.bridge << "; ego estimate: " << m.estimate << "\n"
             << "truth         " << TruthText(m.truth) << "\n"
             << "collided      "
-            << (m.collided ? "YES at " + Fixed(*m.first_collision_s) + " s" : "no") << "\n"
-            << "min clearance " << Fixed(m.min_clearance_m) << " m\n"
+            << (m.collided ? "YES at " + twin::FormatFixed(*m.first_collision_s) + " s" : "no")
+            << "\n"
+            << "min clearance " << twin::FormatFixed(m.min_clearance_m) << " m\n"
             << "goal          "
-            << (m.reached_goal ? "reached at " + Fixed(*m.time_to_goal_s) + " s" : "not reached")
-            << " (progress " << Fixed(m.progress_m) << " m)\n"
-            << "speed         min " << Fixed(m.min_speed_mps) << " m/s, max decel "
-            << Fixed(m.max_decel_mps2) << " m/s² (braking before contact "
-            << Fixed(m.max_brake_decel_mps2) << "), rms jerk " << Fixed(m.rms_jerk_mps3)
-            << " m/s³\n"
+            << (m.reached_goal ? "reached at " + twin::FormatFixed(*m.time_to_goal_s) + " s"
+                               : "not reached")
+            << " (progress " << twin::FormatFixed(m.progress_m) << " m)\n"
+            << "speed         min " << twin::FormatFixed(m.min_speed_mps) << " m/s, max decel "
+            << twin::FormatFixed(m.max_decel_mps2) << " m/s² (braking before contact "
+            << twin::FormatFixed(m.max_brake_decel_mps2) << "), rms jerk "
+            << twin::FormatFixed(m.rms_jerk_mps3) << " m/s³\n"
             << "margins       " << MarginText(m.margins_m) << "\n"
-            << "planning      " << m.cycles << " cycles, median " << Fixed(m.plan_ms.median, 3)
-            << " ms, p95 " << Fixed(m.plan_ms.p95, 3) << " ms, max " << Fixed(m.plan_ms.max, 3)
-            << " ms; " << m.fallbacks << " fallbacks, " << m.emergencies << " emergencies\n"
-            << "time          " << Fixed(m.sim_time_s) << " s simulated in " << Fixed(m.wall_time_s)
-            << " s (" << Fixed(m.sim_time_s / std::max(m.wall_time_s, 1e-9), 1) << "x real time)\n";
+            << "planning      " << m.cycles << " cycles, median "
+            << twin::FormatFixed(m.plan_ms.median, 3) << " ms, p95 "
+            << twin::FormatFixed(m.plan_ms.p95, 3) << " ms, max "
+            << twin::FormatFixed(m.plan_ms.max, 3) << " ms; " << m.fallbacks << " fallbacks, "
+            << m.emergencies << " emergencies\n"
+            << "time          " << twin::FormatFixed(m.sim_time_s) << " s simulated in "
+            << twin::FormatFixed(m.wall_time_s) << " s ("
+            << twin::FormatFixed(m.sim_time_s / std::max(m.wall_time_s, 1e-9), 1)
+            << "x real time)\n";
 }
 
 // clips: a missing ffmpeg or GL is a usage error found before the run (exit 2)
@@ -145,8 +143,8 @@ void PreflightClip(const twin::render::ClipOptions& options) {
 }
 
 void PrintClip(const twin::render::ClipSummary& s, const twin::render::ClipOptions& o) {
-  std::cout << "clip          " << s.frames << " frames at " << Fixed(o.fps, 0) << " fps ("
-            << Fixed(s.duration_s) << " s) by " << s.gl << "\n";
+  std::cout << "clip          " << s.frames << " frames at " << twin::FormatFixed(o.fps, 0)
+            << " fps (" << twin::FormatFixed(s.duration_s) << " s) by " << s.gl << "\n";
 }
 
 std::unique_ptr<twin::SweepMedia> MakeSweepMedia(const std::string& dir) {
@@ -251,8 +249,8 @@ int Run(const RunArgs& args, const std::string& solver) {
   if (!json_out.empty()) outputs.Stream("--json") << twin::ToJson(m).dump(2) << "\n";
   outputs.Commit();
   if (m.link_lost) {
-    std::cerr << "twin: link to the car lost at " << Fixed(m.sim_time_s) << " s: " << *m.link_lost
-              << " (brake commanded)\n";
+    std::cerr << "twin: link to the car lost at " << twin::FormatFixed(m.sim_time_s)
+              << " s: " << *m.link_lost << " (brake commanded)\n";
     return kLinkLost;
   }
   return 0;
@@ -311,9 +309,10 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
     std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
               << std::setw(tw) << TruthText(m.truth) << std::setw(9) << (m.collided ? "YES" : "no")
               << std::setw(8) << (m.reached_goal ? "yes" : "no") << std::setw(10)
-              << Fixed(m.min_clearance_m) << std::setw(9)
-              << (m.time_to_goal_s ? Fixed(*m.time_to_goal_s) : std::string("-")) << std::setw(8)
-              << Fixed(m.min_speed_mps) << std::setw(8) << Fixed(m.max_brake_decel_mps2)
+              << twin::FormatFixed(m.min_clearance_m) << std::setw(9)
+              << (m.time_to_goal_s ? twin::FormatFixed(*m.time_to_goal_s) : std::string("-"))
+              << std::setw(8) << twin::FormatFixed(m.min_speed_mps) << std::setw(8)
+              << twin::FormatFixed(m.max_brake_decel_mps2)
               << (why.empty() ? "ok" : "FAIL: " + why.front()) << "\n";
     for (size_t k = 1; k < why.size(); ++k) std::cout << std::setw(tw + 90) << "" << why[k] << "\n";
   }
@@ -409,13 +408,13 @@ int ReportCurrentException() {
   } catch (const std::invalid_argument& e) {  // OutputPathError, ClipRequest, --truth, ...
     return Report(e.what(), kBadInput);
   } catch (const twin::PhysicsWarning& e) {
-    return Report(
-        "physics went unstable at simulated t = " + Fixed(e.sim_time(), 3) + " s: " + e.what(),
-        kPhysicsUnstable);
+    return Report("physics went unstable at simulated t = " + twin::FormatFixed(e.sim_time(), 3) +
+                      " s: " + e.what(),
+                  kPhysicsUnstable);
   } catch (const twin::PhysicsUnstable& e) {  // its message names the simulated time
-    return Report(
-        "physics went unstable at simulated t = " + Fixed(e.sim_time(), 3) + " s: " + e.detail(),
-        kPhysicsUnstable);
+    return Report("physics went unstable at simulated t = " + twin::FormatFixed(e.sim_time(), 3) +
+                      " s: " + e.detail(),
+                  kPhysicsUnstable);
   } catch (const twin::MujocoError& e) {  // World::Step adds the simulated time
     return Report(std::string("physics failed: ") + e.what(), kPhysicsUnstable);
   } catch (const std::exception& e) {

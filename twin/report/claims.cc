@@ -8,6 +8,7 @@
 #include <tuple>
 #include <utility>
 
+#include "twin/io/number_format.h"
 #include "twin/scenario/scenario.h"
 
 namespace ddp::twin {
@@ -19,7 +20,8 @@ std::string Of(size_t count, size_t n, const std::string& what) {
 }
 
 std::string Ci(const MeanEstimate& e, const std::string& unit) {
-  return ReportNumber(e.mean) + " " + unit + " [" + ReportNumber(e.lo) + ", " + ReportNumber(e.hi) + "]";
+  return FormatFixed(e.mean) + " " + unit + " [" + FormatFixed(e.lo) + ", " + FormatFixed(e.hi) +
+         "]";
 }
 
 // The three planners' runs of one scenario, truth and seed index.
@@ -124,8 +126,9 @@ ClaimRow NeverLessSafe(const Grouped& g, const ClaimOptions& o) {
     if (std::isfinite(m) && std::isfinite(c)) diff.push_back(m - c);
   });
   row.rates.push_back({"multi collides, conservative not", RateWithCi(worse_collision, row.n)});
-  row.rates.push_back({"multi closer than conservative and < " + ReportNumber(o.clearance_floor_m) + " m",
-                       RateWithCi(worse_clearance, row.n)});
+  row.rates.push_back(
+      {"multi closer than conservative and < " + FormatFixed(o.clearance_floor_m) + " m",
+       RateWithCi(worse_clearance, row.n)});
   row.means.push_back({"min clearance multi − conservative", MeanWithCi(diff), "m"});
   row.why = Of(worse_collision, row.n, "pairs where only multi collided") + ", " +
             Of(worse_clearance, row.n, "pairs where multi came closer and under the floor");
@@ -228,11 +231,18 @@ ClaimRow Sooner(const std::string& id, const std::string& claim, const std::stri
 // and seed): it came to rest (min speed ≤ kStoppedSpeedMps). An unlikely future that
 // threatens no one (five_agents: the oncoming car overtakes) asks nothing of most_likely.
 ClaimRow MostLikelyPaysUnderTheUnlikelyTruth(const Grouped& g, const ClaimOptions& o) {
-  ClaimRow row{"P6", true, "",
+  ClaimRow row{"P6",
+               true,
+               "",
                "most_likely collides or brakes at its limit (≥ " +
-                   ReportNumber(100 * o.brake_limit_fraction, 0) +
+                   FormatFixed(100 * o.brake_limit_fraction, 0) +
                    " % of |a_min|) under an unlikely truth that needs a stop (multi stopped)",
-               0, "runs", {}, {}, Verdict::kNoData, ""};
+               0,
+               "runs",
+               {},
+               {},
+               Verdict::kNoData,
+               ""};
   size_t collided = 0, braked = 0;
   std::vector<double> decel;
   for (const TruthKey& key : g.truths) {

@@ -2,18 +2,22 @@
 
 #include <sstream>
 
+#include "twin/io/number_format.h"
+
 namespace ddp::twin {
 
 namespace {
 
 std::string Rate(const RateEstimate& r) {
-  return std::to_string(r.count) + "/" + std::to_string(r.n) + " = " + ReportNumber(100 * r.rate, 1) +
-         " % [" + ReportNumber(100 * r.lo, 1) + ", " + ReportNumber(100 * r.hi, 1) + " %]";
+  return std::to_string(r.count) + "/" + std::to_string(r.n) + " = " +
+         FormatFixed(100 * r.rate, 1) + " % [" + FormatFixed(100 * r.lo, 1) + ", " +
+         FormatFixed(100 * r.hi, 1) + " %]";
 }
 
 std::string Mean(const MeanEstimate& e, int digits = 2) {
   if (e.n == 0) return "–";
-  return ReportNumber(e.mean, digits) + " [" + ReportNumber(e.lo, digits) + ", " + ReportNumber(e.hi, digits) + "]";
+  return FormatFixed(e.mean, digits) + " [" + FormatFixed(e.lo, digits) + ", " +
+         FormatFixed(e.hi, digits) + "]";
 }
 
 std::string Cell(const std::string& s) {
@@ -48,10 +52,12 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
      << "- Means carry 95 % confidence intervals from Student's t over the samples (paired "
         "differences where two planners are compared); rates carry 95 % Wilson score "
         "intervals. \"Brakes at its limit\": a peak deceleration ≥ "
-     << ReportNumber(100 * m.claim_options.brake_limit_fraction, 0) << " % of the scenario's |a_min| (from `"
-     << m.brake_metric << "`). multi is \"less safe\" on clearance only where it came closer than "
+     << FormatFixed(100 * m.claim_options.brake_limit_fraction, 0)
+     << " % of the scenario's |a_min| (from `" << m.brake_metric
+     << "`). multi is \"less safe\" on clearance only where it came closer than "
         "conservative and under "
-     << ReportNumber(m.claim_options.clearance_floor_m) << " m. An \"unlikely truth\" is any joint future "
+     << FormatFixed(m.claim_options.clearance_floor_m)
+     << " m. An \"unlikely truth\" is any joint future "
         "less probable than the most probable one.\n\n";
 
   md << "## Claims\n\n| # | claim | from | n | numbers | verdict |\n|---|---|---|---|---|---|\n";
@@ -75,9 +81,10 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
   for (const TimeRow& t : claims.times) {
     md << "| " << t.scenario << " | " << Cell(t.truth)
        << (t.truth != "weighted" && !t.likely ? " (unlikely)" : "") << " | "
-       << (t.truth == "weighted" ? std::string("–") : ReportNumber(t.probability, 3)) << " | " << t.pairs
-       << " | " << Mean(t.multi_s) << " | " << Mean(t.conservative_s) << " | " << Mean(t.gain_s)
-       << " | " << (t.pairs ? ReportNumber(t.gain_percent, 1) + " %" : "–") << " |\n";
+       << (t.truth == "weighted" ? std::string("–") : FormatFixed(t.probability, 3)) << " | "
+       << t.pairs << " | " << Mean(t.multi_s) << " | " << Mean(t.conservative_s) << " | "
+       << Mean(t.gain_s) << " | " << (t.pairs ? FormatFixed(t.gain_percent, 1) + " %" : "–")
+       << " |\n";
   }
 
   md << "\n## Speed at the reveal\n\n"

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace ddp::twin {
@@ -57,14 +56,6 @@ RateEstimate RateWithCi(size_t count, size_t n) {
   r.lo = count == 0 ? 0.0 : centre - half;
   r.hi = count == n ? 1.0 : centre + half;
   return r;
-}
-
-std::string ReportNumber(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  std::string text = buf;
-  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) return text.substr(1);
-  return text;
 }
 
 }  // namespace ddp::twin

@@ -7,7 +7,6 @@
 /// normal approximation gives nonsense such as [0, 0] for 0 of 10).
 
 #include <cstddef>
-#include <string>
 #include <vector>
 
 namespace ddp::twin {
@@ -32,10 +31,6 @@ struct RateEstimate {
 /// The 0.975 quantile of Student's t with df ≥ 1 degrees of freedom (table to 30, then the
 /// Cornish–Fisher expansion, within 1e-4 of the exact value).
 double StudentT975(size_t df);
-
-/// A number as the report prints it: fixed, `digits` decimals, and no "-0.00" (a value that
-/// rounds to zero has no sign).
-std::string ReportNumber(double v, int digits = 2);
 
 /// Mean ± t_{0.975, n−1} · s / √n.
 MeanEstimate MeanWithCi(const std::vector<double>& samples);

@@ -2,35 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <tuple>
 #include <utility>
 
+#include "twin/io/number_format.h"
+
 namespace ddp::twin {
-
-namespace {
-
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-}  // namespace
 
 std::string DescribePerturbation(const std::string& kind, double level) {
   if (kind == "none") return "none (the scenarios as written)";
-  if (kind == "noise") return "observation noise × " + Num(level);
+  if (kind == "noise") return "observation noise × " + FormatGeneral(level);
   if (kind == "shift") {
-    return "truth " + Num(std::abs(level)) + " s " + (level >= 0 ? "later" : "sooner");
+    return "truth " + FormatGeneral(std::abs(level)) + " s " + (level >= 0 ? "later" : "sooner");
   }
   if (kind == "speed") {
     const double pct = std::round(100.0 * (level - 1.0));
-    return "truth " + Num(std::abs(pct)) + " % " + (level >= 1.0 ? "faster" : "slower");
+    return "truth " + FormatGeneral(std::abs(pct)) + " % " + (level >= 1.0 ? "faster" : "slower");
   }
-  if (kind == "latency") return "actuation latency " + Num(level) + " s";
-  return kind + " " + Num(level);
+  if (kind == "latency") return "actuation latency " + FormatGeneral(level) + " s";
+  return kind + " " + FormatGeneral(level);
 }
 
 std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs) {

@@ -1,7 +1,6 @@
 #include "twin/scenario/scenario.h"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -9,8 +8,9 @@
 
 #include "planner/core/planning_problem.h"
 #include "twin/io/model_paths.h"
-#include "twin/scenario/scenario_limits.h"
+#include "twin/io/number_format.h"
 #include "twin/io/yaml_fields.h"
+#include "twin/scenario/scenario_limits.h"
 
 namespace ddp::twin {
 namespace {
@@ -18,11 +18,8 @@ namespace {
 constexpr double kProbabilityTolerance = 1e-6;  // interfaces.md §3
 constexpr double kSameStart = 1e-9;             // m: "paths of one agent share their start"
 
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+// the messages' spelling of a number (twin/io/number_format.h), short in the checks below
+std::string Fmt(double v) { return FormatGeneral(v, 10); }
 
 double AtLeast(const Field& f, double lo) {
   const double v = f.Number();

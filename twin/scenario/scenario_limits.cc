@@ -1,21 +1,18 @@
 #include "twin/scenario/scenario_limits.h"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "planner/core/problem_validation.h"
+#include "twin/io/number_format.h"
 
 namespace ddp::twin {
 namespace {
 
 namespace lim = scenario_limits;
 
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+// the messages' spelling of a number (twin/io/number_format.h), short in the checks below
+std::string Fmt(double v) { return FormatGeneral(v, 10); }
 
 // A range check: "must lie in [lo, hi] unit (scenario limit), got v".
 void InRange(const Field& f, double v, double lo, double hi, const char* unit) {

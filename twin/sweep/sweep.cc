@@ -1,7 +1,8 @@
 #include "twin/sweep/sweep.h"
 
-#include <sstream>
 #include <utility>
+
+#include "twin/io/number_format.h"
 
 namespace ddp::twin {
 
@@ -41,12 +42,6 @@ namespace {
 
 std::string Bool(bool b) { return b ? "true" : "false"; }
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // The run of `planner` with the same scenario, truth and seed as m, if the sweep has it.
 const RunMetrics* Peer(const std::vector<RunMetrics>& sweep, const RunMetrics& m,
                        const std::string& planner) {
@@ -70,28 +65,31 @@ std::vector<std::string> Violations(const Expectation& e, const RunMetrics& m,
     why.push_back("reached_goal is " + Bool(m.reached_goal) + ", expected " + Bool(*e.reached_goal));
   }
   if (e.min_clearance_m && !(m.min_clearance_m >= *e.min_clearance_m)) {
-    why.push_back("min_clearance_m " + Num(m.min_clearance_m) + " < " + Num(*e.min_clearance_m));
+    why.push_back("min_clearance_m " + FormatGeneral(m.min_clearance_m) + " < " +
+                  FormatGeneral(*e.min_clearance_m));
   }
   if (e.max_time_to_goal_s && !(m.time_to_goal_s && *m.time_to_goal_s <= *e.max_time_to_goal_s)) {
-    why.push_back("time_to_goal_s " + (m.time_to_goal_s ? Num(*m.time_to_goal_s) : "none") + " > " +
-                  Num(*e.max_time_to_goal_s));
+    why.push_back("time_to_goal_s " +
+                  (m.time_to_goal_s ? FormatGeneral(*m.time_to_goal_s) : "none") + " > " +
+                  FormatGeneral(*e.max_time_to_goal_s));
   }
   if (e.min_speed_at_least_mps && !(m.min_speed_mps >= *e.min_speed_at_least_mps)) {
-    why.push_back("min_speed_mps " + Num(m.min_speed_mps) + " < " + Num(*e.min_speed_at_least_mps));
+    why.push_back("min_speed_mps " + FormatGeneral(m.min_speed_mps) + " < " +
+                  FormatGeneral(*e.min_speed_at_least_mps));
   }
   if (e.stopped && *e.stopped != (m.min_speed_mps <= kStoppedSpeedMps)) {
-    why.push_back("stopped is " + Bool(!*e.stopped) + " (min_speed_mps " + Num(m.min_speed_mps) +
-                  "), expected " + Bool(*e.stopped));
+    why.push_back("stopped is " + Bool(!*e.stopped) + " (min_speed_mps " +
+                  FormatGeneral(m.min_speed_mps) + "), expected " + Bool(*e.stopped));
   }
   if (e.max_brake_decel_at_most_mps2 &&
       !(m.max_brake_decel_mps2 <= *e.max_brake_decel_at_most_mps2)) {
-    why.push_back("max_brake_decel_mps2 " + Num(m.max_brake_decel_mps2) + " > " +
-                  Num(*e.max_brake_decel_at_most_mps2));
+    why.push_back("max_brake_decel_mps2 " + FormatGeneral(m.max_brake_decel_mps2) + " > " +
+                  FormatGeneral(*e.max_brake_decel_at_most_mps2));
   }
   if (e.max_brake_decel_at_least_mps2 &&
       !(m.max_brake_decel_mps2 >= *e.max_brake_decel_at_least_mps2)) {
-    why.push_back("max_brake_decel_mps2 " + Num(m.max_brake_decel_mps2) + " < " +
-                  Num(*e.max_brake_decel_at_least_mps2));
+    why.push_back("max_brake_decel_mps2 " + FormatGeneral(m.max_brake_decel_mps2) + " < " +
+                  FormatGeneral(*e.max_brake_decel_at_least_mps2));
   }
   if (e.time_to_goal_vs) {
     const TimeToGoalVs& vs = *e.time_to_goal_vs;
@@ -100,13 +98,14 @@ std::vector<std::string> Violations(const Expectation& e, const RunMetrics& m,
       *unchecked = "time_to_goal_vs " + vs.planner + ": no " + vs.planner +
                    " run of the same truth and seed in this sweep";
     } else if (!m.time_to_goal_s) {
-      why.push_back("time_to_goal_s none, expected at most " + Num(vs.at_most_ratio) + " x " +
-                    vs.planner + "'s");
+      why.push_back("time_to_goal_s none, expected at most " + FormatGeneral(vs.at_most_ratio) +
+                    " x " + vs.planner + "'s");
     } else if (other->time_to_goal_s &&
                !(*m.time_to_goal_s <= vs.at_most_ratio * *other->time_to_goal_s)) {
       // the other planner not reaching the goal at all is later than any time
-      why.push_back("time_to_goal_s " + Num(*m.time_to_goal_s) + " > " + Num(vs.at_most_ratio) +
-                    " x " + vs.planner + "'s " + Num(*other->time_to_goal_s));
+      why.push_back("time_to_goal_s " + FormatGeneral(*m.time_to_goal_s) + " > " +
+                    FormatGeneral(vs.at_most_ratio) + " x " + vs.planner + "'s " +
+                    FormatGeneral(*other->time_to_goal_s));
     }
   }
   if (!e.any_of.empty()) {

@@ -1,22 +1,15 @@
 #include "twin/world/physics_guard.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "twin/io/number_format.h"
 
 namespace ddp::twin {
 namespace {
 
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-std::string TimeText(double t) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.3f", t);
-  return buf;
-}
+// the messages' spellings (twin/io/number_format.h); named here so the throws read short
+std::string Fmt(double v) { return FormatGeneral(v, 4); }
+std::string TimeText(double t) { return FormatFixed(t, 3); }
 
 }  // namespace
 

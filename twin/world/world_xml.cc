@@ -1,10 +1,14 @@
 #include "twin/world/world_xml.h"
 
-#include <cstdio>
 #include <sstream>
+
+#include "twin/io/number_format.h"
 
 namespace ddp::twin {
 namespace {
+
+// significant digits of the numbers written into the XML
+constexpr int kXmlDigits = 9;
 
 // XML attribute value escaping (paths may hold &, <, quotes)
 std::string Escape(const std::string& s) {
@@ -33,12 +37,6 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::string AgentBodyName(int i) { return "agent" + std::to_string(i); }
@@ -56,12 +54,13 @@ std::string ComposeWorldXml(const std::filesystem::path& car_xml,
     const double h = BodyHeight(a.kind);
     const char* rgba = a.kind == AgentKind::kPedestrian ? "0.9 0.5 0.1 1" : "0.8 0.1 0.1 1";
     const std::string name = AgentBodyName(static_cast<int>(i));
-    x << "    <body name=\"" << name << "\" mocap=\"true\" pos=\"" << Num(1000.0 + 10.0 * i)
-      << " 0 0\">\n";
-    x << "      <geom name=\"" << name << "\" type=\"box\" size=\"" << Num(0.5 * a.length) << " "
-      << Num(0.5 * a.width) << " " << Num(0.5 * h) << "\" pos=\"0 0 " << Num(0.5 * h)
-      << "\" contype=\"" << kAgentContype << "\" conaffinity=\"" << kAgentConaffinity
-      << "\" rgba=\"" << rgba << "\"/>\n";
+    x << "    <body name=\"" << name << "\" mocap=\"true\" pos=\""
+      << FormatGeneral(1000.0 + 10.0 * i, kXmlDigits) << " 0 0\">\n";
+    x << "      <geom name=\"" << name << "\" type=\"box\" size=\""
+      << FormatGeneral(0.5 * a.length, kXmlDigits) << " "
+      << FormatGeneral(0.5 * a.width, kXmlDigits) << " " << FormatGeneral(0.5 * h, kXmlDigits)
+      << "\" pos=\"0 0 " << FormatGeneral(0.5 * h, kXmlDigits) << "\" contype=\"" << kAgentContype
+      << "\" conaffinity=\"" << kAgentConaffinity << "\" rgba=\"" << rgba << "\"/>\n";
     x << "    </body>\n";
   }
   x << "  </worldbody>\n";
