@@ -15,8 +15,7 @@ const char* ToString(PlannerKind kind) {
 }
 
 std::optional<PlannerKind> PlannerKindFromString(std::string_view name) {
-  for (PlannerKind kind :
-       {PlannerKind::kMulti, PlannerKind::kMostLikely, PlannerKind::kConservative}) {
+  for (PlannerKind kind : kAllPlanners) {
     if (name == ToString(kind)) return kind;
   }
   return std::nullopt;

@@ -4,6 +4,7 @@
 /// A validated speed-planning problem (interfaces.md §1): what `plan PROBLEM.json` reads
 /// and what the twin builds every planning cycle from its observations.
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -21,6 +22,10 @@ enum class PlannerKind {
   kMostLikely,    ///< one trajectory for the most probable future only
   kConservative,  ///< one trajectory that satisfies every future at once
 };
+
+/// Every planner, in the order the sweep, the report and their tables list them.
+inline constexpr std::array<PlannerKind, 3> kAllPlanners = {
+    PlannerKind::kMulti, PlannerKind::kMostLikely, PlannerKind::kConservative};
 
 /// "multi", "most_likely", "conservative".
 const char* ToString(PlannerKind kind);

@@ -42,6 +42,7 @@
 #include "twin/render/mp4_encoder.h"
 #include "twin/report/report_command.h"
 #include "twin/scenario/scenario.h"
+#include "twin/scenario/truth_text.h"
 #include "twin/sweep/sweep.h"
 #include "twin/sweep/sweep_media.h"
 #include "twin/world/mujoco_errors.h"
@@ -89,10 +90,13 @@ planner::PlannerKind ParsePlanner(const std::string& s) {
   throw BadInput("--planner " + s + ": must be " + planner::kPlannerKindChoices);
 }
 
-std::string TruthText(const std::map<std::string, std::string>& truth) {
+// "multi|most_likely|conservative", for --help
+std::string PlannerChoices() {
   std::string s;
-  for (const auto& [a, f] : truth) s += (s.empty() ? "" : ",") + a + "=" + f;
-  return s.empty() ? "-" : s;
+  for (const planner::PlannerKind k : planner::kAllPlanners) {
+    s += (s.empty() ? "" : "|") + std::string(planner::ToString(k));
+  }
+  return s;
 }
 
 std::string MarginText(const std::map<std::string, double>& margins) {
@@ -106,7 +110,7 @@ void PrintSummary(const twin::RunMetrics& m) {
   std::cout << "scenario      " << m.scenario << "\n"
             << "planner       " << m.planner << " (QP backend " << m.solver << ")\n"
             << "bridge        " << m.bridge << "; ego estimate: " << m.estimate << "\n"
-            << "truth         " << TruthText(m.truth) << "\n"
+            << "truth         " << twin::TruthText(m.truth) << "\n"
             << "collided      "
             << (m.collided ? "YES at " + twin::FormatFixed(*m.first_collision_s) + " s" : "no")
             << "\n"
@@ -240,7 +244,7 @@ int Run(const RunArgs& args, const std::string& solver) {
   if (clip_request.Any()) {
     PreflightClip(clip_options);
     clip = std::make_unique<twin::ClipSession>(
-        clip_options, twin::OverlayIdentity{sc.name, planner_name, TruthText(sc.TruthMap())});
+        clip_options, twin::OverlayIdentity{sc.name, planner_name, twin::TruthText(sc.TruthMap())});
     clip->Attach(&opt);
   }
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
@@ -288,7 +292,7 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
   // the truth column is as wide as the widest truth of this sweep
   size_t truth_w = 6;
   for (const twin::SweepCase& c : cases) {
-    truth_w = std::max(truth_w, TruthText(c.scenario.TruthMap()).size() + 2);
+    truth_w = std::max(truth_w, twin::TruthText(c.scenario.TruthMap()).size() + 2);
   }
   const int tw = static_cast<int>(truth_w);
   std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
@@ -307,9 +311,9 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
     j["expectations_unchecked"] = check.unchecked;
     all.push_back(j);
     std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
-              << std::setw(tw) << TruthText(m.truth) << std::setw(9) << (m.collided ? "YES" : "no")
-              << std::setw(8) << (m.reached_goal ? "yes" : "no") << std::setw(10)
-              << twin::FormatFixed(m.min_clearance_m) << std::setw(9)
+              << std::setw(tw) << twin::TruthText(m.truth) << std::setw(9)
+              << (m.collided ? "YES" : "no") << std::setw(8) << (m.reached_goal ? "yes" : "no")
+              << std::setw(10) << twin::FormatFixed(m.min_clearance_m) << std::setw(9)
               << (m.time_to_goal_s ? twin::FormatFixed(*m.time_to_goal_s) : std::string("-"))
               << std::setw(8) << twin::FormatFixed(m.min_speed_mps) << std::setw(8)
               << twin::FormatFixed(m.max_brake_decel_mps2)
@@ -330,7 +334,7 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
 CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
   run->add_option("SCENARIO", a.file, "scenario YAML (interfaces.md §3)")->required();
-  run->add_option("--planner", a.planner_name, "multi|most_likely|conservative");
+  run->add_option("--planner", a.planner_name, PlannerChoices());
   run->add_option("--truth", a.truths, "AGENT=FUTURE: which future the agent really follows");
   a.seed_opt = run->add_option("--seed", a.seed_value, "seed of the observation noise");
   run->add_option("--json", a.json_out, "write the run metrics (interfaces.md §4) to FILE");

@@ -123,16 +123,7 @@ void ClipSession::OnStep(const World& world, double t) {
 
 void ClipSession::OnStack(const planner::AutonomyStack& stack, double t) {
   overlay_.OnStack(stack, t);
-  const planner::StackWatch& w = stack.watch();
-  if (!w.planned || !std::isnan(reveal_s_)) return;
-  // revealed: the first cycle whose reveal time is 0 after one that was still uncertain
-  const double reveal = w.problem.decision.reveal_time;
-  if (w.problem.futures.size() > 1 && reveal > 0.0) {
-    uncertain_seen_ = true;
-  } else if (uncertain_seen_ && reveal <= 0.0) {
-    reveal_s_ = t;
-    reveal_pending_ = true;
-  }
+  if (reveal_.Observe(stack.watch(), t) == RevealDetector::Tick::kReveal) reveal_pending_ = true;
 }
 
 render::ClipSummary ClipSession::Finish() {

@@ -13,8 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "twin/episode/episode.h"
 #include "twin/clip/overlay_builder.h"
+#include "twin/episode/episode.h"
+#include "twin/episode/reveal_detector.h"
 #include "twin/render/clip_recorder.h"
 
 namespace ddp::twin {
@@ -64,9 +65,10 @@ class ClipSession final {
   /// The key frames in time order (valid after Finish): for comparison sheets.
   std::vector<render::SheetFrame> KeptFrames() const;
 
-  /// Sim time of the first planning cycle that found the future revealed after having been
-  /// uncertain (its reveal time 0), if any.
-  double reveal_s() const { return reveal_s_; }
+  /// Sim time of the reveal (twin/episode/reveal_detector.h); NaN when there was none.
+  double reveal_s() const {
+    return reveal_.reveal_s().value_or(std::numeric_limits<double>::quiet_NaN());
+  }
 
  private:
   void OnStep(const World& world, double t);
@@ -77,9 +79,8 @@ class ClipSession final {
   std::unique_ptr<render::ClipRecorder> recorder_;
   double t_last_ = 0.0;
   double min_clearance_ = std::numeric_limits<double>::infinity();
-  bool uncertain_seen_ = false;
-  bool reveal_pending_ = false;
-  double reveal_s_ = std::numeric_limits<double>::quiet_NaN();
+  RevealDetector reveal_;
+  bool reveal_pending_ = false;  ///< the reveal's key frame is the next rendered one
 };
 
 }  // namespace ddp::twin

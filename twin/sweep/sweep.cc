@@ -14,11 +14,7 @@ std::vector<SweepCase> EnumerateSweep(const std::vector<Scenario>& scenarios) {
     while (true) {
       Scenario s = sc;
       for (size_t i = 0; i < s.agents.size(); ++i) s.agents[i].truth = pick[i];
-      for (planner::PlannerKind k :
-           {planner::PlannerKind::kMulti, planner::PlannerKind::kMostLikely,
-            planner::PlannerKind::kConservative}) {
-        cases.push_back({s, k});
-      }
+      for (planner::PlannerKind k : planner::kAllPlanners) cases.push_back({s, k});
       int i = static_cast<int>(pick.size()) - 1;
       while (i >= 0 && ++pick[i] == static_cast<int>(sc.agents[i].futures.size())) {
         pick[i] = 0;

@@ -21,8 +21,8 @@ struct SweepCase {
   planner::PlannerKind planner = planner::PlannerKind::kMulti;
 };
 
-/// Scenarios × truths (agents' futures, last agent fastest) × {multi, most_likely,
-/// conservative}, in that order: a stable order, so shards are reproducible.
+/// Scenarios × truths (agents' futures, last agent fastest) × planner::kAllPlanners, in that
+/// order: a stable order, so shards are reproducible.
 std::vector<SweepCase> EnumerateSweep(const std::vector<Scenario>& scenarios);
 
 /// Cases i with i mod n = shard (0 ≤ shard < n): the split a batch system runs in parallel.

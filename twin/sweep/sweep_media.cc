@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "twin/render/png_io.h"
+#include "twin/scenario/truth_text.h"
 
 namespace ddp::twin {
 
@@ -12,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // the planners a group compares, in EnumerateSweep's order (multi first: it picks the times)
-constexpr int kPlannersPerGroup = 3;
+constexpr size_t kPlannersPerGroup = planner::kAllPlanners.size();
 
 std::string TruthSpelling(const Scenario& sc) {
   std::string s;
@@ -49,12 +50,9 @@ std::unique_ptr<ClipSession> SweepMedia::Begin(const SweepCase& c) const {
   if (const auto g = groups_.find(GroupKey(c)); g != groups_.end()) {
     for (const render::SheetFrame& f : g->second.times) o.keep_times.push_back(f.time_s);
   }
-  std::string truth;  // as the CLI's summary writes it: "ped=crosses,car=yields"
-  for (const auto& [agent, future] : c.scenario.TruthMap()) {
-    truth += (truth.empty() ? "" : ",") + agent + "=" + future;
-  }
   return std::make_unique<ClipSession>(
-      std::move(o), OverlayIdentity{c.scenario.name, planner::ToString(c.planner), truth});
+      std::move(o), OverlayIdentity{c.scenario.name, planner::ToString(c.planner),
+                                    TruthText(c.scenario.TruthMap())});
 }
 
 void SweepMedia::End(const SweepCase& c, ClipSession& session) {
@@ -64,7 +62,7 @@ void SweepMedia::End(const SweepCase& c, ClipSession& session) {
   if (g.rows.empty() && c.planner != planner::PlannerKind::kMulti) return;  // shard split it
   if (g.rows.empty()) g.times = frames;
   g.rows.push_back(RowAtTimes(planner::ToString(c.planner), frames, g.times, base_.fps));
-  if (static_cast<int>(g.rows.size()) == kPlannersPerGroup) {
+  if (g.rows.size() == kPlannersPerGroup) {
     render::WritePng(ComparisonPath(c), render::ComposeComparisonSheet(g.rows, base_.sheet_layout));
     groups_.erase(GroupKey(c));  // its frames are written: free them
   }
