@@ -10,6 +10,7 @@
 
 #include "twin/io/number_format.h"
 #include "twin/scenario/scenario.h"
+#include "twin/scenario/truth_text.h"
 
 namespace ddp::twin {
 
@@ -50,19 +51,20 @@ struct Grouped {
 Grouped GroupRuns(const std::vector<ReportRun>& runs) {
   Grouped g;
   for (const ReportRun& r : runs) {
-    if (r.perturbation != "none") continue;
-    const TruthKey key{r.scenario, r.TruthText()};
+    if (r.perturbation.kind != PerturbationKind::kNone) continue;
+    const TruthKey key{r.metrics.scenario, TruthText(r.metrics.truth)};
     if (!g.groups.count(key)) {
       g.truths.push_back(key);
       g.probability[key] = {r.truth_probability, r.likely_truth};
-      if (std::find(g.scenarios.begin(), g.scenarios.end(), r.scenario) == g.scenarios.end()) {
-        g.scenarios.push_back(r.scenario);
+      if (std::find(g.scenarios.begin(), g.scenarios.end(), r.metrics.scenario) ==
+          g.scenarios.end()) {
+        g.scenarios.push_back(r.metrics.scenario);
       }
     }
     Group& group = g.groups[key][r.seed_index];
-    if (r.planner == "multi") group.multi = &r;
-    if (r.planner == "most_likely") group.most_likely = &r;
-    if (r.planner == "conservative") group.conservative = &r;
+    if (r.By(planner::PlannerKind::kMulti)) group.multi = &r;
+    if (r.By(planner::PlannerKind::kMostLikely)) group.most_likely = &r;
+    if (r.By(planner::PlannerKind::kConservative)) group.conservative = &r;
   }
   return g;
 }
@@ -75,7 +77,7 @@ void ForEachGroup(const Grouped& g, F&& f) {
 }
 
 bool AtLimit(const ReportRun& r, const ClaimOptions& o) {
-  return r.brake_decel_mps2 >= o.brake_limit_fraction * std::abs(r.a_min);
+  return r.metrics.max_brake_decel_mps2 >= o.brake_limit_fraction * std::abs(r.a_min);
 }
 
 void Decide(ClaimRow& row, bool holds) {
@@ -95,14 +97,23 @@ void DecideOnMeans(ClaimRow& row, std::initializer_list<MeanEstimate> means, boo
 }
 
 // P1, O1: a planner never collides.
-ClaimRow NeverCollides(const std::vector<ReportRun>& runs, const std::string& planner,
+ClaimRow NeverCollides(const std::vector<ReportRun>& runs, planner::PlannerKind planner,
                        const std::string& id, bool paper) {
-  ClaimRow row{id, paper, "", planner + " never collides", 0, "runs", {}, {}, Verdict::kNoData, ""};
+  ClaimRow row{id,
+               paper,
+               "",
+               std::string(planner::ToString(planner)) + " never collides",
+               0,
+               "runs",
+               {},
+               {},
+               Verdict::kNoData,
+               ""};
   size_t collided = 0;
   for (const ReportRun& r : runs) {
-    if (r.perturbation != "none" || r.planner != planner) continue;
+    if (r.perturbation.kind != PerturbationKind::kNone || !r.By(planner)) continue;
     ++row.n;
-    collided += r.collided;
+    collided += r.metrics.collided;
   }
   row.rates.push_back({"collisions", RateWithCi(collided, row.n)});
   row.why = Of(collided, row.n, "runs collided");
@@ -120,8 +131,9 @@ ClaimRow NeverLessSafe(const Grouped& g, const ClaimOptions& o) {
   ForEachGroup(g, [&](const TruthKey&, int, const Group& gr) {
     if (!gr.multi || !gr.conservative) return;
     ++row.n;
-    worse_collision += gr.multi->collided && !gr.conservative->collided;
-    const double m = gr.multi->min_clearance_m, c = gr.conservative->min_clearance_m;
+    worse_collision += gr.multi->metrics.collided && !gr.conservative->metrics.collided;
+    const double m = gr.multi->metrics.min_clearance_m,
+                 c = gr.conservative->metrics.min_clearance_m;
     worse_clearance += m < c && m < o.clearance_floor_m;
     if (std::isfinite(m) && std::isfinite(c)) diff.push_back(m - c);
   });
@@ -142,9 +154,9 @@ ClaimRow ReachesWhereConservativeDoes(const Grouped& g) {
                "pairs where conservative reached", {}, {}, Verdict::kNoData, ""};
   size_t missed = 0;
   ForEachGroup(g, [&](const TruthKey&, int, const Group& gr) {
-    if (!gr.multi || !gr.conservative || !gr.conservative->reached_goal) return;
+    if (!gr.multi || !gr.conservative || !gr.conservative->metrics.reached_goal) return;
     ++row.n;
-    missed += !gr.multi->reached_goal;
+    missed += !gr.multi->metrics.reached_goal;
   });
   row.rates.push_back({"multi misses the goal", RateWithCi(missed, row.n)});
   row.why = Of(missed, row.n, "pairs where multi missed the goal");
@@ -169,11 +181,12 @@ std::vector<TimeRow> TimeRows(const Grouped& g, std::vector<double>* likely_gain
       TimeRow row{scenario, key.truth, p, likely, 0, {}, {}, {}, 0.0};
       std::vector<double> tm, tc, gain;
       for (const auto& [seed, gr] : g.groups.at(key)) {
-        if (!gr.multi || !gr.conservative || !gr.multi->time_to_goal_s ||
-            !gr.conservative->time_to_goal_s) {
+        if (!gr.multi || !gr.conservative || !gr.multi->metrics.time_to_goal_s ||
+            !gr.conservative->metrics.time_to_goal_s) {
           continue;
         }
-        const double m = *gr.multi->time_to_goal_s, c = *gr.conservative->time_to_goal_s;
+        const double m = *gr.multi->metrics.time_to_goal_s,
+                     c = *gr.conservative->metrics.time_to_goal_s;
         tm.push_back(m);
         tc.push_back(c);
         gain.push_back(c - m);
@@ -248,12 +261,13 @@ ClaimRow MostLikelyPaysUnderTheUnlikelyTruth(const Grouped& g, const ClaimOption
   for (const TruthKey& key : g.truths) {
     if (g.probability.at(key).second) continue;  // a likely truth
     for (const auto& [seed, gr] : g.groups.at(key)) {
-      if (!gr.multi || !gr.most_likely || gr.multi->min_speed_mps > kStoppedSpeedMps) continue;
+      if (!gr.multi || !gr.most_likely || gr.multi->metrics.min_speed_mps > kStoppedSpeedMps)
+        continue;
       const ReportRun& r = *gr.most_likely;
       ++row.n;
-      collided += r.collided;
-      braked += !r.collided && AtLimit(r, o);
-      decel.push_back(r.brake_decel_mps2);
+      collided += r.metrics.collided;
+      braked += !r.metrics.collided && AtLimit(r, o);
+      decel.push_back(r.metrics.max_brake_decel_mps2);
     }
   }
   row.rates.push_back({"collided", RateWithCi(collided, row.n)});
@@ -319,9 +333,10 @@ ClaimRow NoEmergencies(const std::vector<ReportRun>& runs) {
                Verdict::kNoData, ""};
   size_t with = 0;
   for (const ReportRun& r : runs) {
-    if (r.perturbation != "none" || r.planner != "multi") continue;
+    if (r.perturbation.kind != PerturbationKind::kNone || !r.By(planner::PlannerKind::kMulti))
+      continue;
     ++row.n;
-    with += r.emergencies > 0;
+    with += r.metrics.emergencies > 0;
   }
   row.rates.push_back({"runs with an emergency stop", RateWithCi(with, row.n)});
   row.why = Of(with, row.n, "runs had an emergency stop");
@@ -338,10 +353,12 @@ ClaimRow PreparedForTheUnlikelyTruth(const std::vector<ReportRun>& runs, const C
   size_t bad = 0;
   std::vector<double> decel;
   for (const ReportRun& r : runs) {
-    if (r.perturbation != "none" || r.planner != "multi" || r.likely_truth) continue;
+    if (r.perturbation.kind != PerturbationKind::kNone || !r.By(planner::PlannerKind::kMulti) ||
+        r.likely_truth)
+      continue;
     ++row.n;
-    bad += r.collided || AtLimit(r, o);
-    decel.push_back(r.brake_decel_mps2);
+    bad += r.metrics.collided || AtLimit(r, o);
+    decel.push_back(r.metrics.max_brake_decel_mps2);
   }
   row.rates.push_back({"collided or braked at its limit", RateWithCi(bad, row.n)});
   row.means.push_back({"peak deceleration", MeanWithCi(decel), "m/s²"});
@@ -369,7 +386,7 @@ ClaimsReport ComputeClaims(const std::vector<ReportRun>& runs, const ClaimOption
   const Grouped g = GroupRuns(runs);
   std::vector<double> likely, unlikely, weighted;
   report.times = TimeRows(g, &likely, &unlikely, &weighted);
-  report.claims.push_back(NeverCollides(runs, "multi", "P1", true));
+  report.claims.push_back(NeverCollides(runs, planner::PlannerKind::kMulti, "P1", true));
   report.claims.push_back(NeverLessSafe(g, options));
   report.claims.push_back(ReachesWhereConservativeDoes(g));
   report.claims.push_back(Sooner("P4", "multi reaches the goal sooner than conservative under the "
@@ -381,7 +398,7 @@ ClaimsReport ComputeClaims(const std::vector<ReportRun>& runs, const ClaimOption
                                  "scenario × seed", weighted));
   report.claims.push_back(MostLikelyPaysUnderTheUnlikelyTruth(g, options));
   report.claims.push_back(DelayedBraking(g, &report.reveals));
-  report.claims.push_back(NeverCollides(runs, "conservative", "O1", false));
+  report.claims.push_back(NeverCollides(runs, planner::PlannerKind::kConservative, "O1", false));
   report.claims.push_back(NoEmergencies(runs));
   report.claims.push_back(PreparedForTheUnlikelyTruth(runs, options));
   // the unlikely truths' gains are reported (not claimed: multi may stop where

@@ -7,6 +7,7 @@
 
 #include "planner/stack/autonomy_stack.h"
 #include "twin/episode/episode.h"
+#include "twin/episode/reveal_detector.h"
 #include "twin/sweep/sweep.h"
 
 namespace ddp::twin {
@@ -29,7 +30,7 @@ std::pair<double, bool> TruthProbability(const Scenario& sc) {
 }
 
 Scenario Perturbed(Scenario sc, const Perturbation& p) {
-  if (p.kind == "noise") {
+  if (p.kind == PerturbationKind::kNoise) {
     ObservationNoise& n = sc.observation_noise;
     if (n.position == 0.0 && n.heading == 0.0) n = {kReferenceNoise, kReferenceNoise};
     n.position *= p.level;
@@ -102,18 +103,20 @@ StSnapshot SnapshotFromJson(const nlohmann::json& j) {
 std::vector<ReportCase> EnumerateReport(const std::vector<Scenario>& scenarios, int seeds,
                                         const std::vector<Perturbation>& perturbations) {
   const std::vector<SweepCase> sweep = EnumerateSweep(scenarios);
-  std::vector<Perturbation> all{{"none", 0.0}};
+  std::vector<Perturbation> all{Perturbation{}};
   all.insert(all.end(), perturbations.begin(), perturbations.end());
   std::vector<ReportCase> cases;
   size_t group = 0;
   for (const Perturbation& p : all) {
-    // the sweep lists each scenario × truth as three consecutive planners
-    for (size_t i = 0; i + 2 < sweep.size(); i += 3) {
+    // the sweep lists each scenario × truth as its planners, one after the other
+    const size_t planners = planner::kAllPlanners.size();
+    for (size_t i = 0; i + planners <= sweep.size(); i += planners) {
       for (int k = 0; k < seeds; ++k, ++group) {
-        for (size_t j = i; j < i + 3; ++j) {
+        for (size_t j = i; j < i + planners; ++j) {
           const Scenario& sc = sweep[j].scenario;
           const std::uint64_t seed = sc.seed.value_or(0) + static_cast<std::uint64_t>(k);
-          cases.push_back({sc, sweep[j].planner, k, seed, p, p.kind == "none" && k == 0, group});
+          const bool trace = p.kind == PerturbationKind::kNone && k == 0;
+          cases.push_back({sc, sweep[j].planner, k, seed, p, trace, group});
         }
       }
     }
@@ -136,39 +139,48 @@ CaseResult RunReportCase(const ReportCase& c, const std::filesystem::path& model
   opt.planner = c.planner;
   opt.solver = solver;
   opt.seed = c.seed;
-  if (c.perturbation.kind == "shift") opt.truth_deviation.time_shift_s = c.perturbation.level;
-  if (c.perturbation.kind == "speed") opt.truth_deviation.speed_scale = c.perturbation.level;
-  if (c.perturbation.kind == "latency") opt.vesc.actuation_latency = c.perturbation.level;
+  switch (c.perturbation.kind) {
+    case PerturbationKind::kShift:
+      opt.truth_deviation.time_shift_s = c.perturbation.level;
+      break;
+    case PerturbationKind::kSpeed:
+      opt.truth_deviation.speed_scale = c.perturbation.level;
+      break;
+    case PerturbationKind::kLatency:
+      opt.vesc.actuation_latency = c.perturbation.level;
+      break;
+    case PerturbationKind::kNone:
+    case PerturbationKind::kNoise:  // the scenario's (Perturbed)
+      break;
+  }
 
   CaseResult result;
   ReportRun& run = result.run;
   double last_speed = sc.ego.speed;
-  bool uncertain = false;
+  RevealDetector reveal;
   if (c.trace) result.speed.emplace_back(0.0, last_speed);
   opt.on_tick = [&](const World& world, double t) {
     last_speed = world.Ego().speed;
     if (c.trace) result.speed.emplace_back(t, last_speed);
   };
-  // revealed: the first cycle whose reveal time is 0 after one that was still uncertain
-  // (as the clips' "reveal" frame, twin/clip/clip_session.cc)
   opt.on_stack = [&](const planner::AutonomyStack& stack, double t) {
     const planner::StackWatch& w = stack.watch();
-    if (!w.planned || run.reveal_s) return;
-    const double reveal = w.problem.decision.reveal_time;
-    if (w.problem.futures.size() > 1 && reveal > 0.0) {
-      uncertain = true;
-      if (c.trace) result.st = Snap(w, t);
-    } else if (uncertain && reveal <= 0.0) {
-      run.reveal_s = t;
-      run.speed_at_reveal_mps = last_speed;
+    switch (reveal.Observe(w, t)) {
+      case RevealDetector::Tick::kUncertain:
+        if (c.trace) result.st = Snap(w, t);  // the last plan before the reveal, so far
+        break;
+      case RevealDetector::Tick::kReveal:
+        run.reveal_s = t;
+        run.speed_at_reveal_mps = last_speed;
+        break;
+      case RevealDetector::Tick::kOther:
+        break;
     }
   };
-  const RunMetrics m = RunEpisode(sc, models_dir, opt);
-  SetOutcome(run, twin::ToJson(m));
+  run.metrics = RunEpisode(sc, models_dir, opt);
   run.seed_index = c.seed_index;
   run.seed = c.seed;
-  run.perturbation = c.perturbation.kind;
-  run.level = c.perturbation.level;
+  run.perturbation = c.perturbation;
   std::tie(run.truth_probability, run.likely_truth) = TruthProbability(c.scenario);
   run.a_min = sc.ego.limits.a_min;
   if (!run.reveal_s) result.st.reset();  // never revealed: no "plan at the reveal"

@@ -21,15 +21,6 @@
 
 namespace ddp::twin {
 
-/// A perturbation beyond the paper: kind none (the scenario as written), noise (observation
-/// noise × level; a scenario without noise scales the reference 0.02 m / 0.02 rad), shift
-/// (the truth level s later, < 0 sooner), speed (the truth's script × level as fast),
-/// latency (the emulated VESC's actuation latency, s).
-struct Perturbation {
-  std::string kind = "none";
-  double level = 0.0;
-};
-
 /// One run of the report.
 struct ReportCase {
   Scenario scenario;  ///< its truth set
@@ -43,7 +34,7 @@ struct ReportCase {
 
 /// The unperturbed cases, then each perturbation's; within each: scenarios and truths in
 /// the sweep's order (twin/sweep/sweep.h), seeds 0..seeds−1, planners multi, most_likely,
-/// conservative. Traces for seed 0 of the unperturbed cases.
+/// conservative (planner::kAllPlanners). Traces for seed 0 of the unperturbed cases.
 std::vector<ReportCase> EnumerateReport(const std::vector<Scenario>& scenarios, int seeds,
                                         const std::vector<Perturbation>& perturbations);
 

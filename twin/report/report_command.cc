@@ -102,20 +102,20 @@ ReportOptions CheckRequest(const ReportRequest& req) {
   }
   for (double v : Levels(
            "--noise", req.noise, [](double x) { return x >= 0.0; }, ">= 0")) {
-    o.perturbations.push_back({"noise", v});
+    o.perturbations.push_back({PerturbationKind::kNoise, v});
   }
   for (double v : Levels(
            "--shift", req.shift, [](double) { return true; }, "(s)")) {
-    o.perturbations.push_back({"shift", v});
+    o.perturbations.push_back({PerturbationKind::kShift, v});
   }
   for (double v : Levels(
            "--speed", req.speed, [](double x) { return x > 0.0; }, "> 0")) {
-    o.perturbations.push_back({"speed", v});
+    o.perturbations.push_back({PerturbationKind::kSpeed, v});
   }
   for (double v : Levels(
            "--latency", req.latency, [](double x) { return x >= 0.0 && x <= 1.0; },
            "in [0, 1] s")) {
-    o.perturbations.push_back({"latency", v});
+    o.perturbations.push_back({PerturbationKind::kLatency, v});
   }
   if (!req.margin.empty()) {
     char* end = nullptr;
@@ -137,26 +137,35 @@ ReportOptions CheckRequest(const ReportRequest& req) {
   return o;
 }
 
-// Every case in `jobs` child processes (twin/report/process_pool), in the cases' order whatever order
-// they finish in; progress in tenths on `log`.
+// Every case, in the cases' order whatever order they finish in; progress in tenths on `log`.
+// With jobs > 1 in child processes (twin/report/process_pool), each result sent back as
+// JSON; with one job here, typed.
 std::vector<CaseResult> RunCases(const std::vector<ReportCase>& cases, const fs::path& models,
                                  const std::string& solver, int jobs, std::ostream& log) {
   log << "twin report: " << cases.size() << " runs on " << std::min<size_t>(jobs, cases.size())
       << " processes\n";
   size_t finished = 0;
   const size_t step = std::max<size_t>(1, cases.size() / 10);
+  const auto done = [&](size_t) {
+    if (++finished % step == 0 || finished == cases.size()) {
+      log << "twin report: " << finished << "/" << cases.size() << " runs\n";
+    }
+  };
+  std::vector<CaseResult> results;
+  results.reserve(cases.size());
+  if (jobs <= 1) {
+    for (size_t i = 0; i < cases.size(); ++i) {
+      results.push_back(RunReportCase(cases[i], models, solver));
+      done(i);
+    }
+    return results;
+  }
   const std::vector<std::string> texts = RunJobs(
       cases.size(), jobs,
-      [&](size_t i) { return ToJson(RunReportCase(cases[i], models, solver)).dump(); },
-      [&](size_t) {
-        if (++finished % step == 0 || finished == cases.size()) {
-          log << "twin report: " << finished << "/" << cases.size() << " runs\n";
-        }
-      });
-  std::vector<CaseResult> results;
-  results.reserve(texts.size());
-  for (const std::string& t : texts)
+      [&](size_t i) { return ToJson(RunReportCase(cases[i], models, solver)).dump(); }, done);
+  for (const std::string& t : texts) {
     results.push_back(CaseResultFromJson(nlohmann::json::parse(t)));
+  }
   return results;
 }
 
@@ -170,9 +179,6 @@ ReportMethod MethodOf(const ReportRequest& req, const ReportOptions& o,
   method.shard = req.shard;
   method.runs = runs.size();
   method.perturbations = o.perturbations;
-  method.brake_metric = !runs.empty() && runs.front().metrics.contains("max_brake_decel_mps2")
-                            ? "max_brake_decel_mps2"
-                            : "max_decel_mps2";
   return method;
 }
 

@@ -2,7 +2,9 @@
 
 #include <sstream>
 
+#include "planner/core/planning_problem.h"
 #include "twin/io/number_format.h"
+#include "twin/report/perturbation.h"
 
 namespace ddp::twin {
 
@@ -53,8 +55,9 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
         "differences where two planners are compared); rates carry 95 % Wilson score "
         "intervals. \"Brakes at its limit\": a peak deceleration ≥ "
      << FormatFixed(100 * m.claim_options.brake_limit_fraction, 0)
-     << " % of the scenario's |a_min| (from `" << m.brake_metric
-     << "`). multi is \"less safe\" on clearance only where it came closer than "
+     << " % of the scenario's |a_min| (from "
+        "`max_brake_decel_mps2`). multi is \"less safe\" on clearance only where it came closer "
+        "than "
         "conservative and under "
      << FormatFixed(m.claim_options.clearance_floor_m)
      << " m. An \"unlikely truth\" is any joint future "
@@ -109,9 +112,10 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
         "| perturbation | planner | runs | collisions | emergency stops | fallbacks | goal "
         "reached | min clearance (m) |\n|---|---|---|---|---|---|---|---|\n";
   for (const RobustnessRow& r : robustness) {
-    md << "| " << DescribePerturbation(r.perturbation, r.level) << " | " << r.planner << " | "
-       << r.collisions.n << " | " << Rate(r.collisions) << " | " << Rate(r.emergencies) << " | "
-       << Rate(r.fallbacks) << " | " << Rate(r.goal) << " | " << Mean(r.min_clearance_m) << " |\n";
+    md << "| " << DescribePerturbation(r.perturbation) << " | " << planner::ToString(r.planner)
+       << " | " << r.collisions.n << " | " << Rate(r.collisions) << " | " << Rate(r.emergencies)
+       << " | " << Rate(r.fallbacks) << " | " << Rate(r.goal) << " | " << Mean(r.min_clearance_m)
+       << " |\n";
   }
   md << "\n(emergency stops, fallbacks: runs with at least one such plan.)\n";
 

@@ -25,7 +25,6 @@ struct ReportMethod {
   size_t runs = 0;
   std::vector<Perturbation> perturbations;
   ClaimOptions claim_options;
-  std::string brake_metric;  ///< which metric the brake figures come from
 };
 
 std::string ReportMarkdown(const ReportMethod& method, const ClaimsReport& claims,

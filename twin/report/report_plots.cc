@@ -11,14 +11,18 @@
 #include <map>
 #include <sstream>
 
+#include "planner/core/planning_problem.h"
+#include "twin/scenario/truth_text.h"
+
 namespace ddp::twin {
 
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::array<const char*, 3> kPlanners = {"multi", "most_likely", "conservative"};
-constexpr std::array<const char*, 3> kPlannerColours = {"#1f77b4", "#d62728", "#2ca02c"};
+// one colour per planner, in planner::kAllPlanners' order
+constexpr std::array<const char*, planner::kAllPlanners.size()> kPlannerColours = {
+    "#1f77b4", "#d62728", "#2ca02c"};
 constexpr std::array<const char*, 6> kFutureColours = {"#ff7f0e", "#9467bd", "#8c564b",
                                                        "#e377c2", "#17becf", "#bcbd22"};
 
@@ -115,7 +119,7 @@ std::string SpeedPlot(const fs::path& dir, const std::string& stem, const Group&
   gp << Header(terminal, dir / (stem + ".png"), Title(g.scenario, g.truth, "true speed (seed 0)"))
      << "set xlabel 't (s)'\nset ylabel 'speed (m/s)'\nset yrange [0:*]\n"
      << "set key inside left bottom box opaque\n";
-  const auto multi = g.by_planner.find("multi");
+  const auto multi = g.by_planner.find(planner::ToString(planner::PlannerKind::kMulti));
   if (multi != g.by_planner.end() && multi->second->run.reveal_s) {
     const double r = *multi->second->run.reveal_s;
     gp << "set arrow from " << r << ", graph 0 to " << r
@@ -124,15 +128,16 @@ std::string SpeedPlot(const fs::path& dir, const std::string& stem, const Group&
   }
   std::vector<std::string> plots;
   int block = 0;
-  for (size_t i = 0; i < kPlanners.size(); ++i) {
-    const auto it = g.by_planner.find(kPlanners[i]);
+  for (size_t i = 0; i < planner::kAllPlanners.size(); ++i) {
+    const char* name = planner::ToString(planner::kAllPlanners[i]);
+    const auto it = g.by_planner.find(name);
     if (it == g.by_planner.end()) continue;
-    data << "# " << kPlanners[i] << ": t (s), true speed (m/s)\n";
+    data << "# " << name << ": t (s), true speed (m/s)\n";
     for (const auto& [t, v] : it->second->speed) data << t << " " << v << "\n";
     data << "\n\n";
     plots.push_back("'" + stem + ".dat' index " + std::to_string(block++) +
                     " using 1:2 with lines lw 2 lc rgb '" + kPlannerColours[i] + "' title '" +
-                    kPlanners[i] + "'");
+                    name + "'");
   }
   return FinishPlot(dir, stem, data.str(), gp.str(), plots);
 }
@@ -228,12 +233,13 @@ std::vector<PlotFiles> WritePlots(const fs::path& dir, const std::vector<CaseRes
   std::vector<Group> groups;
   for (const CaseResult& r : results) {
     if (r.speed.empty()) continue;
-    const std::string truth = r.run.TruthText();
+    const std::string truth = TruthText(r.run.metrics.truth);
     auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
-      return g.scenario == r.run.scenario && g.truth == truth;
+      return g.scenario == r.run.metrics.scenario && g.truth == truth;
     });
-    if (it == groups.end()) it = groups.insert(groups.end(), Group{r.run.scenario, truth, {}});
-    it->by_planner[r.run.planner] = &r;
+    if (it == groups.end())
+      it = groups.insert(groups.end(), Group{r.run.metrics.scenario, truth, {}});
+    it->by_planner[r.run.metrics.planner] = &r;
   }
   const fs::path plots = dir / "plots";
   fs::create_directories(plots);
@@ -241,7 +247,7 @@ std::vector<PlotFiles> WritePlots(const fs::path& dir, const std::vector<CaseRes
   for (const Group& g : groups) {
     const std::string stem = g.scenario + "__" + TruthSlug(g.truth);
     PlotFiles f{g.scenario, g.truth, "plots/" + SpeedPlot(plots, stem + "__speed", g, terminal), {}};
-    const auto multi = g.by_planner.find("multi");
+    const auto multi = g.by_planner.find(planner::ToString(planner::PlannerKind::kMulti));
     if (multi != g.by_planner.end() && multi->second->st) {
       f.st_png = "plots/" + StPlot(plots, stem + "__st", g, *multi->second->st, terminal);
     }

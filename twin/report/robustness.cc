@@ -4,54 +4,36 @@
 #include <cmath>
 #include <map>
 #include <tuple>
-#include <utility>
-
-#include "twin/io/number_format.h"
 
 namespace ddp::twin {
 
-std::string DescribePerturbation(const std::string& kind, double level) {
-  if (kind == "none") return "none (the scenarios as written)";
-  if (kind == "noise") return "observation noise × " + FormatGeneral(level);
-  if (kind == "shift") {
-    return "truth " + FormatGeneral(std::abs(level)) + " s " + (level >= 0 ? "later" : "sooner");
-  }
-  if (kind == "speed") {
-    const double pct = std::round(100.0 * (level - 1.0));
-    return "truth " + FormatGeneral(std::abs(pct)) + " % " + (level >= 1.0 ? "faster" : "slower");
-  }
-  if (kind == "latency") return "actuation latency " + FormatGeneral(level) + " s";
-  return kind + " " + FormatGeneral(level);
-}
-
 std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs) {
-  using Key = std::pair<std::string, double>;
-  std::vector<Key> order;
+  std::vector<Perturbation> order;
   struct Counts {
     size_t n = 0, collided = 0, emergency = 0, fallback = 0, goal = 0;
     std::vector<double> clearance;
   };
-  std::map<std::tuple<std::string, double, std::string>, Counts> counts;
+  std::map<std::tuple<PerturbationKind, double, std::string>, Counts> counts;
   for (const ReportRun& r : runs) {
-    const Key key{r.perturbation, r.level};
-    if (std::find(order.begin(), order.end(), key) == order.end()) order.push_back(key);
-    Counts& c = counts[{r.perturbation, r.level, r.planner}];
+    const Perturbation& p = r.perturbation;
+    if (std::find(order.begin(), order.end(), p) == order.end()) order.push_back(p);
+    Counts& c = counts[{p.kind, p.level, r.metrics.planner}];
     ++c.n;
-    c.collided += r.collided;
-    c.emergency += r.emergencies > 0;
-    c.fallback += r.fallbacks > 0;
-    c.goal += r.reached_goal;
-    if (std::isfinite(r.min_clearance_m)) c.clearance.push_back(r.min_clearance_m);
+    c.collided += r.metrics.collided;
+    c.emergency += r.metrics.emergencies > 0;
+    c.fallback += r.metrics.fallbacks > 0;
+    c.goal += r.metrics.reached_goal;
+    if (std::isfinite(r.metrics.min_clearance_m)) c.clearance.push_back(r.metrics.min_clearance_m);
   }
   std::vector<RobustnessRow> rows;
-  for (const Key& key : order) {
-    for (const char* planner : {"multi", "most_likely", "conservative"}) {
-      const auto it = counts.find({key.first, key.second, planner});
+  for (const Perturbation& p : order) {
+    for (const planner::PlannerKind planner : planner::kAllPlanners) {
+      const auto it = counts.find({p.kind, p.level, planner::ToString(planner)});
       if (it == counts.end()) continue;
       const Counts& c = it->second;
-      rows.push_back({key.first, key.second, planner, RateWithCi(c.collided, c.n),
-                      RateWithCi(c.emergency, c.n), RateWithCi(c.fallback, c.n),
-                      RateWithCi(c.goal, c.n), MeanWithCi(c.clearance)});
+      rows.push_back({p, planner, RateWithCi(c.collided, c.n), RateWithCi(c.emergency, c.n),
+                      RateWithCi(c.fallback, c.n), RateWithCi(c.goal, c.n),
+                      MeanWithCi(c.clearance)});
     }
   }
   return rows;

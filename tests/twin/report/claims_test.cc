@@ -23,28 +23,28 @@ struct Spec {
   double decel = 1.0;
   int emergencies = 0;
   std::optional<double> v_reveal = std::nullopt;
-  std::string perturbation = "none";
+  PerturbationKind perturbation = PerturbationKind::kNone;
 };
 
 ReportRun Make(const Spec& s) {
   ReportRun r;
-  r.scenario = "ped";
-  r.planner = s.planner;
-  r.truth = {{"ped", s.truth}};
+  r.metrics.scenario = "ped";
+  r.metrics.planner = s.planner;
+  r.metrics.truth = {{"ped", s.truth}};
   r.seed_index = s.seed;
   r.seed = 1 + s.seed;
-  r.perturbation = s.perturbation;
+  r.perturbation = {s.perturbation, s.perturbation == PerturbationKind::kNone ? 0.0 : 3.0};
   r.truth_probability = s.truth == "walks_on" ? 0.8 : 0.2;
   r.likely_truth = s.truth == "walks_on";
   r.a_min = -3.0;
-  r.collided = s.collided;
-  r.min_clearance_m = s.clearance;
-  r.reached_goal = s.goal_s.has_value();
-  r.time_to_goal_s = s.goal_s;
-  r.brake_decel_mps2 = s.decel;
-  r.emergencies = s.emergencies;
+  r.metrics.collided = s.collided;
+  r.metrics.min_clearance_m = s.clearance;
+  r.metrics.reached_goal = s.goal_s.has_value();
+  r.metrics.time_to_goal_s = s.goal_s;
+  r.metrics.max_brake_decel_mps2 = s.decel;
+  r.metrics.emergencies = s.emergencies;
   // multi comes to rest under the unlikely truth (it needs a stop), nowhere else
-  r.min_speed_mps = s.planner == "multi" && s.truth == "crosses" ? 0.0 : 1.0;
+  r.metrics.min_speed_mps = s.planner == "multi" && s.truth == "crosses" ? 0.0 : 1.0;
   if (s.v_reveal) {
     r.reveal_s = 4.3;
     r.speed_at_reveal_mps = s.v_reveal;
@@ -122,8 +122,8 @@ TEST(Claims, TheTimeTableHasEachTruthAndTheWeightedRow) {
 
 TEST(Claims, OneCollisionOfMultiFailsTheFirstTwoClaims) {
   std::vector<ReportRun> runs = AllHold();
-  runs[3].collided = true;  // multi, crosses, seed 0
-  runs[3].min_clearance_m = 0.0;
+  runs[3].metrics.collided = true;  // multi, crosses, seed 0
+  runs[3].metrics.min_clearance_m = 0.0;
   const ClaimsReport r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P1").verdict, Verdict::kFails);
   EXPECT_EQ(Row(r, "P1").rates[0].rate.count, 1u);
@@ -135,21 +135,21 @@ TEST(Claims, OneCollisionOfMultiFailsTheFirstTwoClaims) {
 
 TEST(Claims, ComingCloserIsLessSafeOnlyBelowTheFloor) {
   std::vector<ReportRun> runs = AllHold();
-  runs[0].min_clearance_m = 0.2;  // closer than conservative's 0.6, above the 0.05 m floor
+  runs[0].metrics.min_clearance_m = 0.2;  // closer than conservative's 0.6, above the 0.05 m floor
   EXPECT_EQ(Row(ComputeClaims(runs), "P2").verdict, Verdict::kHolds);
-  runs[0].min_clearance_m = 0.03;
+  runs[0].metrics.min_clearance_m = 0.03;
   const ClaimsReport r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P2").verdict, Verdict::kFails);
   EXPECT_EQ(Row(r, "P2").rates[1].rate.count, 1u);
   // a conservative run that came even closer makes multi's 0.03 m not less safe
-  runs[2].min_clearance_m = 0.02;
+  runs[2].metrics.min_clearance_m = 0.02;
   EXPECT_EQ(Row(ComputeClaims(runs), "P2").verdict, Verdict::kHolds);
 }
 
 TEST(Claims, MissingTheGoalWhereConservativeReachesItFails) {
   std::vector<ReportRun> runs = AllHold();
-  runs[0].reached_goal = false;
-  runs[0].time_to_goal_s.reset();
+  runs[0].metrics.reached_goal = false;
+  runs[0].metrics.time_to_goal_s.reset();
   const ClaimsReport r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P3").verdict, Verdict::kFails);
   EXPECT_EQ(Row(r, "P3").n, 6u);
@@ -161,7 +161,7 @@ TEST(Claims, MissingTheGoalWhereConservativeReachesItFails) {
 TEST(Claims, SlowerUnderTheLikelyTruthFailsTheSoonerClaims) {
   std::vector<ReportRun> runs = AllHold();
   for (ReportRun& run : runs) {
-    if (run.planner == "multi" && run.likely_truth) run.time_to_goal_s = 9.2;
+    if (run.metrics.planner == "multi" && run.likely_truth) run.metrics.time_to_goal_s = 9.2;
   }
   const ClaimsReport r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P4").verdict, Verdict::kFails);
@@ -170,12 +170,13 @@ TEST(Claims, SlowerUnderTheLikelyTruthFailsTheSoonerClaims) {
 
 TEST(Claims, MostLikelyMustCollideOrBrakeAtItsLimit) {
   std::vector<ReportRun> runs = AllHold();
-  runs[4].collided = false;  // most_likely, crosses, seed 0: stopped at 2.8 of 3 m/s²
-  runs[4].brake_decel_mps2 = 2.8;
+  runs[4].metrics.collided = false;  // most_likely, crosses, seed 0: stopped at 2.8 of 3 m/s²
+  runs[4].metrics.max_brake_decel_mps2 = 2.8;
   ClaimsReport r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P6").verdict, Verdict::kHolds);
   EXPECT_EQ(Row(r, "P6").rates[1].rate.count, 1u);
-  runs[4].brake_decel_mps2 = 2.0;  // below 80 % of |a_min|: it did not have to brake hard
+  runs[4].metrics.max_brake_decel_mps2 =
+      2.0;  // below 80 % of |a_min|: it did not have to brake hard
   r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P6").verdict, Verdict::kFails);
   EXPECT_EQ(Row(r, "P6").why, "2 of 3 runs collided or braked at the limit");
@@ -184,9 +185,9 @@ TEST(Claims, MostLikelyMustCollideOrBrakeAtItsLimit) {
 // An unlikely truth under which multi never stops asks nothing of most_likely: not counted.
 TEST(Claims, OnlyUnlikelyTruthsThatNeedAStopCount) {
   std::vector<ReportRun> runs = AllHold();
-  runs[4].collided = false;  // most_likely, crosses, seed 0: did not brake hard ...
-  runs[4].brake_decel_mps2 = 0.5;
-  runs[3].min_speed_mps = 1.2;  // ... and multi, same seed, never stopped: nothing to pay
+  runs[4].metrics.collided = false;  // most_likely, crosses, seed 0: did not brake hard ...
+  runs[4].metrics.max_brake_decel_mps2 = 0.5;
+  runs[3].metrics.min_speed_mps = 1.2;  // ... and multi, same seed, never stopped: nothing to pay
   const ClaimsReport r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P6").n, 2u);
   EXPECT_EQ(Row(r, "P6").verdict, Verdict::kHolds);
@@ -195,7 +196,7 @@ TEST(Claims, OnlyUnlikelyTruthsThatNeedAStopCount) {
 TEST(Claims, DelayedBrakingNeedsMultiBetweenTheOthers) {
   std::vector<ReportRun> runs = AllHold();
   for (ReportRun& run : runs) {
-    if (run.planner == "multi") run.speed_at_reveal_mps = 1.5;  // braked like conservative
+    if (run.metrics.planner == "multi") run.speed_at_reveal_mps = 1.5;  // braked like conservative
   }
   const ClaimsReport r = ComputeClaims(runs);
   EXPECT_EQ(Row(r, "P7").verdict, Verdict::kFails);
@@ -218,13 +219,13 @@ TEST(Claims, AMeanOfOneSampleDecidesNothing) {
 TEST(Claims, PerturbedRunsAndMissingPlannersDoNotCount) {
   std::vector<ReportRun> runs = AllHold();
   Spec bad{"multi", "walks_on", 0, std::nullopt, true, 0.0};
-  bad.perturbation = "noise";
+  bad.perturbation = PerturbationKind::kNoise;
   runs.push_back(Make(bad));
   EXPECT_EQ(Row(ComputeClaims(runs), "P1").verdict, Verdict::kHolds);
   // no conservative runs: the paired claims have no data
   std::vector<ReportRun> no_cons;
   for (const ReportRun& run : AllHold()) {
-    if (run.planner != "conservative") no_cons.push_back(run);
+    if (run.metrics.planner != "conservative") no_cons.push_back(run);
   }
   const ClaimsReport r = ComputeClaims(no_cons);
   EXPECT_EQ(Row(r, "P2").verdict, Verdict::kNoData);
