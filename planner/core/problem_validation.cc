@@ -70,7 +70,7 @@ void ValidateObstacle(const StObstacle& o, const std::string& path) {
 }  // namespace
 
 ValidationError::ValidationError(std::string field, std::string reason)
-    : std::invalid_argument(field + ": " + reason),
+    : InputError(field + ": " + reason),
       field_(std::move(field)),
       reason_(std::move(reason)) {}
 

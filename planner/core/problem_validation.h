@@ -7,9 +7,9 @@
 /// Ranges are what is physically meaningful for a 1/10-scale car, with a wide margin (README
 /// "Limits"); sizes are those of planner/core/input_limits.h.
 
-#include <stdexcept>
 #include <string>
 
+#include "planner/core/input_error.h"
 #include "planner/core/limits.h"
 #include "planner/core/planning_problem.h"
 
@@ -17,8 +17,9 @@ namespace ddp::planner {
 
 /// An invalid value: `field()` is its path relative to the object validated ("v_max" from
 /// ValidateLimits, "limits.v_max" or "futures[1].obstacles[3].samples[0].t" from
-/// ValidateProblem), `reason()` what is wrong; what() is "field: reason".
-class ValidationError : public std::invalid_argument {
+/// ValidateProblem), `reason()` what is wrong; what() is "field: reason". Bad input (exit
+/// status 2 of `plan` and `twin`).
+class ValidationError : public InputError {
  public:
   ValidationError(std::string field, std::string reason);
   const std::string& field() const { return field_; }

@@ -1,6 +1,8 @@
 // plan PROBLEM.json — prints the plan (interfaces.md §2) for a planning problem (§1).
 // Exit status: 0 plan printed; 2 bad input or usage (one line on stderr naming the field);
-// 1 an internal error. Nothing is printed on stdout unless the whole plan is ready.
+// 1 another failure (the plan could not be written, memory ran out); 70 an internal error, a
+// bug in ddplan (planner/io/exit_status.h). Nothing is printed on stdout unless the whole plan
+// is ready.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -16,13 +18,14 @@
 #include "planner/core/input_limits.h"
 #include "planner/decide/speed_planner.h"
 #include "planner/io/cli_numbers.h"
+#include "planner/io/exit_status.h"
 #include "planner/io/plan_json.h"
 #include "planner/io/problem_json.h"
 #include "planner/qp/qp_registry.h"
 
 namespace {
 
-constexpr int kBadInput = 2;
+using ddp::planner::kExitBadInput;
 // The integer options: far above their defaults (64, 16), bounded so no option can make the
 // planner's work unbounded.
 constexpr int kMaxBasinCapOption = 4096;
@@ -50,6 +53,13 @@ std::string JoinNames() {
   std::string s;
   for (const std::string& n : ddp::planner::QpSolverNames()) s += (s.empty() ? "" : "|") + n;
   return s;
+}
+
+// One line on stderr and the exit status for the exception being handled (only inside a catch).
+int ReportFailure() {
+  const ddp::planner::ExitReport report = ddp::planner::ReportCurrentException();
+  std::cerr << "plan: " << report.message << "\n";
+  return report.status;
 }
 
 int Main(int argc, char** argv) {
@@ -81,7 +91,7 @@ int Main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // one line naming the option (CLI11's own exit() adds a second: "Run with --help ...")
     std::cerr << "plan: " << e.what() << "\n";
-    return kBadInput;
+    return kExitBadInput;
   }
   options.pairing = pairing == "exhaustive" ? PlannerOptions::Pairing::kExhaustive
                                             : PlannerOptions::Pairing::kClosest;
@@ -89,29 +99,25 @@ int Main(int argc, char** argv) {
   const std::optional<std::string> text = ReadBounded(path);
   if (!text) {
     std::cerr << "plan: " << path << ": cannot open file\n";
-    return kBadInput;
+    return kExitBadInput;
   }
   PlanningProblem problem;
   try {
     problem = ParseProblem(*text);
   } catch (const ProblemError& e) {
     std::cerr << "plan: " << path << ": " << e.what() << "\n";
-    return kBadInput;
+    return kExitBadInput;
   }
   try {
     SpeedPlanner planner(options);
     const Plan plan = planner.MakePlan(problem);
-    if (!std::isfinite(plan.cost)) throw std::runtime_error("the plan's cost is not finite");
+    if (!std::isfinite(plan.cost)) throw std::logic_error("the plan's cost is not finite");
     const std::string out = PlanToJson(plan).dump(compact ? -1 : 2);
     std::cout << out << "\n";
     std::cout.flush();
-    return std::cout ? 0 : 1;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "plan: " << e.what() << "\n";  // e.g. an unknown --solver
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "plan: internal error: " << e.what() << "\n";
-    return 1;
+    return std::cout ? 0 : kExitFailure;
+  } catch (...) {
+    return ReportFailure();  // bad input (an unknown --solver) exits 2, a bug in ddplan 70
   }
 }
 
@@ -123,7 +129,6 @@ int main(int argc, char** argv) {
   try {
     return Main(argc, argv);
   } catch (...) {
-    std::cerr << "plan: internal error\n";
-    return 1;
+    return ReportFailure();
   }
 }

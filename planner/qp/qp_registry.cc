@@ -5,6 +5,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "planner/core/input_error.h"
+
 namespace ddp::planner {
 
 namespace {
@@ -60,7 +62,7 @@ std::unique_ptr<QpSolver> MakeQpSolver(const std::string& name) {
   if (!factory) {
     std::string valid;
     for (const std::string& n : QpSolverNames()) valid += (valid.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown QP solver '" + chosen + "' (valid: " + valid + ")");
+    throw InputError("unknown QP solver '" + chosen + "' (valid: " + valid + ")");
   }
   return factory();
 }

@@ -31,8 +31,8 @@ std::vector<std::string> QpSolverNames();
 /// The registered default, or the first name when the default is not linked in.
 std::string DefaultQpSolverName();
 
-/// Creates a backend by name (empty: DefaultQpSolverName()); throws std::invalid_argument
-/// naming the valid choices.
+/// Creates a backend by name (empty: DefaultQpSolverName()); an unknown name (a user's --solver)
+/// throws InputError naming the valid choices.
 std::unique_ptr<QpSolver> MakeQpSolver(const std::string& name);
 
 }  // namespace ddp::planner

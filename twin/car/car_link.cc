@@ -17,7 +17,7 @@ BridgeSpec BridgeSpec::Parse(const std::string& text) {
     s.device = text.substr(7);
     return s;
   }
-  throw std::invalid_argument("--bridge " + text + ": expected memory, pty or serial:DEVICE");
+  throw InputError("--bridge " + text + ": expected memory, pty or serial:DEVICE");
 }
 
 std::string BridgeSpec::ToString() const {

@@ -11,7 +11,6 @@
 /// and, for memory and pty, the emulator; it does the start-up handshake (FW_VERSION).
 
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "bridge/memory_pipe.h"
@@ -20,6 +19,7 @@
 #include "bridge/vesc_link.h"
 #include "twin/car/car_config.h"
 #include "twin/car/vesc_emulator.h"
+#include "twin/io/input_error.h"
 #include "twin/world/world.h"
 
 namespace ddp::twin {
@@ -30,7 +30,7 @@ struct BridgeSpec {
   Kind kind = Kind::kMemory;
   std::string device;  ///< serial: the device path
 
-  /// "memory", "pty" or "serial:PATH"; std::invalid_argument("--bridge X: ...") otherwise.
+  /// "memory", "pty" or "serial:PATH"; InputError("--bridge X: ...") otherwise.
   static BridgeSpec Parse(const std::string& text);
   /// As Parse reads it back.
   std::string ToString() const;
@@ -39,9 +39,9 @@ struct BridgeSpec {
 
 /// The link could not be set up: a device that cannot be opened, or a controller that does
 /// not answer FW_VERSION (a bad --bridge, in the CLI's terms: exit 2).
-class BridgeSetupError : public std::runtime_error {
+class BridgeSetupError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 class CarLink final {

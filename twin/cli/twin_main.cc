@@ -14,7 +14,8 @@
 // option, or the --bridge that cannot be opened or does not answer), found before the run;
 // 3 the link to the car was lost during the run (the car was told to brake; the metrics are
 // still written); 4 the physics went unstable (one line with the simulated time; nothing is
-// written). Outputs (--json, --log) are written all or nothing (twin/io/output_files.h).
+// written); 70 an internal error, a bug in ddplan (planner/io/exit_status.h). Outputs (--json,
+// --log) are written all or nothing (twin/io/output_files.h).
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -31,6 +32,7 @@
 #include <vector>
 
 #include "planner/io/cli_numbers.h"
+#include "planner/io/exit_status.h"
 #include "planner/qp/qp_registry.h"
 #include "twin/clip/clip_session.h"
 #include "twin/episode/episode.h"
@@ -45,12 +47,13 @@
 #include "twin/io/shard_spec.h"
 #include "twin/sweep/sweep.h"
 #include "twin/sweep/sweep_media.h"
+#include "twin/io/input_error.h"
 #include "twin/io/yaml_fields.h"
 
 namespace {
 
 using namespace ddp;
-constexpr int kBadInput = 2;
+using planner::kExitBadInput;
 constexpr int kLinkLost = 3;
 constexpr int kPhysicsUnstable = 4;
 
@@ -80,13 +83,9 @@ struct SweepArgs {
   const CLI::Option* margin_opt = nullptr;
 };
 
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 planner::PlannerKind ParsePlanner(const std::string& s) {
   if (const auto kind = planner::PlannerKindFromString(s)) return *kind;
-  throw BadInput("--planner " + s + ": must be " + planner::kPlannerKindChoices);
+  throw twin::InputError("--planner " + s + ": must be " + planner::kPlannerKindChoices);
 }
 
 std::string Fixed(double v, int digits = 2) {
@@ -138,9 +137,9 @@ void PreflightClip(const twin::render::ClipOptions& options) {
   try {
     twin::PreflightClip(options);
   } catch (const twin::render::FfmpegUnavailable& e) {
-    throw BadInput(std::string("--clip: ") + e.what());
+    throw twin::InputError(std::string("--clip: ") + e.what());
   } catch (const twin::render::GlUnavailable& e) {
-    throw BadInput(std::string("--gl: ") + e.what());
+    throw twin::InputError(std::string("--gl: ") + e.what());
   }
 }
 
@@ -155,7 +154,7 @@ std::unique_ptr<twin::SweepMedia> MakeSweepMedia(const std::string& dir) {
     twin::render::CheckFfmpeg();
     twin::render::ProbeGl(base.gl);
   } catch (const std::runtime_error& e) {  // FfmpegUnavailable, GlUnavailable
-    throw BadInput(std::string("--media: ") + e.what());
+    throw twin::InputError(std::string("--media: ") + e.what());
   }
   return std::make_unique<twin::SweepMedia>(dir, base);
 }
@@ -173,8 +172,8 @@ std::optional<double> ParseMargin(const CLI::Option* given, const std::string& t
   if (!*given) return std::nullopt;
   const std::optional<double> v = planner::ParseFiniteDouble(text);  // no NaN, inf, units, ""
   if (!v || *v < 0.0) {
-    throw BadInput("--margin" + (text.empty() ? "" : " " + text) +
-                   ": must be a finite number >= 0 (m)");
+    throw twin::InputError("--margin" + (text.empty() ? "" : " " + text) +
+                           ": must be a finite number >= 0 (m)");
   }
   return v;
 }
@@ -209,12 +208,12 @@ int Run(const RunArgs& args, const std::string& solver) {
   for (const std::string& t : args.truths) {
     const size_t eq = t.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {
-      throw BadInput("--truth " + t + ": expected AGENT=FUTURE");
+      throw twin::InputError("--truth " + t + ": expected AGENT=FUTURE");
     }
     try {
       twin::OverrideTruth(sc, t.substr(0, eq), t.substr(eq + 1));
-    } catch (const std::invalid_argument& e) {
-      throw BadInput(file + ": --truth " + t + ": " + e.what());
+    } catch (const twin::InputError& e) {
+      throw twin::InputError(file + ": --truth " + t + ": " + e.what());
     }
   }
   twin::EpisodeOptions opt;
@@ -261,7 +260,7 @@ int Run(const RunArgs& args, const std::string& solver) {
 int Sweep(const SweepArgs& args, const std::string& solver) {
   const std::string& json_out = args.json_out;
   const std::string& media_dir = args.media_dir;
-  const twin::ShardSpec shard = twin::ParseShard(args.shard);  // invalid_argument: exit 2
+  const twin::ShardSpec shard = twin::ParseShard(args.shard);  // InputError: exit 2
   twin::OutputFiles outputs;
   if (!json_out.empty()) outputs.Add("--json", json_out);
   if (!media_dir.empty()) outputs.Reserve("--media", media_dir, true);
@@ -400,14 +399,6 @@ CLI::App* AddReportCommand(CLI::App& app, twin::ReportRequest& r, std::string& s
 int ReportCurrentException() {
   try {
     throw;
-  } catch (const twin::InputError& e) {
-    return Report(e.what(), kBadInput);
-  } catch (const twin::BridgeSetupError& e) {
-    return Report(e.what(), kBadInput);
-  } catch (const BadInput& e) {
-    return Report(e.what(), kBadInput);
-  } catch (const std::invalid_argument& e) {  // OutputPathError, ClipRequest, --truth, ...
-    return Report(e.what(), kBadInput);
   } catch (const twin::PhysicsWarning& e) {
     return Report(
         "physics went unstable at simulated t = " + Fixed(e.sim_time(), 3) + " s: " + e.what(),
@@ -418,8 +409,9 @@ int ReportCurrentException() {
         kPhysicsUnstable);
   } catch (const twin::MujocoError& e) {  // World::Step adds the simulated time
     return Report(std::string("physics failed: ") + e.what(), kPhysicsUnstable);
-  } catch (const std::exception& e) {
-    return Report(e.what(), 1);
+  } catch (...) {  // bad input (InputError, ValidationError) 2, a bug 70, another failure 1
+    const planner::ExitReport report = planner::ReportCurrentException();
+    return Report(report.message, report.status);
   }
 }
 
@@ -449,14 +441,14 @@ int Main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return kBadInput;
+    return kExitBadInput;
   }
   try {
     if (!solver.empty()) {
       try {
         planner::MakeQpSolver(solver);  // fail early on an unknown backend
-      } catch (const std::invalid_argument& e) {
-        throw BadInput(std::string("--solver: ") + e.what());
+      } catch (const planner::InputError& e) {
+        throw twin::InputError(std::string("--solver: ") + e.what());
       }
     }
     if (*run) return Run(run_args, solver);
@@ -477,7 +469,6 @@ int main(int argc, char** argv) {
   try {
     return Main(argc, argv);
   } catch (...) {
-    std::cerr << "twin: internal error\n";
-    return 1;
+    return ReportCurrentException();
   }
 }

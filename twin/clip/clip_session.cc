@@ -18,15 +18,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// a parse error of a render library parser, prefixed with the option when it does not say it
+// a parse error of a render library parser is the user's: an InputError, prefixed with the
+// option when it does not say it
 template <typename F>
 auto Named(const char* option, const std::string& value, F parse) {
   try {
     return parse(value);
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    if (what.rfind(option, 0) == 0) throw;
-    throw std::invalid_argument(std::string(option) + " '" + value + "': " + what);
+    if (what.rfind(option, 0) == 0) throw InputError(what);
+    throw InputError(std::string(option) + " '" + value + "': " + what);
   }
 }
 
@@ -35,7 +36,7 @@ double ParseFps(const std::string& text) {
   const double fps = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(fps) || fps <= 0.0 ||
       fps > 240.0) {
-    throw std::invalid_argument("--fps '" + text + "': expected a number in (0, 240]");
+    throw InputError("--fps '" + text + "': expected a number in (0, 240]");
   }
   return fps;
 }
@@ -45,8 +46,7 @@ void RequireDirectoryOf(const char* option, const fs::path& file) {
   if (file.empty()) return;
   const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   if (!fs::is_directory(dir)) {
-    throw std::invalid_argument(std::string(option) + " " + file.string() + ": no directory " +
-                                dir.string());
+    throw InputError(std::string(option) + " " + file.string() + ": no directory " + dir.string());
   }
 }
 
@@ -57,19 +57,25 @@ render::ClipOptions ParseClipRequest(const ClipRequest& r) {
   o.mp4 = r.clip;
   o.frames_dir = r.frames;
   o.sheet = r.sheet;
-  o.render.size = render::ParseFrameSize(r.size);
+  o.render.size = Named("--size", r.size, render::ParseFrameSize);
   o.fps = ParseFps(r.fps);
   o.render.camera = Named("--camera", r.camera, render::ParseCameraMode);
-  o.render.quality = render::ParseQuality(r.quality);
-  o.render.overlays = render::ParseOverlays(r.overlay);
+  o.render.quality = Named("--quality", r.quality, render::ParseQuality);
+  o.render.overlays = Named("--overlay", r.overlay, render::ParseOverlays);
   o.gl = Named("--gl", r.gl, render::ParseGlBackend);
   if (!o.mp4.empty() && o.mp4.extension() != ".mp4") {
-    throw std::invalid_argument("--clip " + r.clip + ": expected a .mp4 file");
+    throw InputError("--clip " + r.clip + ": expected a .mp4 file");
   }
   if (!o.sheet.empty() && o.sheet.extension() != ".png") {
-    throw std::invalid_argument("--sheet " + r.sheet + ": expected a .png file");
+    throw InputError("--sheet " + r.sheet + ": expected a .png file");
   }
-  if (r.Any()) render::ValidateClipOptions(o);  // fps, size; an output is asked for
+  if (r.Any()) {
+    try {
+      render::ValidateClipOptions(o);  // fps, size; an output is asked for
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());  // it names the option
+    }
+  }
   return o;
 }
 
@@ -77,7 +83,7 @@ void PreflightClip(const render::ClipOptions& o) {
   RequireDirectoryOf("--clip", o.mp4);
   RequireDirectoryOf("--sheet", o.sheet);
   if (!o.frames_dir.empty() && fs::exists(o.frames_dir) && !fs::is_directory(o.frames_dir)) {
-    throw std::invalid_argument("--frames " + o.frames_dir.string() + ": not a directory");
+    throw InputError("--frames " + o.frames_dir.string() + ": not a directory");
   }
   if (!o.mp4.empty()) render::CheckFfmpeg();
   render::ProbeGl(o.gl);

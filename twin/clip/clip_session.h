@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "twin/episode/episode.h"
+#include "twin/io/input_error.h"
 #include "twin/clip/overlay_builder.h"
 #include "twin/render/clip_recorder.h"
 
@@ -35,13 +36,13 @@ struct ClipRequest {
   bool Any() const { return !clip.empty() || !frames.empty() || !sheet.empty(); }
 };
 
-/// Parses and validates every option; throws std::invalid_argument with one line naming
-/// the option (`--fps 0: ...`). Touches no file, GL or ffmpeg.
+/// Parses and validates every option; throws InputError with one line naming the option
+/// (`--fps 0: ...`). Touches no file, GL or ffmpeg.
 render::ClipOptions ParseClipRequest(const ClipRequest& request);
 
 /// What must hold before a run with a clip starts: the output directories exist, ffmpeg
 /// with libx264 runs (for an MP4) and a GL context of the backend can be made. Throws
-/// std::invalid_argument (a missing directory, naming the option), render::FfmpegUnavailable
+/// InputError (a missing directory, naming the option), render::FfmpegUnavailable
 /// or render::GlUnavailable, each with one line. Writes nothing.
 void PreflightClip(const render::ClipOptions& options);
 

@@ -21,13 +21,15 @@
 #include <string>
 #include <vector>
 
+#include "twin/io/input_error.h"
+
 namespace ddp::twin {
 
 /// An output path that cannot be used: the message names the option and the path. A usage
 /// error, found before the run (exit status 2).
-class OutputPathError : public std::invalid_argument {
+class OutputPathError : public InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InputError::InputError;
 };
 
 /// Writing the outputs failed after the run (a full disk, ...): the message names the option

@@ -1,6 +1,6 @@
 #include "twin/io/shard_spec.h"
 
-#include <stdexcept>
+#include "twin/io/input_error.h"
 
 namespace ddp::twin {
 namespace {
@@ -21,7 +21,7 @@ ShardSpec ParseShard(const std::string& text) {
   const int index = slash == std::string::npos ? -1 : Digits(text.substr(0, slash));
   const int count = slash == std::string::npos ? -1 : Digits(text.substr(slash + 1));
   if (index < 0 || count < 1 || index >= count) {
-    throw std::invalid_argument("--shard " + text + ": expected I/N with 0 <= I < N");
+    throw InputError("--shard " + text + ": expected I/N with 0 <= I < N");
   }
   return {index, count};
 }

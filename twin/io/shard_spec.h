@@ -16,7 +16,7 @@ struct ShardSpec {
 };
 
 /// "I/N" in plain digits; "" is the whole set (0/1). Anything else — signs, spaces, "nan/2",
-/// I ≥ N, N < 1, more than nine digits — throws std::invalid_argument
+/// I ≥ N, N < 1, more than nine digits — throws InputError
 /// "--shard TEXT: expected I/N with 0 <= I < N".
 ShardSpec ParseShard(const std::string& text);
 

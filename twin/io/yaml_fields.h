@@ -17,17 +17,12 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
-namespace ddp::twin {
+#include "twin/io/input_error.h"
 
-/// Invalid input: the message starts with the file and the field path.
-class InputError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+namespace ddp::twin {
 
 /// Deepest nesting of mappings and lists a YAML input may have.
 inline constexpr int kMaxYamlDepth = 64;

@@ -9,15 +9,16 @@
 /// line into a ReportRequest.
 
 #include <ostream>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "twin/io/input_error.h"
 
 namespace ddp::twin {
 
 /// A bad option of `twin report`; what() is one line naming it (the CLI exits 2).
-struct ReportUsageError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
+struct ReportUsageError : InputError {
+  using InputError::InputError;
 };
 
 /// The options as typed (validated by RunReport, so every message names its option).

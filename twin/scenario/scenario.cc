@@ -413,12 +413,12 @@ void OverrideTruth(Scenario& scenario, const std::string& agent, const std::stri
     if (a.name != agent) continue;
     const int j = a.FutureIndex(future);
     if (j < 0) {
-      throw std::invalid_argument("agent '" + agent + "' has no future '" + future + "'");
+      throw InputError("agent '" + agent + "' has no future '" + future + "'");
     }
     a.truth = j;
     return;
   }
-  throw std::invalid_argument("scenario '" + scenario.name + "' has no agent '" + agent + "'");
+  throw InputError("scenario '" + scenario.name + "' has no agent '" + agent + "'");
 }
 
 }  // namespace ddp::twin

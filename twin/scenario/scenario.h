@@ -126,8 +126,8 @@ struct Scenario {
 /// reasoning is in models/scenarios/README.md, "Margins").
 double DefaultMargin(AgentKind kind);
 
-/// Sets every agent's margin to `margin` (the CLI's --margin); std::invalid_argument unless
-/// it is finite and ≥ 0.
+/// Sets every agent's margin to `margin` (the CLI's --margin, checked there); a precondition:
+/// std::invalid_argument unless it is finite and ≥ 0.
 void OverrideMargins(Scenario& scenario, double margin);
 
 /// Reads and validates a scenario file; scenes are looked up in models_dir/scenes. Throws
@@ -138,8 +138,8 @@ Scenario LoadScenario(const std::filesystem::path& file, const std::filesystem::
 Scenario ParseScenario(const std::string& text, const std::string& file_label,
                        const std::filesystem::path& models_dir);
 
-/// Makes agent follow future (the CLI's truth override); std::invalid_argument naming the agent
-/// or future if either does not exist.
+/// Makes agent follow future (the CLI's truth override); InputError naming the agent or future
+/// if either does not exist.
 void OverrideTruth(Scenario& scenario, const std::string& agent, const std::string& future);
 
 }  // namespace ddp::twin
