@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "planner/core/finite.h"
+#include "planner/core/problem_validation.h"
 
 namespace ddp::planner {
 namespace {
@@ -94,7 +95,7 @@ AgentBelief::AgentBelief(std::string agent, std::vector<Hypothesis> hypotheses,
     }
     sum += h.prior;
   }
-  if (std::abs(sum - 1.0) > 1e-6) {
+  if (std::abs(sum - 1.0) > kProbabilitySumTolerance) {
     throw std::invalid_argument("agent " + agent_ + ": hypothesis priors sum to " +
                                 std::to_string(sum) + ", not 1");
   }

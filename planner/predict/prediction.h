@@ -74,7 +74,8 @@ std::vector<TimedPose> PredictAlongRoute(const AgentMotion& motion,
 class AgentBelief final {
  public:
   /// Throws std::invalid_argument if there is no hypothesis, two share a name, a prior is
-  /// negative or not finite, the priors do not sum to 1 within 1e-6, or `params` is invalid.
+  /// negative or not finite, the priors do not sum to 1 within kProbabilitySumTolerance
+  /// (planner/core/problem_validation.h), or `params` is invalid.
   /// Priors are normalised and floored like posteriors.
   AgentBelief(std::string agent, std::vector<Hypothesis> hypotheses, PredictionParams params = {});
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "planner/core/finite.h"
+#include "planner/core/problem_validation.h"
 
 namespace ddp::planner {
 
@@ -49,7 +50,7 @@ void ValidateQp(const MultiFutureQp& problem) {
       if (std::isnan(b.ub[k])) throw std::invalid_argument(field + ".ub must not be NaN");
     }
   }
-  if (std::abs(total - 1.0) > 1e-6) {
+  if (std::abs(total - 1.0) > kProbabilitySumTolerance) {
     throw std::invalid_argument("branches[].probability must sum to 1");
   }
 }

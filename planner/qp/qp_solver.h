@@ -25,8 +25,9 @@ class QpSolver {
 
 /// Throws std::invalid_argument naming the field when `problem` breaks MultiFutureQp's
 /// invariants (steps ≥ 1, dt > 0, 0 ≤ decision_step ≤ steps, branches non-empty,
-/// probabilities > 0 summing to 1 within 1e-6, lb/ub of size steps+1, no NaN, finite
-/// initial state, limits and weights). Inverted bounds are not malformed: they are infeasible.
+/// probabilities > 0 summing to 1 within kProbabilitySumTolerance
+/// (planner/core/problem_validation.h), lb/ub of size steps+1, no NaN, finite initial state,
+/// limits and weights). Inverted bounds are not malformed: they are infeasible.
 void ValidateQp(const MultiFutureQp& problem);
 
 }  // namespace ddp::planner

@@ -57,7 +57,6 @@ ddplan_add_fuzz_target(problem_planner_fuzz
 find_package(yaml-cpp REQUIRED)
 ddplan_add_fuzz_target(scenario_parser_fuzz SOURCES scenario_parser_fuzz.cc
   ${PROJECT_SOURCE_DIR}/twin/scenario/scenario.cc
-  ${PROJECT_SOURCE_DIR}/twin/scenario/scenario_limits.cc
   ${PROJECT_SOURCE_DIR}/twin/io/yaml_document.cc
   ${PROJECT_SOURCE_DIR}/twin/io/yaml_fields.cc
   ${PROJECT_SOURCE_DIR}/twin/io/model_paths.cc

@@ -17,6 +17,7 @@
 #include <set>
 #include <string>
 
+#include "planner/core/problem_validation.h"
 #include "twin/scenario/scenario.h"
 #include "twin/io/yaml_fields.h"
 
@@ -65,7 +66,7 @@ void CheckScenario(const tw::Scenario& s) {
       for (const auto& k : f.speed.knots()) Check(Finite(k.v) && k.v >= 0);
       Check(a.FutureIndex(f.name) >= 0);
     }
-    Check(std::abs(sum - 1.0) <= 1e-6);
+    Check(std::abs(sum - 1.0) <= ddp::planner::kProbabilitySumTolerance);
   }
   Check(s.observation_noise.position >= 0 && s.observation_noise.heading >= 0);
 }

@@ -8,20 +8,49 @@
 #include <utility>
 
 #include "planner/core/planning_problem.h"
+#include "planner/core/problem_validation.h"
 #include "twin/io/model_paths.h"
-#include "twin/scenario/scenario_limits.h"
 #include "twin/io/yaml_fields.h"
+#include "twin/scenario/scenario_limits.h"
 
 namespace ddp::twin {
 namespace {
 
-constexpr double kProbabilityTolerance = 1e-6;  // interfaces.md §3
-constexpr double kSameStart = 1e-9;             // m: "paths of one agent share their start"
+namespace lim = scenario_limits;
+
+constexpr double kSameStart = 1e-9;  // m: "paths of one agent share their start"
 
 std::string Fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
+}
+
+// The tolerance as the scenario README writes it: "1e-6", not printf's "1e-06".
+std::string FmtTolerance(double v) {
+  std::string s = Fmt(v);
+  const size_t e = s.find("e-0");
+  if (e != std::string::npos) s.erase(e + 2, 1);
+  return s;
+}
+
+// A scenario limit (scenario_limits.h): "must lie in [lo, hi] unit (scenario limit), got v".
+void InRange(const Field& f, double v, double lo, double hi, const char* unit) {
+  if (v >= lo && v <= hi) return;
+  f.Fail("must lie in [" + Fmt(lo) + ", " + Fmt(hi) + "] " + unit + " (scenario limit), got " +
+         Fmt(v));
+}
+
+void AtMost(const Field& f, double v, double hi, const char* unit) {
+  if (v <= hi) return;
+  f.Fail("must be at most " + Fmt(hi) + " " + unit + " (scenario limit), got " + Fmt(v));
+}
+
+// Counts are checked before their elements are read: what the run's time and memory grow with.
+void CountAtMost(const Field& f, std::size_t n, std::size_t max, const char* what) {
+  if (n <= max) return;
+  f.Fail(std::to_string(n) + " " + what + ", more than the scenario limit of " +
+         std::to_string(max));
 }
 
 double AtLeast(const Field& f, double lo) {
@@ -50,11 +79,17 @@ planner::Point2 ParsePoint(const Field& f) {
 planner::Path ParsePath(const Field& f) {
   if (!f.IsSequence()) f.Fail("expected a list of points [[x, y], ...]");
   if (f.Size() < 2) f.Fail("needs at least two points");
+  CountAtMost(f, f.Size(), lim::kMaxPathPoints, "points");
   std::vector<planner::Point2> points;
   for (size_t i = 0; i < f.Size(); ++i) points.push_back(ParsePoint(f.At(i)));
   for (size_t i = 1; i < points.size(); ++i) {
     if (points[i] == points[i - 1]) {
       f.At(i).Fail("repeats the previous point (the heading would be undefined)");
+    }
+  }
+  for (size_t i = 0; i < points.size(); ++i) {
+    for (int c = 0; c < 2; ++c) {
+      InRange(f.At(i).At(c), points[i][c], -lim::kMaxCoordinate, lim::kMaxCoordinate, "m");
     }
   }
   try {
@@ -64,18 +99,27 @@ planner::Path ParsePath(const Field& f) {
   }
 }
 
+// An agent's speed (m/s), scalar or knot: >= 0 and within the scenario limit.
+double AgentSpeed(const Field& f) {
+  const double v = AtLeast(f, 0.0);
+  InRange(f, v, 0.0, lim::kMaxAgentSpeed, "m/s");
+  return v;
+}
+
 planner::SpeedProfile ParseSpeed(const Field& f) {
-  if (f.IsScalar()) return planner::SpeedProfile::Constant(AtLeast(f, 0.0));
+  if (f.IsScalar()) return planner::SpeedProfile::Constant(AgentSpeed(f));
   if (!f.IsSequence() || f.Size() == 0) {
     f.Fail("expected a speed (m/s) or a list of [t, v] knots");
   }
+  CountAtMost(f, f.Size(), lim::kMaxSpeedKnots, "knots");
   std::vector<planner::SpeedKnot> knots;
   for (size_t i = 0; i < f.Size(); ++i) {
     const Field k = f.At(i);
     if (!k.IsSequence() || k.Size() != 2) k.Fail("expected a knot [t, v]");
     const double t = k.At(0).Number();
     if (i > 0 && !(t > knots.back().t)) k.At(0).Fail("times must be strictly increasing");
-    knots.push_back({t, AtLeast(k.At(1), 0.0)});
+    InRange(k.At(0), t, -lim::kMaxKnotTime, lim::kMaxKnotTime, "s");
+    knots.push_back({t, AgentSpeed(k.At(1))});
   }
   return planner::SpeedProfile::Piecewise(std::move(knots));
 }
@@ -84,7 +128,7 @@ planner::Limits ParseLimits(const std::optional<Field>& f) {
   planner::Limits l;
   if (!f) return l;
   f->CheckKeys({"v_max", "a_min", "a_max", "j_min", "j_max"});
-  // ranges: planner::ValidateLimits, the one validation `plan` uses too (CheckScenarioLimits)
+  // ranges: planner::ValidateLimits, the one validation `plan` uses too (ParseEgo)
   if (auto v = f->Find("v_max")) l.v_max = v->Number();
   if (auto v = f->Find("a_max")) l.a_max = v->Number();
   if (auto v = f->Find("j_max")) l.j_max = v->Number();
@@ -97,7 +141,7 @@ planner::Weights ParseWeights(const std::optional<Field>& f) {
   planner::Weights w;
   if (!f) return w;
   f->CheckKeys({"v_ref", "w_v", "w_a", "w_j", "w_s"});
-  // ranges: planner::ValidateWeights (CheckScenarioLimits)
+  // ranges: planner::ValidateWeights (ParseEgo)
   if (auto v = f->Find("v_ref")) w.v_ref = v->Number();
   if (auto v = f->Find("w_v")) w.w_v = v->Number();
   if (auto v = f->Find("w_a")) w.w_a = v->Number();
@@ -106,10 +150,40 @@ planner::Weights ParseWeights(const std::optional<Field>& f) {
   return w;
 }
 
+// The ego's limits and weights through the planner's own validation (`plan` rejects the same
+// values with the same reason); its field ("w_j") becomes the scenario's ("ego.weights.w_j").
+template <typename Validate>
+void CheckEgoBlock(const Field& ego, const char* block, const Validate& validate) {
+  try {
+    validate();
+  } catch (const planner::ValidationError& e) {
+    const std::optional<Field> given = ego.Find(block);
+    const std::optional<Field> value = given ? given->Find(e.field()) : std::nullopt;
+    if (value) value->Fail(e.reason());
+    // a default that is invalid cannot happen (planner::Limits and Weights are valid), but
+    // the message must still name the place
+    ego.Fail(std::string(block) + "." + e.field() + ": " + e.reason());
+  }
+}
+
 EgoTask ParseEgo(const Field& f) {
   f.CheckKeys({"path", "speed", "goal", "limits", "weights"});
-  return EgoTask{ParsePath(f.Get("path")), AtLeast(f.Get("speed"), 0.0), Positive(f.Get("goal")),
-                 ParseLimits(f.Find("limits")), ParseWeights(f.Find("weights"))};
+  planner::Path path = ParsePath(f.Get("path"));
+  const Field speed_field = f.Get("speed");
+  const double speed = AtLeast(speed_field, 0.0);
+  InRange(speed_field, speed, 0.0, lim::kMaxEgoSpeed, "m/s");
+  const Field goal_field = f.Get("goal");
+  const double goal = Positive(goal_field);
+  const double length = path.length();
+  if (goal > length) {
+    goal_field.Fail("lies beyond the end of ego.path (" + Fmt(length) + " m), got " + Fmt(goal) +
+                    ": the goal could never be reached");
+  }
+  const planner::Limits limits = ParseLimits(f.Find("limits"));
+  CheckEgoBlock(f, "limits", [&limits] { planner::ValidateLimits(limits); });
+  const planner::Weights weights = ParseWeights(f.Find("weights"));
+  CheckEgoBlock(f, "weights", [&weights] { planner::ValidateWeights(weights); });
+  return EgoTask{std::move(path), speed, goal, limits, weights};
 }
 
 AgentFuture ParseFuture(const Field& f, bool only_future) {
@@ -136,12 +210,15 @@ ScenarioAgent ParseAgent(const Field& f) {
   const Field size = f.Get("size");
   if (!size.IsSequence() || size.Size() != 2) size.Fail("expected [length, width] (m)");
   a.length = Positive(size.At(0));
+  InRange(size.At(0), a.length, lim::kMinAgentSize, lim::kMaxAgentSize, "m");
   a.width = Positive(size.At(1));
+  InRange(size.At(1), a.width, lim::kMinAgentSize, lim::kMaxAgentSize, "m");
   const std::optional<Field> margin = f.Find("margin");
   a.margin = margin ? AtLeast(*margin, 0.0) : DefaultMargin(a.kind);
 
   const Field futures = f.Get("futures");
   if (!futures.IsSequence() || futures.Size() == 0) futures.Fail("needs at least one future");
+  CountAtMost(futures, futures.Size(), lim::kMaxFuturesPerAgent, "futures");
   const bool only = futures.Size() == 1;
   double sum = 0.0;
   for (size_t j = 0; j < futures.Size(); ++j) {
@@ -159,8 +236,9 @@ ScenarioAgent ParseAgent(const Field& f) {
     sum += future.probability;
     a.futures.push_back(std::move(future));
   }
-  if (std::abs(sum - 1.0) > kProbabilityTolerance) {
-    futures.Fail("probabilities sum to " + Fmt(sum) + ", not 1 (within 1e-6)");
+  if (std::abs(sum - 1.0) > planner::kProbabilitySumTolerance) {
+    futures.Fail("probabilities sum to " + Fmt(sum) + ", not 1 (within " +
+                 FmtTolerance(planner::kProbabilitySumTolerance) + ")");
   }
 
   if (const std::optional<Field> truth = only ? f.Find("truth") : f.Get("truth")) {
@@ -179,8 +257,14 @@ ObservationNoise ParseNoise(const std::optional<Field>& f) {
   ObservationNoise n;
   if (!f) return n;
   f->CheckKeys({"position", "heading"});
-  if (auto v = f->Find("position")) n.position = AtLeast(*v, 0.0);
-  if (auto v = f->Find("heading")) n.heading = AtLeast(*v, 0.0);
+  if (auto v = f->Find("position")) {
+    n.position = AtLeast(*v, 0.0);
+    AtMost(*v, n.position, lim::kMaxPositionNoise, "m");
+  }
+  if (auto v = f->Find("heading")) {
+    n.heading = AtLeast(*v, 0.0);
+    AtMost(*v, n.heading, lim::kMaxHeadingNoise, "rad");
+  }
   return n;
 }
 
@@ -189,10 +273,22 @@ LocalisationSettings ParseLocalisation(const std::optional<Field>& f) {
   if (!f) return l;
   f->CheckKeys({"perfect", "rate_hz", "position_noise", "heading_noise", "latency_s"});
   if (auto v = f->Find("perfect")) l.perfect = v->Bool();
-  if (auto v = f->Find("rate_hz")) l.rate_hz = Positive(*v);
-  if (auto v = f->Find("position_noise")) l.position_noise = AtLeast(*v, 0.0);
-  if (auto v = f->Find("heading_noise")) l.heading_noise = AtLeast(*v, 0.0);
-  if (auto v = f->Find("latency_s")) l.latency_s = AtLeast(*v, 0.0);
+  if (auto v = f->Find("rate_hz")) {
+    l.rate_hz = Positive(*v);
+    AtMost(*v, l.rate_hz, lim::kMaxLocalisationRate, "Hz");
+  }
+  if (auto v = f->Find("position_noise")) {
+    l.position_noise = AtLeast(*v, 0.0);
+    AtMost(*v, l.position_noise, lim::kMaxPositionNoise, "m");
+  }
+  if (auto v = f->Find("heading_noise")) {
+    l.heading_noise = AtLeast(*v, 0.0);
+    AtMost(*v, l.heading_noise, lim::kMaxHeadingNoise, "rad");
+  }
+  if (auto v = f->Find("latency_s")) {
+    l.latency_s = AtLeast(*v, 0.0);
+    AtMost(*v, l.latency_s, lim::kMaxLocalisationLatency, "s");
+  }
   return l;
 }
 
@@ -296,6 +392,25 @@ Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& a
   return e;
 }
 
+// The joint futures (the product of the agents' future counts) and agents × joint futures: what
+// the planner's work per cycle grows with (scenario_limits.h).
+void CheckJointFutures(const Field& list, const std::vector<ScenarioAgent>& agents) {
+  // the product saturates past the limit: 8^64 would overflow any integer
+  double joint = 1.0;
+  for (const ScenarioAgent& a : agents) joint *= static_cast<double>(a.futures.size());
+  if (joint > static_cast<double>(lim::kMaxJointFutures)) {
+    list.Fail(Fmt(joint) + " joint futures (the product of the agents' future counts), " +
+              "more than the scenario limit of " + std::to_string(lim::kMaxJointFutures));
+  }
+  if (joint * static_cast<double>(agents.size()) >
+      static_cast<double>(lim::kMaxAgentJointFutures)) {
+    list.Fail(std::to_string(agents.size()) + " agents × " + Fmt(joint) +
+              " joint futures, more than the scenario limit of " +
+              std::to_string(lim::kMaxAgentJointFutures) +
+              " (every cycle's problem must stay within the planner's obstacle limits)");
+  }
+}
+
 }  // namespace
 
 int ScenarioAgent::FutureIndex(const std::string& future) const {
@@ -344,12 +459,15 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
   } catch (const std::invalid_argument& e) {
     scene.Fail(e.what());
   }
-  const double duration = Positive(root.Get("duration"));
+  const Field duration_field = root.Get("duration");
+  const double duration = Positive(duration_field);
+  AtMost(duration_field, duration, lim::kMaxDuration, "s");
   EgoTask ego = ParseEgo(root.Get("ego"));
 
   std::vector<ScenarioAgent> agents;
   if (auto list = root.Find("agents")) {
     if (!list->IsSequence()) list->Fail("expected a list of agents");
+    CountAtMost(*list, list->Size(), lim::kMaxAgents, "agents");
     for (size_t i = 0; i < list->Size(); ++i) {
       ScenarioAgent a = ParseAgent(list->At(i));
       for (const auto& other : agents) {
@@ -358,6 +476,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
       }
       agents.push_back(std::move(a));
     }
+    CheckJointFutures(*list, agents);
   }
 
   std::vector<Expectation> expectations;
@@ -385,7 +504,6 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
               seed,
               std::move(expectations),
               std::filesystem::path()};
-  CheckScenarioLimits(sc, root);  // twin/scenario/scenario_limits.h: sizes and physical ranges
   return sc;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 
 /// @file
-/// The ranges a scenario's values may take, checked when it is loaded: sizes that bound the
+/// The ranges a scenario's values may take, checked as each field is parsed
+/// (twin/scenario/scenario.cc, counts before their elements are read): sizes that bound the
 /// run's time and memory (agents, futures, joint futures, duration, points) and physical
 /// ranges for a 1/10-scale car that keep MuJoCo's physics meaningful (sizes, speeds,
 /// coordinates, noise). Each is about ten times the largest value of a shipped scenario
@@ -14,8 +15,6 @@
 #include <cstddef>
 
 #include "planner/core/input_limits.h"
-#include "twin/scenario/scenario.h"
-#include "twin/io/yaml_fields.h"
 
 namespace ddp::twin {
 
@@ -74,12 +73,5 @@ inline constexpr double kMaxLocalisationRate = 1000.0;
 inline constexpr double kMaxLocalisationLatency = 10.0;
 
 }  // namespace scenario_limits
-
-/// Checks a parsed scenario against scenario_limits; `root` is the YAML it was parsed from
-/// (for the field paths). Throws InputError "file: field: ... (scenario limit)" for the first
-/// value out of range, counts first. Also: the goal must lie on the ego's path (a goal past
-/// its end is never reached, and the run would only end at `duration`). Parsing is bounded by
-/// kMaxYamlBytes; this runs before anything whose cost grows with the counts.
-void CheckScenarioLimits(const Scenario& scenario, const Field& root);
 
 }  // namespace ddp::twin

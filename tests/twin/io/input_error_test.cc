@@ -1,6 +1,6 @@
 // The twin's bad input (twin/io/input_error.h) is the planner's InputError, so `twin` exits 2
-// for it and nothing else: every error type that reports the user's input derives from it, a
-// failure of the run (a write that fails) does not.
+// for it and nothing else: every error type that reports the user's input is or derives from
+// it, a failure of the run (a write that fails) does not.
 
 #include "twin/io/input_error.h"
 
@@ -22,7 +22,7 @@ namespace ddp::twin {
 namespace {
 
 TEST(InputErrorTest, EveryInputErrorTypeIsThePlannersInputError) {
-  static_assert(std::is_base_of_v<planner::InputError, InputError>);
+  static_assert(std::is_same_v<planner::InputError, InputError>);
   static_assert(std::is_base_of_v<planner::InputError, planner::ValidationError>);
   static_assert(std::is_base_of_v<InputError, OutputPathError>);
   static_assert(std::is_base_of_v<InputError, BridgeSetupError>);
