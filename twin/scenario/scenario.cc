@@ -59,6 +59,13 @@ double AtLeast(const Field& f, double lo) {
   return v;
 }
 
+// >= 0 and at most the scenario limit hi (a noise, a latency).
+double NonNegativeAtMost(const Field& f, double hi, const char* unit) {
+  const double v = AtLeast(f, 0.0);
+  AtMost(f, v, hi, unit);
+  return v;
+}
+
 double Positive(const Field& f) {
   const double v = f.Number();
   if (!(v > 0.0)) f.Fail("must be > 0, got " + Fmt(v));
@@ -257,14 +264,8 @@ ObservationNoise ParseNoise(const std::optional<Field>& f) {
   ObservationNoise n;
   if (!f) return n;
   f->CheckKeys({"position", "heading"});
-  if (auto v = f->Find("position")) {
-    n.position = AtLeast(*v, 0.0);
-    AtMost(*v, n.position, lim::kMaxPositionNoise, "m");
-  }
-  if (auto v = f->Find("heading")) {
-    n.heading = AtLeast(*v, 0.0);
-    AtMost(*v, n.heading, lim::kMaxHeadingNoise, "rad");
-  }
+  if (auto v = f->Find("position")) n.position = NonNegativeAtMost(*v, lim::kMaxPositionNoise, "m");
+  if (auto v = f->Find("heading")) n.heading = NonNegativeAtMost(*v, lim::kMaxHeadingNoise, "rad");
   return n;
 }
 
@@ -278,16 +279,13 @@ LocalisationSettings ParseLocalisation(const std::optional<Field>& f) {
     AtMost(*v, l.rate_hz, lim::kMaxLocalisationRate, "Hz");
   }
   if (auto v = f->Find("position_noise")) {
-    l.position_noise = AtLeast(*v, 0.0);
-    AtMost(*v, l.position_noise, lim::kMaxPositionNoise, "m");
+    l.position_noise = NonNegativeAtMost(*v, lim::kMaxPositionNoise, "m");
   }
   if (auto v = f->Find("heading_noise")) {
-    l.heading_noise = AtLeast(*v, 0.0);
-    AtMost(*v, l.heading_noise, lim::kMaxHeadingNoise, "rad");
+    l.heading_noise = NonNegativeAtMost(*v, lim::kMaxHeadingNoise, "rad");
   }
   if (auto v = f->Find("latency_s")) {
-    l.latency_s = AtLeast(*v, 0.0);
-    AtMost(*v, l.latency_s, lim::kMaxLocalisationLatency, "s");
+    l.latency_s = NonNegativeAtMost(*v, lim::kMaxLocalisationLatency, "s");
   }
   return l;
 }
