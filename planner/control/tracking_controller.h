@@ -7,8 +7,8 @@
 
 #include <Eigen/Dense>
 
-#include "planner/geometry/agent_motion.h"
 #include "planner/geometry/path.h"
+#include "planner/geometry/pose2.h"
 
 namespace ddp::planner {
 

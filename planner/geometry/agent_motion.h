@@ -7,16 +7,10 @@
 #include <utility>
 
 #include "planner/geometry/path.h"
+#include "planner/geometry/pose2.h"
 #include "planner/geometry/speed_profile.h"
 
 namespace ddp::planner {
-
-/// A planar pose (m, m, rad).
-struct Pose2 {
-  double x = 0.0;
-  double y = 0.0;
-  double heading = 0.0;
-};
 
 /// An agent that starts at the route's first point at t = 0 and follows it.
 class AgentMotion final {

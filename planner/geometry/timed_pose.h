@@ -3,7 +3,7 @@
 /// @file
 /// A pose at a time: one sample of a predicted agent trajectory (time relative to "now").
 
-#include "planner/geometry/agent_motion.h"
+#include "planner/geometry/pose2.h"
 
 namespace ddp::planner {
 

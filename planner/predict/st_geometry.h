@@ -26,20 +26,12 @@
 
 #include "planner/core/st_obstacle.h"
 #include "planner/geometry/agent_motion.h"
+#include "planner/geometry/footprint.h"
 #include "planner/geometry/path.h"
+#include "planner/geometry/pose2.h"
 #include "planner/geometry/timed_pose.h"
 
 namespace ddp::planner {
-
-/// A rectangular footprint around a reference point.
-struct Footprint {
-  double length = 0.0;  ///< extent along the heading (m), > 0
-  double width = 0.0;   ///< extent across the heading (m), > 0
-  /// Distance from the reference point forward along the heading to the rectangle's centre:
-  /// positive for the ego, whose reference point is its rear axle; 0 for an agent whose pose
-  /// is its centre.
-  double center_offset = 0.0;
-};
 
 /// The arc lengths s at which the ego footprint on ego_path at s (reference point at
 /// PointAt(s), oriented along HeadingAt(s)) overlaps or touches `agent` inflated by `margin`

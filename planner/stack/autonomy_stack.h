@@ -22,6 +22,7 @@
 #include "planner/core/plan.h"
 #include "planner/core/planning_problem.h"
 #include "planner/decide/speed_planner.h"
+#include "planner/geometry/footprint.h"
 #include "planner/geometry/path.h"
 #include "planner/predict/prediction.h"
 #include "planner/predict/st_geometry.h"

@@ -12,7 +12,7 @@
 #include <optional>
 
 #include "bridge/drive_command.h"
-#include "planner/geometry/agent_motion.h"
+#include "planner/geometry/pose2.h"
 
 namespace ddp::planner {
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/core/planning_problem.h"
+#include "planner/geometry/footprint.h"
 #include "planner/geometry/path.h"
 #include "planner/predict/prediction.h"
 #include "planner/predict/st_geometry.h"

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "planner/geometry/agent_motion.h"
+#include "planner/geometry/pose2.h"
 #include "twin/world/agent_body.h"
 #include "twin/world/oriented_box.h"
 
