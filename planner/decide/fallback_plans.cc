@@ -1,6 +1,9 @@
 #include "planner/decide/fallback_plans.h"
 
 #include <algorithm>
+#include <vector>
+
+#include "planner/cells/trajectory_sides.h"
 
 namespace ddp::planner {
 
@@ -89,6 +92,32 @@ BranchTrajectory EmergencyStop(const EgoState& x0, const Horizon& horizon, const
     out.a[k + 1] = a;
   }
   return out;
+}
+
+std::optional<BranchTrajectory> ShiftedBackup(const Plan& previous, const PlanningProblem& problem,
+                                              const Future& revealed, const EgoFrame& frame) {
+  if (previous.status == PlanStatus::kEmergency || previous.horizon.steps != problem.horizon.steps ||
+      previous.horizon.dt != problem.horizon.dt) {
+    return std::nullopt;
+  }
+  std::vector<const PlanBranch*> order;
+  for (const PlanBranch& b : previous.branches) {
+    if (!b.dropped) order.push_back(&b);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](const PlanBranch* a, const PlanBranch* b) {
+    const bool ra = a->future == revealed.name, rb = b->future == revealed.name;
+    if (ra != rb) return ra;
+    return a->probability > b->probability;
+  });
+  for (const PlanBranch* b : order) {
+    BranchTrajectory shifted = ShiftOneStep(b->trajectory, problem.horizon, problem.limits);
+    BranchTrajectory in_frame = shifted;  // revealed is in the ego frame, the plan on the path
+    frame.ToEgo(&in_frame);
+    const std::vector<Side> sides =
+        ClassifySides(in_frame, revealed, problem.horizon, problem.limits);
+    if (std::find(sides.begin(), sides.end(), Side::kNone) == sides.end()) return shifted;
+  }
+  return std::nullopt;
 }
 
 }  // namespace ddp::planner

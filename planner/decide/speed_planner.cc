@@ -10,6 +10,7 @@
 #include "planner/cells/approx_profile.h"
 #include "planner/cells/pairing.h"
 #include "planner/cells/reachability.h"
+#include "planner/cells/trajectory_sides.h"
 #include "planner/core/problem_validation.h"
 #include "planner/decide/decision_search.h"
 #include "planner/decide/ego_frame.h"
@@ -330,24 +331,6 @@ std::vector<PlanBranch> SharedBranches(const PlanningProblem& p, const Kept& kep
 
 }  // namespace
 
-std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
-                                const Horizon& horizon, const Limits& limits) {
-  constexpr double kTol = 1e-4;  // interfaces.md §2 tolerance
-  std::vector<Side> sides;
-  for (const StObstacle& o : future.obstacles) {
-    // the same per-step bounds the basins gave the QP (continuous time)
-    const ObstacleSteps os = StepIntervals(o, horizon, limits);
-    bool before = true, after = true;
-    for (size_t i = 0; i < os.steps.size(); ++i) {
-      const double s = trajectory.s[os.steps[i]];
-      before = before && s >= os.intervals[i].hi - kTol;
-      after = after && s <= os.intervals[i].lo + kTol;
-    }
-    sides.push_back(after ? Side::kAfter : before ? Side::kBefore : Side::kNone);
-  }
-  return sides;
-}
-
 SpeedPlanner::SpeedPlanner(PlannerOptions options)
     : options_(std::move(options)), solver_(MakeQpSolver(options_.solver)) {
   options_.solver = solver_->name();
@@ -417,35 +400,15 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
 
 BranchTrajectory SpeedPlanner::FallbackTrajectory(const PlanningProblem& p, const Future& revealed,
                                                   const EgoFrame& frame, PlanStatus* status) {
-  // the paper's backup plan (§IV-A: "the previous most probable solution"), but only while
-  // it is still safe: a branch of the previous plan, shifted to now, is used only if it
-  // avoids every current obstacle of the revealed future over the whole horizon (the same
-  // continuous-time test the planner plans with); the previous plan's branch for that future
-  // first, then the others by probability. None: brake at once.
-  const bool can_shift = previous_ && previous_->status != PlanStatus::kEmergency &&
-                         previous_->horizon.steps == p.horizon.steps &&
-                         previous_->horizon.dt == p.horizon.dt &&
-                         consecutive_fallbacks_ < options_.max_consecutive_fallbacks;
-  if (can_shift) {
-    std::vector<const PlanBranch*> order;
-    for (const PlanBranch& b : previous_->branches) {
-      if (!b.dropped) order.push_back(&b);
-    }
-    std::stable_sort(order.begin(), order.end(), [&](const PlanBranch* a, const PlanBranch* b) {
-      const bool ra = a->future == revealed.name, rb = b->future == revealed.name;
-      if (ra != rb) return ra;
-      return a->probability > b->probability;
-    });
-    for (const PlanBranch* b : order) {
-      BranchTrajectory shifted = ShiftOneStep(b->trajectory, p.horizon, p.limits);
-      BranchTrajectory in_frame = shifted;  // revealed is in the ego frame, the plan on the path
-      frame.ToEgo(&in_frame);
-      const std::vector<Side> sides = ClassifySides(in_frame, revealed, p.horizon, p.limits);
-      if (std::find(sides.begin(), sides.end(), Side::kNone) != sides.end()) continue;
-      *status = PlanStatus::kFallback;
-      ++consecutive_fallbacks_;
-      return shifted;
-    }
+  // after max_consecutive_fallbacks shifts in a row the shifted plan has run out: brake
+  const std::optional<BranchTrajectory> backup =
+      previous_ && consecutive_fallbacks_ < options_.max_consecutive_fallbacks
+          ? ShiftedBackup(*previous_, p, revealed, frame)
+          : std::nullopt;
+  if (backup) {
+    *status = PlanStatus::kFallback;
+    ++consecutive_fallbacks_;
+    return *backup;
   }
   *status = PlanStatus::kEmergency;
   return EmergencyStop(p.ego, p.horizon, p.limits);

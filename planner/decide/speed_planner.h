@@ -64,10 +64,10 @@ class SpeedPlanner final {
   const PlannerOptions& options() const { return options_; }
 
  private:
-  // The trajectory when no QP is feasible and the car is moving: a branch of the previous
-  // plan, shifted, that avoids every current obstacle of `revealed` (kFallback), else the
+  // The trajectory when no QP is feasible and the car is moving: ShiftedBackup of the previous
+  // plan while fewer than max_consecutive_fallbacks ran in a row (kFallback), else the
   // jerk-limited stop (kEmergency), on the path like `problem`; `revealed` is in `frame` (the
-  // ego at s = 0), where each candidate is checked. Sets *status.
+  // ego at s = 0). Sets *status.
   BranchTrajectory FallbackTrajectory(const PlanningProblem& problem, const Future& revealed,
                                       const EgoFrame& frame, PlanStatus* status);
 
@@ -76,11 +76,5 @@ class SpeedPlanner final {
   std::optional<planner::Plan> previous_;
   int consecutive_fallbacks_ = 0;
 };
-
-/// After-the-fact side of every obstacle of `future` for a trajectory (kNone where it meets
-/// the obstacle), against the same per-step bounds the planner plans with (StepIntervals):
-/// used for branches that were not planned to a side.
-std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
-                                const Horizon& horizon, const Limits& limits);
 
 }  // namespace ddp::planner

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace ddp::planner {
 namespace {
@@ -59,6 +63,89 @@ TEST(FallbackPlansTest, ShiftDropsTheFirstStepAndKeepsDynamics) {
   for (int k = 0; k < kH.steps; ++k) EXPECT_DOUBLE_EQ(s.s[k], b.s[k + 1]);
   EXPECT_GE(s.v[kH.steps], 0.0);
   EXPECT_EQ(s.j.size(), kH.steps);
+}
+
+// A previous plan of two branches on the path, made with the ego at s = 10: "slow" stops,
+// "fast" cruises at 2 m/s.
+Plan Previous() {
+  Plan plan;
+  plan.status = PlanStatus::kOk;
+  plan.horizon = kH;
+  PlanBranch slow, fast;
+  slow.future = "slow";
+  slow.probability = 0.3;
+  slow.trajectory = EmergencyStop({10.0, 2.0, 0.0}, kH, kLim);
+  fast.future = "fast";
+  fast.probability = 0.7;
+  fast.trajectory = BranchTrajectory::Starting({10.0, 2.0, 0.0}, kH.steps);
+  for (int k = 0; k < kH.steps; ++k) fast.trajectory.StepFrom(k, 0.0, kH.dt);
+  plan.branches = {slow, fast};
+  return plan;
+}
+
+// Now: one step later, the ego where the plans put it (s = 10.2, moving at 2 m/s).
+PlanningProblem Now() {
+  PlanningProblem p;
+  p.horizon = kH;
+  p.limits = kLim;
+  p.ego = {10.2, 2.0, 0.0};
+  return p;
+}
+
+Future Revealed(const std::string& name, std::vector<StObstacle> obstacles) {
+  Future f;
+  f.name = name;
+  f.obstacles = std::move(obstacles);
+  return f;
+}
+
+TEST(FallbackPlansTest, ShiftedBackupTakesTheRevealedFuturesBranchFirst) {
+  const PlanningProblem now = Now();
+  const EgoFrame frame(now);
+  const Plan previous = Previous();
+  // nothing in the way: the revealed future's own branch, though less probable
+  const std::optional<BranchTrajectory> own =
+      ShiftedBackup(previous, now, Revealed("slow", {}), frame);
+  ASSERT_TRUE(own.has_value());
+  EXPECT_EQ(own->s[0], previous.branches[0].trajectory.s[1]);
+  EXPECT_EQ(own->v[3], previous.branches[0].trajectory.v[4]);
+  // another future revealed: the most probable branch first
+  const std::optional<BranchTrajectory> likely =
+      ShiftedBackup(previous, now, Revealed("other", {}), frame);
+  ASSERT_TRUE(likely.has_value());
+  EXPECT_EQ(likely->v[3], 2.0);
+}
+
+TEST(FallbackPlansTest, ShiftedBackupSkipsBranchesThatMeetAnObstacle) {
+  const PlanningProblem now = Now();
+  const EgoFrame frame(now);
+  Plan previous = Previous();
+  // in the ego frame (s = 0 now) an obstacle 2–3 m ahead from 0.5 s on: the cruise at 2 m/s
+  // reaches it, the stop does not
+  const Future ahead = Revealed("fast", {StObstacle::Rectangle("x", 0.5, 5.0, 2.0, 3.0)});
+  const std::optional<BranchTrajectory> stop = ShiftedBackup(previous, now, ahead, frame);
+  ASSERT_TRUE(stop.has_value());
+  EXPECT_EQ(stop->s[0], previous.branches[0].trajectory.s[1]);  // "slow", on the path
+  // without the stop (dropped futures are never used) nothing is left
+  previous.branches[0].dropped = true;
+  EXPECT_FALSE(ShiftedBackup(previous, now, ahead, frame).has_value());
+}
+
+TEST(FallbackPlansTest, NoShiftedBackupOfAnEmergencyOrAnotherHorizon) {
+  const PlanningProblem now = Now();
+  const EgoFrame frame(now);
+  Plan previous = Previous();
+  previous.status = PlanStatus::kEmergency;
+  EXPECT_FALSE(ShiftedBackup(previous, now, Revealed("slow", {}), frame).has_value());
+  previous = Previous();
+  previous.status = PlanStatus::kFallback;  // a fallback may be shifted again
+  EXPECT_TRUE(ShiftedBackup(previous, now, Revealed("slow", {}), frame).has_value());
+  PlanningProblem other = now;
+  other.horizon.dt = 0.05;
+  EXPECT_FALSE(ShiftedBackup(previous, other, Revealed("slow", {}), frame).has_value());
+  other = now;
+  other.horizon.steps = kH.steps + 1;
+  EXPECT_FALSE(ShiftedBackup(previous, other, Revealed("slow", {}), frame).has_value());
 }
 
 }  // namespace
