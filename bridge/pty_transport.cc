@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <utility>
 
+#include "bridge/posix_tty_internal.h"
+
 namespace ddp::bridge {
 
 PtyTransport::Opened PtyTransport::Open() {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "bridge/posix_tty_internal.h"
+#include "bridge/tty_transport.h"
 
 namespace ddp::bridge {
 
@@ -14,7 +14,7 @@ namespace ddp::bridge {
 /// serial device (SerialTransport). This object also holds the slave open for its lifetime,
 /// so that before the other end opens it, or after it closes it, this side reads silence
 /// rather than EIO: what a VESC sees of a host that went away.
-class PtyTransport final : public internal::TtyTransport {
+class PtyTransport final : public TtyTransport {
  public:
   /// Opens the pair; throws TransportError naming the step that failed.
   PtyTransport();

@@ -7,6 +7,8 @@
 
 #include <cerrno>
 
+#include "bridge/posix_tty_internal.h"
+
 namespace ddp::bridge {
 
 int SerialTransport::Open(const std::string& path) {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "bridge/posix_tty_internal.h"
+#include "bridge/tty_transport.h"
 
 namespace ddp::bridge {
 
@@ -14,7 +14,7 @@ namespace ddp::bridge {
 /// (TIOCEXCL: a second driver on the same port would interleave frames). Unplugging shows as
 /// a failed status ("serial /dev/ttyACM0: read: Input/output error (device gone)"), not a
 /// hang.
-class SerialTransport final : public internal::TtyTransport {
+class SerialTransport final : public TtyTransport {
  public:
   /// Opens `path` and flushes what the kernel buffered before; throws TransportError naming
   /// the device ("serial /dev/ttyACM9: open: No such file or directory").

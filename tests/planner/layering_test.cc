@@ -2,8 +2,8 @@
 // MuJoCo (or anything of the twin), bridge/ never includes the planner, and inside planner/ an
 // include only runs down the stages, core → geometry → predict → cells → qp → decide →
 // control → io → stack; inside twin/ likewise, io → world → scenario → car → sense → episode →
-// render → clip → sweep → report → cli. Reads the source tree, so a new file is checked
-// without listing it.
+// render → clip → sweep → report → cli; a *_internal.h header is included only by .cc files
+// (and its own test). Reads the source tree, so a new file is checked without listing it.
 
 #include <gtest/gtest.h>
 
@@ -128,6 +128,47 @@ TEST(Layering, StageOfKnowsFoldersFromFiles) {
   EXPECT_EQ(StageOf("episode.h", kTwinStage), -1);  // a file at the layer's top is in no stage
   EXPECT_EQ(StageOf("misc/x.h", kTwinStage), -1);
   EXPECT_EQ(StageOf("qp/qp_solver.h"), 4);
+}
+
+// Drake's convention (STYLE.md): a *_internal.h header holds helpers of its layer's .cc files;
+// a public header that included one would make it part of the API.
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Whether `includer` may include the internal header `target`: a .cc of the layers, or the
+// header's own test (tests/<dir>/<name>_test.cc or <name without _internal>_test.cc).
+bool MayIncludeInternal(const fs::path& includer, const std::string& target) {
+  if (includer.extension() != ".cc") return false;
+  const fs::path relative = fs::relative(includer, kRoot);
+  if (relative.begin()->string() != "tests") return true;
+  const std::string stem = fs::path(target).stem().string();  // "x_internal"
+  const std::string own = stem.substr(0, stem.size() - std::string("_internal").size());
+  const std::string name = includer.filename().string();
+  return name == stem + "_test.cc" || name == own + "_test.cc";
+}
+
+TEST(Layering, InternalHeadersAreIncludedOnlyByCcFiles) {
+  int checked = 0;
+  for (const char* layer : {"planner", "bridge", "twin", "tests"}) {
+    for (const Include& inc : IncludesUnder(layer)) {
+      if (!EndsWith(inc.target, "_internal.h")) continue;
+      EXPECT_TRUE(MayIncludeInternal(inc.file, inc.target)) << Where(inc);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);  // the rule has something to check (bridge/vesc_bytes_internal.h)
+}
+
+TEST(Layering, MayIncludeInternalKnowsTheOwnTest) {
+  const std::string target = "bridge/posix_tty_internal.h";
+  EXPECT_TRUE(MayIncludeInternal(kRoot / "bridge/posix_tty.cc", target));
+  EXPECT_FALSE(MayIncludeInternal(kRoot / "bridge/pty_transport.h", target));
+  EXPECT_TRUE(MayIncludeInternal(kRoot / "tests/bridge/posix_tty_internal_test.cc", target));
+  EXPECT_TRUE(MayIncludeInternal(kRoot / "tests/bridge/posix_tty_test.cc", target));
+  EXPECT_FALSE(MayIncludeInternal(kRoot / "tests/bridge/vesc_link_test.cc", target));
+  EXPECT_FALSE(MayIncludeInternal(kRoot / "tests/bridge/transport_test_util.h", target));
 }
 
 TEST(Layering, OnlyTheIpoptBackendIncludesIpopt) {
