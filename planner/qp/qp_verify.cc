@@ -40,6 +40,8 @@ double MaxViolation(const MultiFutureQp& problem, const std::vector<BranchTrajec
     if (b.s.size() != n + 1 || b.v.size() != n + 1 || b.a.size() != n + 1 || b.j.size() != n) {
       return kInf;
     }
+    // std::max passes over NaN: a NaN entry would otherwise break no test below
+    if (!b.s.allFinite() || !b.v.allFinite() || !b.a.allFinite() || !b.j.allFinite()) return kInf;
     worst = std::max({worst, std::abs(b.s[0] - problem.initial.s),
                       std::abs(b.v[0] - problem.initial.v), std::abs(b.a[0] - problem.initial.a)});
     for (int k = 0; k < n; ++k) {

@@ -16,7 +16,8 @@ double BranchCost(const BranchTrajectory& b, const Weights& w);
 double TreeCost(const MultiFutureQp& problem, const std::vector<BranchTrajectory>& branches);
 
 /// Largest violation (m, m/s, m/s² or m/s³) of the dynamics, the initial state, the bounds
-/// at steps 1..N and the trunk identity over steps 0..d. Infinity on a shape mismatch.
+/// at steps 1..N and the trunk identity over steps 0..d. Infinity on a shape mismatch or a
+/// non-finite entry.
 double MaxViolation(const MultiFutureQp& problem, const std::vector<BranchTrajectory>& branches);
 
 /// Tolerance under which MaxViolation counts as satisfied.

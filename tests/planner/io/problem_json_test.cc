@@ -1,0 +1,225 @@
+#include "planner/io/problem_json.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+// The parser's contract (interfaces.md §1, README "The planner CLI"): every field read into
+// its place, the documented defaults, and each error naming the field by its JSON path. What
+// `plan` makes of an error (exit 2, one line) is tests/planner/io/plan_cli_test.cc's.
+
+namespace ddp::planner {
+namespace {
+
+using nlohmann::json;
+
+json Minimal() {
+  return json::parse(R"({
+    "dt": 0.1, "steps": 30,
+    "ego": {"s": 1.0, "v": 1.5, "a": -0.5},
+    "limits": {"v_max": 3.0, "a_min": -3.0, "a_max": 2.0, "j_min": -10.0, "j_max": 12.0},
+    "futures": [{"name": "only", "probability": 1.0}]})");
+}
+
+json Full() {
+  json p = Minimal();
+  p["weights"] = {{"v_ref", 2.0}, {"w_v", 3.0}, {"w_a", 4.0}, {"w_j", 5.0}, {"w_s", 6.0}};
+  p["planner"] = "conservative";
+  p["decision"] = {{"mode", "fixed"}, {"t_d", 0.7}};
+  p["futures"] = json::parse(R"([
+    {"name": "walks_on", "probability": 0.25, "obstacles": []},
+    {"name": "crosses", "probability": 0.75, "obstacles": [
+      {"agent": "ped", "t0": 1.0, "t1": 3.0, "s_lo": 4.0, "s_hi": 5.0},
+      {"samples": [[0.0, 20.0, 20.6], [3.0, 24.5, 25.1]]}]}])");
+  return p;
+}
+
+// The field an invalid document is rejected for.
+std::string FieldOf(const json& doc) {
+  try {
+    ProblemFromJson(doc);
+  } catch (const ProblemError& e) {
+    return e.field();
+  }
+  return "(accepted)";
+}
+
+TEST(ProblemJsonTest, EveryFieldLandsInItsPlace) {
+  const PlanningProblem p = ProblemFromJson(Full());
+  EXPECT_EQ(p.horizon.dt, 0.1);
+  EXPECT_EQ(p.horizon.steps, 30);
+  EXPECT_EQ(p.ego.s, 1.0);
+  EXPECT_EQ(p.ego.v, 1.5);
+  EXPECT_EQ(p.ego.a, -0.5);
+  EXPECT_EQ(p.limits.v_max, 3.0);
+  EXPECT_EQ(p.limits.a_min, -3.0);
+  EXPECT_EQ(p.limits.a_max, 2.0);
+  EXPECT_EQ(p.limits.j_min, -10.0);
+  EXPECT_EQ(p.limits.j_max, 12.0);
+  EXPECT_EQ(p.weights.v_ref, 2.0);
+  EXPECT_EQ(p.weights.w_v, 3.0);
+  EXPECT_EQ(p.weights.w_a, 4.0);
+  EXPECT_EQ(p.weights.w_j, 5.0);
+  EXPECT_EQ(p.weights.w_s, 6.0);
+  EXPECT_EQ(p.planner, PlannerKind::kConservative);
+  EXPECT_EQ(p.decision.mode, DecisionConfig::Mode::kFixed);
+  EXPECT_EQ(p.decision.t_d, 0.7);
+  ASSERT_EQ(p.futures.size(), 2u);
+  EXPECT_EQ(p.futures[0].name, "walks_on");
+  EXPECT_EQ(p.futures[0].probability, 0.25);
+  EXPECT_TRUE(p.futures[0].obstacles.empty());
+  EXPECT_EQ(p.futures[1].name, "crosses");
+  ASSERT_EQ(p.futures[1].obstacles.size(), 2u);
+  // a rectangle is its two samples
+  const StObstacle& rect = p.futures[1].obstacles[0];
+  EXPECT_EQ(rect.agent, "ped");
+  ASSERT_EQ(rect.samples.size(), 2u);
+  EXPECT_EQ(rect.samples[0].t, 1.0);
+  EXPECT_EQ(rect.samples[1].t, 3.0);
+  EXPECT_EQ(rect.samples[0].s_lo, 4.0);
+  EXPECT_EQ(rect.samples[1].s_hi, 5.0);
+  const StObstacle& band = p.futures[1].obstacles[1];
+  EXPECT_EQ(band.agent, "");  // agent is optional
+  ASSERT_EQ(band.samples.size(), 2u);
+  EXPECT_EQ(band.samples[1].t, 3.0);
+  EXPECT_EQ(band.samples[1].s_lo, 24.5);
+  EXPECT_EQ(band.samples[1].s_hi, 25.1);
+}
+
+TEST(ProblemJsonTest, OptionalFieldsTakeTheDocumentedDefaults) {
+  const PlanningProblem p = ProblemFromJson(Minimal());
+  // README: v_ref 3.0, w_v 1.0, w_a 1.0, w_j 0.1, w_s 0.1
+  EXPECT_EQ(p.weights.v_ref, 3.0);
+  EXPECT_EQ(p.weights.w_v, 1.0);
+  EXPECT_EQ(p.weights.w_a, 1.0);
+  EXPECT_EQ(p.weights.w_j, 0.1);
+  EXPECT_EQ(p.weights.w_s, 0.1);
+  EXPECT_EQ(p.planner, PlannerKind::kMulti);
+  EXPECT_EQ(p.decision.mode, DecisionConfig::Mode::kSearch);
+  EXPECT_TRUE(std::isinf(p.decision.reveal_time));  // the horizon
+  EXPECT_TRUE(p.futures[0].obstacles.empty());
+
+  // a weight given alone keeps the others' defaults
+  json one = Minimal();
+  one["weights"] = {{"w_s", 0.5}};
+  const PlanningProblem q = ProblemFromJson(one);
+  EXPECT_EQ(q.weights.w_s, 0.5);
+  EXPECT_EQ(q.weights.v_ref, DefaultWeights().v_ref);
+  EXPECT_EQ(q.weights.w_j, DefaultWeights().w_j);
+
+  // search without reveal_time: the horizon; with it, that time
+  json search = Minimal();
+  search["decision"] = {{"mode", "search"}};
+  EXPECT_TRUE(std::isinf(ProblemFromJson(search).decision.reveal_time));
+  search["decision"]["reveal_time"] = 1.5;
+  EXPECT_EQ(ProblemFromJson(search).decision.reveal_time, 1.5);
+  for (const char* kind : {"multi", "most_likely", "conservative"}) {
+    json k = Minimal();
+    k["planner"] = kind;
+    EXPECT_EQ(FieldOf(k), "(accepted)") << kind;
+  }
+}
+
+TEST(ProblemJsonTest, StructuralErrorsNameTheFieldPath) {
+  EXPECT_EQ(FieldOf(json::array()), "(document)");
+  json p = Minimal();
+  p["ego"] = 1.0;
+  EXPECT_EQ(FieldOf(p), "ego");
+  p = Minimal();
+  p["ego"].erase("v");
+  EXPECT_EQ(FieldOf(p), "ego.v");
+  p = Minimal();
+  p["limits"]["j_max"] = "10";
+  EXPECT_EQ(FieldOf(p), "limits.j_max");
+  p = Minimal();
+  p["weights"] = json::array();
+  EXPECT_EQ(FieldOf(p), "weights");
+  p = Minimal();
+  p["weights"] = {{"w_a", true}};
+  EXPECT_EQ(FieldOf(p), "weights.w_a");
+  p = Minimal();
+  p["planner"] = 1;
+  EXPECT_EQ(FieldOf(p), "planner");
+  p = Minimal();
+  p["futures"] = json::array();
+  EXPECT_EQ(FieldOf(p), "futures");
+  p = Minimal();
+  p["futures"] = {1};
+  EXPECT_EQ(FieldOf(p), "futures[0]");
+  p = Minimal();
+  p["futures"][0].erase("probability");
+  EXPECT_EQ(FieldOf(p), "futures[0].probability");
+  p = Minimal();
+  p["futures"][0]["obstacles"] = json::object();
+  EXPECT_EQ(FieldOf(p), "futures[0].obstacles");
+}
+
+TEST(ProblemJsonTest, DecisionErrorsNameTheFieldPath) {
+  json p = Minimal();
+  p["decision"] = "search";
+  EXPECT_EQ(FieldOf(p), "decision");
+  p["decision"] = json::object();
+  EXPECT_EQ(FieldOf(p), "decision.mode");
+  p["decision"] = {{"mode", 1}};
+  EXPECT_EQ(FieldOf(p), "decision.mode");
+  p["decision"] = {{"mode", "later"}};
+  EXPECT_EQ(FieldOf(p), "decision.mode");
+  p["decision"] = {{"mode", "fixed"}};  // fixed needs its step
+  EXPECT_EQ(FieldOf(p), "decision.t_d");
+  p["decision"] = {{"mode", "search"}, {"reveal_time", "soon"}};
+  EXPECT_EQ(FieldOf(p), "decision.reveal_time");
+}
+
+TEST(ProblemJsonTest, ObstacleErrorsNameTheFieldPath) {
+  const std::string at = "futures[1].obstacles[0]";
+  auto with = [](const json& obstacle) {
+    json p = Full();
+    p["futures"][1]["obstacles"][0] = obstacle;
+    return p;
+  };
+  EXPECT_EQ(FieldOf(with(1.0)), at);
+  EXPECT_EQ(FieldOf(with(json::object())), at);  // neither form
+  EXPECT_EQ(FieldOf(with({{"t0", 0.0}, {"samples", json::array()}})), at);  // both forms
+  EXPECT_EQ(FieldOf(with({{"t0", 0.0}, {"t1", 1.0}, {"s_lo", 0.0}})), at + ".s_hi");
+  EXPECT_EQ(FieldOf(with({{"t0", 2.0}, {"t1", 1.0}, {"s_lo", 0.0}, {"s_hi", 1.0}})), at + ".t1");
+  EXPECT_EQ(FieldOf(with({{"agent", 7}, {"samples", {{0.0, 1.0, 2.0}}}})), at + ".agent");
+  EXPECT_EQ(FieldOf(with({{"samples", json::array()}})), at + ".samples");
+  EXPECT_EQ(FieldOf(with({{"samples", {{0.0, 1.0}}}})), at + ".samples[0]");
+  EXPECT_EQ(FieldOf(with({{"samples", {{0.0, 1.0, 2.0}, {1.0, "x", 2.0}}}})),
+            at + ".samples[1][1]");
+}
+
+// ValidateProblem names a band sample's member ("samples[1].t"); the error names the
+// document's field instead: the array element of a band, t0 / t1 of a rectangle.
+TEST(ProblemJsonTest, ValidationErrorsAreMappedToTheDocumentsPath) {
+  json p = Full();
+  p["futures"][1]["obstacles"][1]["samples"][1][0] = -1.0;  // t before the first sample
+  EXPECT_EQ(FieldOf(p), "futures[1].obstacles[1].samples[1][0]");
+  p = Full();
+  p["futures"][1]["obstacles"][1]["samples"][0][1] = 30.0;  // s_lo above s_hi
+  EXPECT_EQ(FieldOf(p), "futures[1].obstacles[1].samples[0][1]");
+  p = Full();
+  p["futures"][1]["obstacles"][0]["t1"] = 2e12;
+  EXPECT_EQ(FieldOf(p), "futures[1].obstacles[0].t1");
+  p = Full();
+  p["futures"][1]["obstacles"][0]["s_lo"] = 6.0;
+  EXPECT_EQ(FieldOf(p), "futures[1].obstacles[0].s_lo");
+  p = Full();
+  p["limits"]["a_max"] = -1.0;
+  EXPECT_EQ(FieldOf(p), "limits.a_max");
+}
+
+// The depth pre-scan counts brackets outside strings only, escaped quotes included.
+TEST(ProblemJsonTest, TheDepthScanSkipsStrings) {
+  const std::string deep(200, '[');
+  EXPECT_NO_THROW(CheckProblemTextSize("{\"name\": \"" + deep + "\"}"));
+  EXPECT_NO_THROW(CheckProblemTextSize("{\"name\": \"\\\"" + deep + "\"}"));
+  EXPECT_THROW(CheckProblemTextSize("{\"name\": \"\\\\\"" + deep + "\"}"), ProblemError);
+  json p = Minimal();
+  p["futures"][0]["name"] = deep;
+  EXPECT_EQ(ParseProblem(p.dump()).futures[0].name, deep);
+}
+
+}  // namespace
+}  // namespace ddp::planner
