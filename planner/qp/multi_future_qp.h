@@ -58,6 +58,11 @@ struct QpSolution {
   double cost = 0.0;                       ///< the cost above, when optimal
   std::vector<BranchTrajectory> branches;  ///< one per QpBranch, when optimal
   int iterations = 0;
+  /// The backend's convergence measures at its last iterate, where it reports them (tree_ipm:
+  /// the largest bound-row residual, and the reduced gradient relative to the largest
+  /// multiplier, as TreeIpmOptions states its tests); 0 where it does not (ipopt).
+  double primal_residual = 0.0;
+  double dual_residual = 0.0;
 };
 
 }  // namespace ddp::planner

@@ -466,6 +466,8 @@ QpSolution TreeIpmQpSolver::Solve(const MultiFutureQp& problem) {
   int polish = 0;      // iterations that met every test but the dual residual
   for (;; ++iter) {
     const Measures at = ws.ResidualsAndPredictor(alpha);
+    solution.primal_residual = at.primal;
+    solution.dual_residual = at.dual;
     if (!std::isfinite(at.mu) || !std::isfinite(at.primal) || !std::isfinite(at.dual)) {
       broken = true;  // never seen on any test problem; a guard, not a path
       break;

@@ -23,7 +23,9 @@ struct TreeIpmOptions {
   /// so large that double precision cannot reach it) and the residuals below tolerance.
   double mu_tolerance = 1e-12;
   /// Stop when the reduced gradient (the dual residual after eliminating the dynamics),
-  /// relative to the largest multiplier (at least 1), falls below this in the max norm.
+  /// relative to the largest multiplier (at least 1), falls below this in the max norm; after
+  /// a few iterations that met every other test, 1000 times this is accepted (roundoff in the
+  /// dual steps of active bounds can keep it above). QpSolution::dual_residual says which.
   double dual_tolerance = 1e-8;
   /// Iterations before the solver gives up with kIterationLimit.
   int max_iterations = 100;
@@ -36,8 +38,11 @@ struct TreeIpmOptions {
 /// Interior-point QP backend over the scenario tree (name "tree_ipm", the default).
 /// Statuses: kOptimal (checked with MaxViolation), kInfeasible (the elastic optimum breaks
 /// a bound by more than kQpFeasibilityTol), kIterationLimit, and kNumericalError should an
-/// iterate ever turn non-finite. Keeps its workspace between calls (reallocating only when
-/// the tree grows); no warm start, so an answer never depends on earlier calls.
+/// iterate ever turn non-finite. It converges when complementarity is met, the largest
+/// bound-row residual is at most 1e-9 and the dual residual meets TreeIpmOptions's test; a
+/// solution reports both residuals of its last iterate. Keeps its workspace between calls
+/// (reallocating only when the tree grows); no warm start, so an answer never depends on
+/// earlier calls.
 class TreeIpmQpSolver final : public QpSolver {
  public:
   explicit TreeIpmQpSolver(const TreeIpmOptions& options = {});

@@ -96,6 +96,21 @@ TEST(SpeedPlannerTest, SearchFindsTheLongestFeasibleTrunkWhenTheRevealIsLate) {
   EXPECT_EQ(Solve(p)["status"], "ok");
 }
 
+// The search's second pass runs up to the step before the reveal: with the reveal one step
+// past the longest feasible trunk, that trunk (d_reveal − 1) is the answer, not one shorter.
+TEST(SpeedPlannerTest, SearchReachesTheStepJustBeforeAnInfeasibleReveal) {
+  json p = TwoFutureProblem();
+  p["decision"] = {{"mode", "search"}, {"reveal_time", 5.0}};
+  const int d = Solve(p)["decision_step"];
+  ASSERT_GT(d, 10);
+  p["decision"] = {{"mode", "search"}, {"reveal_time", (d + 1) * 0.1}};
+  const json plan = Solve(p);
+  ASSERT_EQ(plan["status"], "ok");
+  EXPECT_EQ(plan["stats"]["reveal_step"], d + 1);
+  EXPECT_EQ(plan["decision_step"], d);
+  ExpectValid(p, plan);
+}
+
 // Appendix "Visualization of computational complexity": k = 5 agents, a pedestrian and a car
 // with two futures each (m = 4), three basins per future; pairing turns 3^4 = 81 problems
 // into 3.
@@ -231,6 +246,28 @@ TEST(SpeedPlannerTest, FallbackShiftsThePreviousPlanWhileItStillAvoidsTheObstacl
   EXPECT_EQ(second.branches[0].decisions[0], Side::kAfter);
   SpeedPlanner fresh;
   EXPECT_EQ(fresh.MakePlan(bad).status, PlanStatus::kEmergency);
+}
+
+// max_consecutive_fallbacks: the shifted plan serves N cycles in a row, then the planner
+// brakes even though the shift would still avoid the obstacle; an ok plan starts the count
+// again.
+TEST(SpeedPlannerTest, AfterMaxConsecutiveFallbacksThePlannerBrakes) {
+  PlannerOptions opts;
+  opts.max_consecutive_fallbacks = 3;
+  SpeedPlanner planner(opts);
+  const PlanningProblem ok = ProblemFromJson(PedestrianProblem());
+  json jumped = PedestrianProblem();
+  jumped["ego"]["s"] = 8.0;  // inside an obstacle the previous plan stays clear of
+  jumped["futures"][0]["obstacles"] = {Rect("a", 0.0, 0.3, 7.9, 8.1)};
+  const PlanningProblem bad = ProblemFromJson(jumped);
+  for (int round = 0; round < 2; ++round) {
+    ASSERT_EQ(planner.MakePlan(ok).status, PlanStatus::kOk) << round;
+    for (int n = 1; n <= opts.max_consecutive_fallbacks; ++n) {
+      EXPECT_EQ(planner.MakePlan(bad).status, PlanStatus::kFallback) << round << " " << n;
+    }
+    EXPECT_EQ(planner.MakePlan(bad).status, PlanStatus::kEmergency) << round;
+    EXPECT_EQ(planner.MakePlan(bad).status, PlanStatus::kEmergency) << round;
+  }
 }
 
 // Issue #9: an obstacle appears across the previous plan (here most_likely's full-speed plan

@@ -116,6 +116,51 @@ TEST(PredictionTest, FlooredHypothesisCanComeBack) {
   EXPECT_LE(k, 52);  // a 3 m miss is worth 1800 nats: one observation suffices
 }
 
+// An agent standing at (x, y): its position is the same under every speed profile.
+AgentMotion StandsAt(double x, double y) {
+  return AgentMotion(Path({{x, y}, {x + 1.0, y}}), SpeedProfile::Constant(0.0));
+}
+
+// One update is Bayes' rule in closed form: p_i ∝ prior_i · exp(−d_i² / 2σ²).
+TEST(PredictionTest, OneUpdateIsTheClosedFormPosterior) {
+  PredictionParams params;
+  params.observation_noise = 0.1;
+  params.model_error = 0.05;
+  const double priors[3] = {0.5, 0.3, 0.2};
+  const Point2 at[3] = {{0.0, 0.0}, {0.1, 0.0}, {0.0, 0.2}};
+  AgentBelief belief("a",
+                     {{"h0", priors[0], StandsAt(at[0].x(), at[0].y())},
+                      {"h1", priors[1], StandsAt(at[1].x(), at[1].y())},
+                      {"h2", priors[2], StandsAt(at[2].x(), at[2].y())}},
+                     params);
+  const Point2 z(0.05, 0.07);
+  belief.Update({1.0, z.x(), z.y(), 0.0});
+  const double var = 0.1 * 0.1 + 0.05 * 0.05;
+  double w[3], sum = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    w[i] = priors[i] * std::exp(-(z - at[i]).squaredNorm() / (2.0 * var));
+    sum += w[i];
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(belief.probabilities()[i], w[i] / sum, 1e-12) << i;
+}
+
+// The floor applies to the normalised posterior: a hypothesis the observation rules out keeps
+// exactly probability_floor (then renormalised), whatever the others' likelihoods were.
+TEST(PredictionTest, ARuledOutHypothesisKeepsExactlyTheFloor) {
+  PredictionParams params;
+  params.probability_floor = 1e-9;
+  AgentBelief belief("a",
+                     {{"here", 0.4, StandsAt(0.0, 0.0)},
+                      {"also_here", 0.4, StandsAt(0.0, 0.0)},
+                      {"far", 0.2, StandsAt(3.0, 0.0)}},
+                     params);
+  belief.Update({1.0, 0.0, 0.0, 0.0});  // "far" is 60 σ off: its likelihood is e^−1800
+  const double total = 1.0 + params.probability_floor;
+  EXPECT_NEAR(belief.probabilities()[0], 0.5 / total, 1e-15);
+  EXPECT_NEAR(belief.probabilities()[1], 0.5 / total, 1e-15);
+  EXPECT_NEAR(belief.probabilities()[2], params.probability_floor / total, 1e-18);
+}
+
 TEST(PredictionTest, PredictionStartsAtTheProjectedPositionOfALateAgent) {
   AgentBelief belief = Pedestrian(Noisy());
   belief.Update({3.0, 1.4, 1.25, 0.7});  // its script says x = 2.1 by now

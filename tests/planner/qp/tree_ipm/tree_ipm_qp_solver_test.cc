@@ -302,6 +302,34 @@ TEST(TreeIpmQpSolver, ReusedSolverMatchesFreshOnes) {
   }
 }
 
+// Convergence as the solver states it: every converged answer (optimal, or infeasible: the
+// elastic optimum needs slack) stopped with the largest bound-row residual at most 1e-9 and
+// the dual residual within dual_tolerance, or, on the loose path, within 1000 times it.
+// Tighter dual tolerances than roundoff allows force the loose path; it must be taken, and
+// stay within its factor.
+TEST(TreeIpmQpSolver, ConvergedAnswersMeetTheStatedResiduals) {
+  int optimal = 0, infeasible = 0, loose = 0;
+  for (const double tol : {1e-8, 1e-10, 1e-11, 1e-12, 1e-13}) {
+    TreeIpmOptions options;
+    options.dual_tolerance = tol;
+    TreeIpmQpSolver solver(options);
+    std::mt19937 rng(11);
+    for (int t = 0; t < 150; ++t) {
+      const MultiFutureQp qp = RandomProblem(rng, 40);
+      const QpSolution sol = solver.Solve(qp);
+      if (sol.status == QpStatus::kIterationLimit) continue;
+      ASSERT_NE(sol.status, QpStatus::kNumericalError) << t;
+      ++(sol.status == QpStatus::kOptimal ? optimal : infeasible);
+      EXPECT_LE(sol.primal_residual, 1e-9) << "tolerance " << tol << ", problem " << t;
+      EXPECT_LE(sol.dual_residual, 1e3 * tol) << "tolerance " << tol << ", problem " << t;
+      loose += sol.dual_residual > tol ? 1 : 0;
+    }
+  }
+  EXPECT_GT(optimal, 300);
+  EXPECT_GT(infeasible, 50);
+  EXPECT_GT(loose, 0);  // the loose acceptance was exercised
+}
+
 TEST(TreeIpmQpSolver, RejectsMalformedProblems) {
   TreeIpmQpSolver solver;
   MultiFutureQp qp = FreeProblem(2, 10, 3);
