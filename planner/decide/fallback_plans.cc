@@ -96,7 +96,8 @@ BranchTrajectory EmergencyStop(const EgoState& x0, const Horizon& horizon, const
 
 std::optional<BranchTrajectory> ShiftedBackup(const Plan& previous, const PlanningProblem& problem,
                                               const Future& revealed, const EgoFrame& frame) {
-  if (previous.status == PlanStatus::kEmergency || previous.horizon.steps != problem.horizon.steps ||
+  if (previous.status == PlanStatus::kEmergency ||
+      previous.horizon.steps != problem.horizon.steps ||
       previous.horizon.dt != problem.horizon.dt) {
     return std::nullopt;
   }

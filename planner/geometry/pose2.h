@@ -5,11 +5,11 @@
 
 namespace ddp::planner {
 
-/// A planar pose (m, m, rad).
+/// A planar pose.
 struct Pose2 {
-  double x = 0.0;
-  double y = 0.0;
-  double heading = 0.0;
+  double x = 0.0;        ///< m
+  double y = 0.0;        ///< m
+  double heading = 0.0;  ///< rad, counter-clockwise from +x
 };
 
 }  // namespace ddp::planner

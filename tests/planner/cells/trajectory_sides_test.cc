@@ -43,9 +43,8 @@ TEST(TrajectorySidesTest, TheBoundsAreTheContinuousTimeOnesWithinTheTolerance) {
   EXPECT_EQ(ClassifySides(b, With({StObstacle::Rectangle("a", 0.95, 1.0, lo, 9.0)}), kH, kLim),
             std::vector<Side>{Side::kAfter});
   const double closer = 1.0 + delta - 2e-4;
-  EXPECT_EQ(
-      ClassifySides(b, With({StObstacle::Rectangle("a", 0.95, 1.0, closer, 9.0)}), kH, kLim),
-      std::vector<Side>{Side::kNone});
+  EXPECT_EQ(ClassifySides(b, With({StObstacle::Rectangle("a", 0.95, 1.0, closer, 9.0)}), kH, kLim),
+            std::vector<Side>{Side::kNone});
 }
 
 TEST(TrajectorySidesTest, AnObstacleBeyondTheHorizonConstrainsNothing) {

@@ -37,12 +37,21 @@ json Full() {
 
 // The field an invalid document is rejected for.
 std::string FieldOf(const json& doc) {
+  std::string field = "(accepted)";
   try {
     ProblemFromJson(doc);
   } catch (const ProblemError& e) {
-    return e.field();
+    field = e.field();
   }
-  return "(accepted)";
+  return field;
+}
+
+void ExpectWeights(const Weights& w, const Weights& expected) {
+  EXPECT_EQ(w.v_ref, expected.v_ref);
+  EXPECT_EQ(w.w_v, expected.w_v);
+  EXPECT_EQ(w.w_a, expected.w_a);
+  EXPECT_EQ(w.w_j, expected.w_j);
+  EXPECT_EQ(w.w_s, expected.w_s);
 }
 
 TEST(ProblemJsonTest, EveryFieldLandsInItsPlace) {
@@ -57,11 +66,7 @@ TEST(ProblemJsonTest, EveryFieldLandsInItsPlace) {
   EXPECT_EQ(p.limits.a_max, 2.0);
   EXPECT_EQ(p.limits.j_min, -10.0);
   EXPECT_EQ(p.limits.j_max, 12.0);
-  EXPECT_EQ(p.weights.v_ref, 2.0);
-  EXPECT_EQ(p.weights.w_v, 3.0);
-  EXPECT_EQ(p.weights.w_a, 4.0);
-  EXPECT_EQ(p.weights.w_j, 5.0);
-  EXPECT_EQ(p.weights.w_s, 6.0);
+  ExpectWeights(p.weights, {2.0, 3.0, 4.0, 5.0, 6.0});
   EXPECT_EQ(p.planner, PlannerKind::kConservative);
   EXPECT_EQ(p.decision.mode, DecisionConfig::Mode::kFixed);
   EXPECT_EQ(p.decision.t_d, 0.7);
@@ -89,12 +94,7 @@ TEST(ProblemJsonTest, EveryFieldLandsInItsPlace) {
 
 TEST(ProblemJsonTest, OptionalFieldsTakeTheDocumentedDefaults) {
   const PlanningProblem p = ProblemFromJson(Minimal());
-  // README: v_ref 3.0, w_v 1.0, w_a 1.0, w_j 0.1, w_s 0.1
-  EXPECT_EQ(p.weights.v_ref, 3.0);
-  EXPECT_EQ(p.weights.w_v, 1.0);
-  EXPECT_EQ(p.weights.w_a, 1.0);
-  EXPECT_EQ(p.weights.w_j, 0.1);
-  EXPECT_EQ(p.weights.w_s, 0.1);
+  ExpectWeights(p.weights, {3.0, 1.0, 1.0, 0.1, 0.1});  // README: v_ref, w_v, w_a, w_j, w_s
   EXPECT_EQ(p.planner, PlannerKind::kMulti);
   EXPECT_EQ(p.decision.mode, DecisionConfig::Mode::kSearch);
   EXPECT_TRUE(std::isinf(p.decision.reveal_time));  // the horizon
@@ -103,10 +103,9 @@ TEST(ProblemJsonTest, OptionalFieldsTakeTheDocumentedDefaults) {
   // a weight given alone keeps the others' defaults
   json one = Minimal();
   one["weights"] = {{"w_s", 0.5}};
-  const PlanningProblem q = ProblemFromJson(one);
-  EXPECT_EQ(q.weights.w_s, 0.5);
-  EXPECT_EQ(q.weights.v_ref, DefaultWeights().v_ref);
-  EXPECT_EQ(q.weights.w_j, DefaultWeights().w_j);
+  Weights expected = DefaultWeights();
+  expected.w_s = 0.5;
+  ExpectWeights(ProblemFromJson(one).weights, expected);
 
   // search without reveal_time: the horizon; with it, that time
   json search = Minimal();
@@ -179,7 +178,7 @@ TEST(ProblemJsonTest, ObstacleErrorsNameTheFieldPath) {
     return p;
   };
   EXPECT_EQ(FieldOf(with(1.0)), at);
-  EXPECT_EQ(FieldOf(with(json::object())), at);  // neither form
+  EXPECT_EQ(FieldOf(with(json::object())), at);                             // neither form
   EXPECT_EQ(FieldOf(with({{"t0", 0.0}, {"samples", json::array()}})), at);  // both forms
   EXPECT_EQ(FieldOf(with({{"t0", 0.0}, {"t1", 1.0}, {"s_lo", 0.0}})), at + ".s_hi");
   EXPECT_EQ(FieldOf(with({{"t0", 2.0}, {"t1", 1.0}, {"s_lo", 0.0}, {"s_hi", 1.0}})), at + ".t1");

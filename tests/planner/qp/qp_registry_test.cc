@@ -47,8 +47,7 @@ TEST(QpRegistryTest, AnUnknownNameListsTheValidOnes) {
     MakeQpSolver("no_such_backend");
     FAIL() << "accepted an unknown backend";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "unknown QP solver 'no_such_backend' (valid: " + valid + ")");
+    EXPECT_EQ(std::string(e.what()), "unknown QP solver 'no_such_backend' (valid: " + valid + ")");
   }
 }
 

@@ -51,8 +51,8 @@ TEST(QpVerifyTest, AFeasibleResultBecomesOptimalWithItsTreeCost) {
   const MultiFutureQp qp = FreeProblem(2, kSteps, kDecision);
   QpSolution sol = Candidate(qp);
   EXPECT_EQ(MaxViolation(qp, sol.branches), 0.0);
-  const double cost = 0.5 * BranchCost(sol.branches[0], qp.weights) +
-                      0.5 * BranchCost(sol.branches[1], qp.weights);
+  const double cost =
+      0.5 * BranchCost(sol.branches[0], qp.weights) + 0.5 * BranchCost(sol.branches[1], qp.weights);
   FinishVerified(qp, QpStatus::kIterationLimit, &sol);
   EXPECT_EQ(sol.status, QpStatus::kOptimal);
   EXPECT_EQ(sol.branches.size(), 2u);
