@@ -65,6 +65,19 @@ TEST(FallbackPlansTest, ShiftDropsTheFirstStepAndKeepsDynamics) {
   EXPECT_EQ(s.j.size(), kH.steps);
 }
 
+// The appended step drives the acceleration toward zero: from a = 0.5 at the end, jerk
+// −a/dt = −5 (within the limits) brings it to 0 in that step.
+TEST(FallbackPlansTest, TheAppendedStepEasesTheAccelerationOff) {
+  BranchTrajectory b = BranchTrajectory::Starting({0.0, 0.5, 0.0}, kH.steps);
+  for (int k = 0; k < kH.steps; ++k) b.StepFrom(k, k < 5 ? 1.0 : 0.0, kH.dt);
+  ASSERT_NEAR(b.a[kH.steps], 0.5, 1e-12);
+  ASSERT_LT(b.v[kH.steps], kLim.v_max - 0.1);  // far from the speed cap
+  const BranchTrajectory s = ShiftOneStep(b, kH, kLim);
+  EXPECT_NEAR(s.j[kH.steps - 1], -5.0, 1e-9);
+  EXPECT_NEAR(s.a[kH.steps], 0.0, 1e-9);
+  EXPECT_NEAR(JerkStep(s.At(kH.steps - 1), s.j[kH.steps - 1], kH.dt).v, s.v[kH.steps], 1e-12);
+}
+
 // A previous plan of two branches on the path, made with the ego at s = 10: "slow" stops,
 // "fast" cruises at 2 m/s.
 Plan Previous() {
