@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project builds, tests and renders with.
-# The list is the one in ../shared/design/ARCHITECTURE.md; nothing is vendored.
+# Nothing is vendored: every dependency is a Debian package (README "Layout" says which layer uses which).
 # gnuplot-nox draws the plots of `twin report` (its pngcairo terminal).
 # clang builds the libFuzzer targets; its fuzzer runtime (libclang_rt.fuzzer) is in
 # libclang-rt-14-dev on Debian 12, only recommended by clang, hence libclang-rt-dev by name.

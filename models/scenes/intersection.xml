@@ -1,4 +1,4 @@
-<!-- Scene 'intersection' (interfaces.md §3): the street's road along x crossed at the
+<!-- Scene 'intersection' (FORMATS.md §3): the street's road along x crossed at the
      origin by the same road along y. Geometry in models/README.md; only the ground
      collides. -->
 <mujoco model="intersection">

@@ -1,4 +1,4 @@
-<!-- Scene 'street' (interfaces.md §3): a straight two-lane road along x. Geometry in
+<!-- Scene 'street' (FORMATS.md §3): a straight two-lane road along x. Geometry in
      models/README.md; only the ground collides. -->
 <mujoco model="street">
   <compiler angle="radian" autolimits="true"/>

@@ -19,7 +19,7 @@
 /// The windows (t_{k−1}, t_k] (yield) and [t_k, t_{k+1}) (pass) each cover the horizon once,
 /// so every instant of the span constrains exactly one step on each side; at the horizon's ends
 /// the windows are the instants t_0 (yield) and t_N (pass): nothing before now or after the
-/// horizon. The band is linear between its samples (interfaces.md §1), so its min / max over a
+/// horizon. The band is linear between its samples (FORMATS.md §1), so its min / max over a
 /// window is at the window's ends (clipped to the span) or at a band sample inside it. On a
 /// band sampled on the step grid this is the hull of the two samples of each step: the agent's
 /// motion within the step. A rectangle on the grid gives the per-sample bounds of §1 exactly,

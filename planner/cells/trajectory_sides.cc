@@ -6,7 +6,7 @@ namespace ddp::planner {
 
 std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
                                 const Horizon& horizon, const Limits& limits) {
-  constexpr double kTol = 1e-4;  // interfaces.md §2 tolerance
+  constexpr double kTol = 1e-4;  // FORMATS.md §2 tolerance
   std::vector<Side> sides;
   for (const StObstacle& o : future.obstacles) {
     // the same per-step bounds the basins gave the QP (continuous time)

@@ -18,7 +18,7 @@ namespace ddp::planner {
 /// The side of every obstacle of `future` for `trajectory`, in obstacle order: kAfter where
 /// it yields at every step the obstacle constrains (s_k ≤ lo + 1e-4), kBefore where it passes
 /// (s_k ≥ hi − 1e-4), kNone where it meets the obstacle (the bounds of StepIntervals;
-/// 1e-4 m is the tolerance of interfaces.md §2). An obstacle that constrains no step is
+/// 1e-4 m is the tolerance of FORMATS.md §2). An obstacle that constrains no step is
 /// kAfter.
 std::vector<Side> ClassifySides(const BranchTrajectory& trajectory, const Future& future,
                                 const Horizon& horizon, const Limits& limits);

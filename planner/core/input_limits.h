@@ -20,7 +20,7 @@ inline constexpr std::size_t kMaxProblemBytes = std::size_t{8} << 20;  // 8 MiB
 /// the format needs 7 (document, futures, future, obstacles, obstacle, samples, sample).
 inline constexpr int kMaxJsonDepth = 64;
 
-/// Steps N of the horizon (interfaces.md §1: 1..1000).
+/// Steps N of the horizon (FORMATS.md §1: 1..1000).
 inline constexpr int kMaxSteps = 1000;
 
 /// Joint futures m of one problem. The shipped scenarios need at most 4 (five_agents.yaml);

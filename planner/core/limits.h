@@ -2,7 +2,7 @@
 
 /// @file
 /// Plain data shared by every stage of the speed planner: the ego's longitudinal state
-/// on its reference path, its actuation limits and the cost weights (interfaces.md §1–2).
+/// on its reference path, its actuation limits and the cost weights (FORMATS.md §1–2).
 
 namespace ddp::planner {
 

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// The planner's answer (interfaces.md §2): a trunk shared up to decision_step, then one
+/// The planner's answer (FORMATS.md §2): a trunk shared up to decision_step, then one
 /// branch per future, each with the side it takes of every obstacle of its future.
 
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// A validated speed-planning problem (interfaces.md §1): what `plan PROBLEM.json` reads
+/// A validated speed-planning problem (FORMATS.md §1): what `plan PROBLEM.json` reads
 /// and what the twin builds every planning cycle from its observations.
 
 #include <array>

@@ -47,7 +47,7 @@ inline constexpr double kMinJerkWeight = 1e-6;     ///< w_j: keeps the QP strict
 /// Arc lengths and times: no quantity of a 1/10-scale car is this large (the planner solves
 /// relative to the ego, so a large but valid s costs no accuracy).
 inline constexpr double kMaxMagnitude = 1e12;
-/// Probabilities sum to 1 within this (interfaces.md §1).
+/// Probabilities sum to 1 within this (FORMATS.md §1).
 inline constexpr double kProbabilitySumTolerance = 1e-6;
 
 /// v_max in (0, 30], a_min in [−50, 0), a_max in (0, 50], j_min in [−1000, 0),

@@ -22,7 +22,7 @@ struct SInterval {
   double hi = 0.0;
 };
 
-/// The part of the ego path an agent blocks over time (interfaces.md §1), already in terms
+/// The part of the ego path an agent blocks over time (FORMATS.md §1), already in terms
 /// of the ego's reference point. A rectangle {t0, t1, s_lo, s_hi} is the band of two equal
 /// samples. Linear between samples; absent before the first and after the last sample.
 /// Invariants (established by the parser or the geometry code): samples non-empty, t

@@ -2,7 +2,7 @@
 
 /// @file
 /// An ego speed trajectory over one horizon and the piecewise-constant-jerk dynamics that
-/// link its steps (interfaces.md §2). This is the one place the dynamics are written: the
+/// link its steps (FORMATS.md §2). This is the one place the dynamics are written: the
 /// verifier, the backends, the reach envelope and the fallbacks all step through JerkStep.
 
 #include <Eigen/Dense>
@@ -11,7 +11,7 @@
 
 namespace ddp::planner {
 
-/// The state one step of length dt after `x` under constant jerk `j` (interfaces.md §2):
+/// The state one step of length dt after `x` under constant jerk `j` (FORMATS.md §2):
 ///   s' = s + v dt + a dt²/2 + j dt³/6,  v' = v + a dt + j dt²/2,  a' = a + j dt.
 /// Evaluated left to right in exactly this order everywhere, so two callers that integrate
 /// the same jerks get the same bits.

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// Speed of a scripted or hypothesised agent as a function of time (interfaces.md §3): a
+/// Speed of a scripted or hypothesised agent as a function of time (FORMATS.md §3): a
 /// constant, or [[t, v], ...] linear between samples and held constant outside them.
 
 #include <utility>

@@ -7,7 +7,7 @@
 
 namespace ddp::planner {
 
-/// An agent's pose at time t (s from the planning instant; interfaces.md §1 convention).
+/// An agent's pose at time t (s from the planning instant; FORMATS.md §1 convention).
 struct TimedPose {
   double t = 0;
   Pose2 pose;

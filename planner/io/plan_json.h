@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// The plan as JSON (interfaces.md §2): what `plan` prints and the twin logs each cycle.
+/// The plan as JSON (FORMATS.md §2): what `plan` prints and the twin logs each cycle.
 
 #include <nlohmann/json.hpp>
 
@@ -9,7 +9,7 @@
 
 namespace ddp::planner {
 
-/// Every field of interfaces.md §2, plus additive ones (stats details, per-branch
+/// Every field of FORMATS.md §2, plus additive ones (stats details, per-branch
 /// input_probability and dropped).
 nlohmann::json PlanToJson(const Plan& plan);
 

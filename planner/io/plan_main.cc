@@ -1,4 +1,4 @@
-// plan PROBLEM.json — prints the plan (interfaces.md §2) for a planning problem (§1).
+// plan PROBLEM.json — prints the plan (FORMATS.md §2) for a planning problem (§1).
 // Exit status: 0 plan printed; 2 bad input or usage (one line on stderr naming the field);
 // 1 another failure (the plan could not be written, memory ran out); 70 an internal error, a
 // bug in ddplan (planner/io/exit_status.h). Nothing is printed on stdout unless the whole plan
@@ -71,7 +71,7 @@ int Main(int argc, char** argv) {
   PlannerOptions options;
   std::string pairing = "closest";
   bool compact = false;
-  app.add_option("PROBLEM", path, "planning problem JSON file (interfaces.md §1)")->required();
+  app.add_option("PROBLEM", path, "planning problem JSON file (models/FORMATS.md §1)")->required();
   app.add_option("--solver", options.solver, "QP backend: " + JoinNames() + " (default: first)");
   app.add_option("--pairing", pairing, "basin pairing across futures: closest|exhaustive")
       ->check(CLI::IsMember({"closest", "exhaustive"}));

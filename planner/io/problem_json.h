@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// Parsing and validation of the planning problem (interfaces.md §1) into a PlanningProblem
+/// Parsing and validation of the planning problem (FORMATS.md §1) into a PlanningProblem
 /// that cannot be invalid. Every error names the offending field by its JSON path.
 
 #include <nlohmann/json.hpp>

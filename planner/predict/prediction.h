@@ -4,8 +4,8 @@
 /// Prediction of traffic agents from observations only: each agent carries hypotheses (the
 /// scenario's futures, as a map would give lanes), a Bayesian belief over them, predicted
 /// trajectories from "now" under each, and the time at which observations will tell the
-/// hypotheses apart (ARCHITECTURE.md, "Reveal time"). The joint futures of all agents are
-/// the product of the per-agent hypotheses (interfaces.md §3).
+/// hypotheses apart (README "Two choices the paper leaves open"). The joint futures of all
+/// agents are the product of the per-agent hypotheses (FORMATS.md §3).
 
 #include <optional>
 #include <string>
@@ -134,7 +134,8 @@ std::vector<JointFuture> JointFutures(const std::vector<AgentBelief>& beliefs);
 
 /// Reveal time of the joint futures: the earliest RevealTime among the agents that are
 /// still Uncertain(), since the first agent to reveal already splits the futures and the
-/// trunk can be locked no further than that (ARCHITECTURE.md). 0 if no agent is uncertain.
+/// trunk can be locked no further than that (README "Two choices the paper leaves open").
+/// 0 if no agent is uncertain.
 double JointRevealTime(const std::vector<AgentBelief>& beliefs, double now, const Horizon& horizon);
 
 }  // namespace ddp::planner

@@ -338,7 +338,7 @@ std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Foot
   }
 
   // sample j holds the hull of the steps on either side of it, so the band, linear between
-  // samples, holds the agent at every instant of both (interfaces.md §1 semantics)
+  // samples, holds the agent at every instant of both (FORMATS.md §1 semantics)
   bool open = false;  // the last sample was blocked: extend its obstacle
   for (size_t j = 0; j < agent.size(); ++j) {
     const std::optional<SInterval> blocked =

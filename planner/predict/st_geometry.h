@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// ST obstacles from geometry (ARCHITECTURE.md, "From agent trajectories to ST obstacles"):
+/// ST obstacles from geometry (README "Two choices the paper leaves open"):
 /// for each sample of an agent's trajectory, the ego arc lengths s at which the ego footprint,
 /// placed on its path at s, would overlap the agent's footprint inflated by a margin.
 ///

@@ -6,7 +6,7 @@
 /// future's corridor lb_i ≤ s ≤ ub_i; the trunk therefore keeps every future's.
 ///
 /// Decision variables per branch i: s, v, a at steps 0..N and jerk j at steps 0..N−1, with
-/// piecewise-constant-jerk dynamics from the fixed initial state (interfaces.md §2):
+/// piecewise-constant-jerk dynamics from the fixed initial state (FORMATS.md §2):
 ///   s_{k+1} = s_k + v_k dt + a_k dt²/2 + j_k dt³/6
 ///   v_{k+1} = v_k + a_k dt + j_k dt²/2
 ///   a_{k+1} = a_k + j_k dt

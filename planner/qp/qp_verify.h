@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// Evaluates a candidate solution against its MultiFutureQp: the objective (interfaces.md
+/// Evaluates a candidate solution against its MultiFutureQp: the objective (FORMATS.md
 /// §2) and the largest violation of dynamics, bounds and the shared trunk. Backends call
 /// this before they report kOptimal, so a wrong answer is never passed as optimal.
 

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// What runs on the car, one tracking tick at a time (ARCHITECTURE.md, "One tick of the
+/// What runs on the car, one tracking tick at a time (README "One tick of the
 /// loop"): the ego estimate from localisation and odometry; at the planning rate, belief
 /// updates from the agents' observations, ST obstacles per hypothesis, joint futures and the
 /// reveal time, and the delayed-decision plan; at every tick, pure pursuit along the path and

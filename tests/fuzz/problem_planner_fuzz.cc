@@ -1,6 +1,6 @@
 // libFuzzer target for the planning-problem parser and the planner behind it (`plan`'s path).
 //
-// Input: the bytes are a problem file (interfaces.md §1). Oracles beyond "no crash, no
+// Input: the bytes are a problem file (FORMATS.md §1). Oracles beyond "no crash, no
 // sanitizer report":
 //  - the parser either returns a problem or throws ProblemError naming a field (nothing else
 //    escapes: an uncaught exception aborts, which libFuzzer reports);
@@ -13,7 +13,7 @@
 // input): at most kMaxSteps steps, kMaxFutures futures, kMaxObstacles obstacles per future and
 // kMaxSamples samples per band, and magnitudes of a 1/10-scale car (|s| ≤ 1e6 m, limits and
 // ego speed/acceleration ≤ 1e3, dt in [1e-3, 10] s). The parser's own documented limits (issue
-// 12) accept more; beyond ~1e6 m the 1e-4 m tolerance of interfaces.md is below the rounding of
+// 12) accept more; beyond ~1e6 m the 1e-4 m tolerance of FORMATS.md is below the rounding of
 // s itself, so the checker could not judge such plans.
 
 #include <cmath>
@@ -71,7 +71,7 @@ bool Plannable(const pl::PlanningProblem& p) {
   return true;
 }
 
-// The parsed problem in the canonical form of interfaces.md §1 (every default filled in,
+// The parsed problem in the canonical form of FORMATS.md §1 (every default filled in,
 // every obstacle as a band), so the checker judges the plan against what the planner saw.
 json Canonical(const pl::PlanningProblem& p) {
   json futures = json::array();

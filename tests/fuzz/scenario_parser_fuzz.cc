@@ -1,4 +1,4 @@
-// libFuzzer target for the scenario parser (twin::ParseScenario, interfaces.md §3 and
+// libFuzzer target for the scenario parser (twin::ParseScenario, FORMATS.md §3 and
 // models/scenarios/README.md), with the project's models/ for the scene lookup.
 //
 // Input: the bytes are a scenario file. Oracles beyond "no crash, no sanitizer report":

@@ -1,4 +1,4 @@
-// The architecture as a test (ARCHITECTURE.md, "Layers"): planner/ and bridge/ never include
+// The architecture as a test (README "Layout"): planner/ and bridge/ never include
 // MuJoCo (or anything of the twin), bridge/ never includes the planner, and inside planner/ an
 // include only runs down the stages, core → geometry → predict → cells → qp → decide →
 // control → io → stack; inside twin/ likewise, io → world → scenario → car → sense → episode →

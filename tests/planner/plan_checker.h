@@ -1,7 +1,7 @@
 #pragma once
 
-// A test-side checker of plans against their problems, written from interfaces.md §1–2 and the
-// README's "plan JSON beyond interfaces.md §2" alone, sharing no code with the planner:
+// A test-side checker of plans against their problems, written from FORMATS.md §1–2 and the
+// README's "plan JSON beyond FORMATS.md §2" alone, sharing no code with the planner:
 // every number finite, dynamics, limits, each branch outside its future's obstacles on the
 // side it declares, the identical trunk up to d, and the cost as defined.
 //
@@ -26,7 +26,7 @@
 namespace ddp::planner::testing {
 
 struct CheckOptions {
-  double tol = 1e-4;         // interfaces.md §2 tolerance
+  double tol = 1e-4;         // FORMATS.md §2 tolerance
   bool check_limits = true;  // the status's limit rules (above)
   bool check_dynamics = true;
   /// The plan made just before by the same planner: needed to check a `fallback` plan.
@@ -37,7 +37,7 @@ struct CheckOptions {
 std::vector<std::string> CheckPlan(const nlohmann::json& problem, const nlohmann::json& plan,
                                    const CheckOptions& options = {});
 
-/// The cost of interfaces.md §2 recomputed from the plan's branches.
+/// The cost of FORMATS.md §2 recomputed from the plan's branches.
 double RecomputeCost(const nlohmann::json& problem, const nlohmann::json& plan);
 
 }  // namespace ddp::planner::testing

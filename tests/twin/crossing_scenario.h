@@ -1,6 +1,6 @@
 #pragma once
 
-// The small pedestrian-crossing scenario the twin's tests drive (interfaces.md §3 geometry:
+// The small pedestrian-crossing scenario the twin's tests drive (FORMATS.md §3 geometry:
 // lane centre y = -0.3, crosswalk x ∈ [4.5, 5.5]). A pedestrian walks along the kerb
 // (y = 0.75) and may turn at x = 5 to cross the ego's lane; it turns at t = 2 s, when the car,
 // started at x = 0.9 at 1.5 m/s, is too close to stop or to pass first: a planner that ignores

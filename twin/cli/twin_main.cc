@@ -332,11 +332,11 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
 
 CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
-  run->add_option("SCENARIO", a.file, "scenario YAML (interfaces.md §3)")->required();
+  run->add_option("SCENARIO", a.file, "scenario YAML (models/FORMATS.md §3)")->required();
   run->add_option("--planner", a.planner_name, PlannerChoices());
   run->add_option("--truth", a.truths, "AGENT=FUTURE: which future the agent really follows");
   a.seed_opt = run->add_option("--seed", a.seed_value, "seed of the observation noise");
-  run->add_option("--json", a.json_out, "write the run metrics (interfaces.md §4) to FILE");
+  run->add_option("--json", a.json_out, "write the run metrics (models/FORMATS.md §4) to FILE");
   run->add_option("--log", a.log_out, "write every cycle's plan as JSON lines to FILE");
   run->add_option("--solver", solver, "QP backend");
   run->add_flag("--realtime", a.realtime, "pace simulated time by the wall clock");

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// One closed-loop episode (ARCHITECTURE.md, "One tick of the loop"): MuJoCo physics at the
+/// One closed-loop episode (README "One tick of the loop"): MuJoCo physics at the
 /// model's timestep; at 10 Hz observation → prediction → ST obstacles → plan; at 50 Hz
 /// pure-pursuit and speed tracking → DriveCommand → bridge → VESC emulation → actuators.
 /// All in simulated time, lock-step and deterministic; the planner sees only observations.
@@ -42,7 +42,7 @@ struct EpisodeOptions {
   /// The loop's clocks in simulated time (the stack's own: planning cycles and tracking
   /// ticks per simulated second, the horizon).
   planner::StackRates rates;
-  /// Called after every planning cycle with the plan JSON (interfaces.md §2) and sim time.
+  /// Called after every planning cycle with the plan JSON (FORMATS.md §2) and sim time.
   std::function<void(const nlohmann::json& plan, double t)> on_plan;
   /// Called after every tracking tick (50 Hz), once that tick's physics steps are done, with
   /// the world and its sim time: the seam for an off-screen renderer or recorder. A run makes

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// Collects an episode's RunMetrics (interfaces.md §4) from what the loop sees: the physics'
+/// Collects an episode's RunMetrics (FORMATS.md §4) from what the loop sees: the physics'
 /// contact and clearance reports, the true ego speed, and each planning cycle's plan. Safety
 /// and comfort are measured on the physics' truth, never on the stack's estimate.
 

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// What one episode produced (interfaces.md §4): safety, progress, comfort and timing.
+/// What one episode produced (FORMATS.md §4): safety, progress, comfort and timing.
 
 #include <cstdint>
 #include <map>
@@ -55,7 +55,7 @@ struct RunMetrics {
   std::map<std::string, double> margins_m;
 };
 
-/// The JSON object of interfaces.md §4 (null for absent optionals), plus additive fields.
+/// The JSON object of FORMATS.md §4 (null for absent optionals), plus additive fields.
 nlohmann::json ToJson(const RunMetrics& m);
 
 /// Median, 95th percentile and maximum of samples (zeros when empty).

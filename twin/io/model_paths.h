@@ -2,7 +2,7 @@
 
 /// @file
 /// Where the project's models/ live: found relative to the running binary, so build/bin/twin
-/// (and build/bin/twin_tests) work from any working directory (interfaces.md §3).
+/// (and build/bin/twin_tests) work from any working directory (FORMATS.md §3).
 
 #include <filesystem>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// One run of `twin report` as the claims see it: the run metrics (interfaces.md §4) plus
+/// One run of `twin report` as the claims see it: the run metrics (FORMATS.md §4) plus
 /// what the report adds — which seed index and perturbation it belongs to, how probable its
 /// truth is, and the ego's speed when the truth was revealed. Typed throughout the report;
 /// JSON only where runs.json is written and where a run crosses a process boundary.

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// A scenario (interfaces.md §3): the scene, the ego's task, the agents with their possible
+/// A scenario (FORMATS.md §3): the scene, the ego's task, the agents with their possible
 /// futures and the truth, plus the project's optional `expectations`, `observation_noise` and
 /// `seed` (models/scenarios/README.md). Parsed and validated once into types that cannot be
 /// invalid; every error names the file and the field.

@@ -39,9 +39,9 @@ static_assert(kMaxAgents * kMaxBandsPerAgentFuture <=
 /// Futures (hypotheses) of one agent (shipped: 2).
 inline constexpr std::size_t kMaxFuturesPerAgent = 8;
 /// Joint futures: the product of the agents' future counts (five_agents has 4). The planner
-/// plans every joint future every cycle (ARCHITECTURE.md), so time and memory grow with it:
-/// 10 agents of 4 futures (about a million) must be refused, not run. It is the planner's
-/// own limit on the futures of a problem, which every cycle's problem must pass.
+/// plans every joint future every cycle (README "How a plan is chosen"), so time and memory
+/// grow with it: 10 agents of 4 futures (about a million) must be refused, not run. It is the
+/// planner's own limit on the futures of a problem, which every cycle's problem must pass.
 inline constexpr std::size_t kMaxJointFutures = static_cast<std::size_t>(planner::kMaxFutures);
 /// Agents × joint futures: `conservative` merges every joint future's obstacles into one, so
 /// the problem holds up to agents × joint futures × 26 of them, within

@@ -9,7 +9,7 @@
 
 namespace ddp::twin {
 
-/// What an agent is (interfaces.md §3 `type`).
+/// What an agent is (FORMATS.md §3 `type`).
 enum class AgentKind { kPedestrian, kCar };
 
 /// The scenario spelling of a kind: "pedestrian" or "car".

@@ -2,7 +2,7 @@
 
 /// @file
 /// Planar footprints (oriented rectangles) and the distance between them: the clearance that
-/// run metrics report (interfaces.md §4, min_clearance_m: 0 when the footprints touch).
+/// run metrics report (FORMATS.md §4, min_clearance_m: 0 when the footprints touch).
 
 #include <Eigen/Dense>
 #include <array>

@@ -24,9 +24,9 @@ namespace ddp::planner {
 namespace {
 
 constexpr double kDenseDt = 1e-3;  // the check's clock: 1 ms
-constexpr double kTol = 1e-4;      // interfaces.md §2 tolerance (m)
+constexpr double kTol = 1e-4;      // FORMATS.md §2 tolerance (m)
 
-// s of a branch at time t: the cubic of the step's constant jerk (interfaces.md §2)
+// s of a branch at time t: the cubic of the step's constant jerk (FORMATS.md §2)
 double SAt(const BranchTrajectory& b, double dt, double t) {
   const int n = static_cast<int>(b.j.size());
   const int k = std::clamp(static_cast<int>(std::floor(t / dt)), 0, n - 1);
@@ -34,7 +34,7 @@ double SAt(const BranchTrajectory& b, double dt, double t) {
   return b.s[k] + b.v[k] * tau + b.a[k] * tau * tau / 2 + b.j[k] * tau * tau * tau / 6;
 }
 
-// the band at t, written from interfaces.md §1 (linear between samples, absent outside)
+// the band at t, written from FORMATS.md §1 (linear between samples, absent outside)
 std::optional<std::pair<double, double>> BandAt(const StObstacle& o, double t) {
   const auto& s = o.samples;
   if (t < s.front().t || t > s.back().t) return std::nullopt;

@@ -224,7 +224,7 @@ TEST(SpeedPlannerPropertyTest, RandomProblemsPlanWithinTheContract) {
             std::cout << "problem: " << pj.dump() << "\nplan: " << plan.dump() << "\n";
           }
         } catch (const std::exception& e) {
-          note(std::string("the plan is not JSON of interfaces.md §2: ") + e.what());
+          note(std::string("the plan is not JSON of FORMATS.md §2: ") + e.what());
           return json();
         }
         ++t.status[plan["status"].get<std::string>()];

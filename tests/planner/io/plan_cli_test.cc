@@ -1,4 +1,4 @@
-// The `plan` command line: bad input of every class of interfaces.md §1 gives exit status 2 and
+// The `plan` command line: bad input of every class of FORMATS.md §1 gives exit status 2 and
 // one line on stderr naming the field, and nothing on stdout.
 
 #include <gtest/gtest.h>
@@ -288,7 +288,8 @@ TEST(PlanCliTest, SamplesPerBandAreLimited) {
 }
 
 TEST(PlanCliTest, MissingFileAndBadOptions) {
-  const std::string cmd = (ddp::test::BinDir() / "plan").string() + " /nonexistent.json 2>/dev/null";
+  const std::string cmd =
+      (ddp::test::BinDir() / "plan").string() + " /nonexistent.json 2>/dev/null";
   const int raw = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(raw), 2);
   EXPECT_EQ(RunPlan(kGood, "--solver nope").status, 2);

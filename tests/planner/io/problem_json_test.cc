@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-// The parser's contract (interfaces.md §1, README "The planner CLI"): every field read into
+// The parser's contract (FORMATS.md §1, README "The planner CLI"): every field read into
 // its place, the documented defaults, and each error naming the field by its JSON path. What
 // `plan` makes of an error (exit 2, one line) is tests/planner/io/plan_cli_test.cc's.
 

@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// interfaces.md §3: the pedestrian walks along the kerb and may turn to cross at x = 4.5.
+// FORMATS.md §3: the pedestrian walks along the kerb and may turn to cross at x = 4.5.
 AgentMotion WalksOn() {
   return AgentMotion(Path({{0.0, 1.2}, {6.0, 1.2}, {12.0, 1.2}}), SpeedProfile::Constant(0.7));
 }

@@ -1,7 +1,7 @@
 // The `twin` command line (twin/cli/twin_main.cc): bad input of every class ends with exit status
 // 2, one line on stderr naming the file and the field, and no output file; a good run prints
-// the one-screen summary and writes the metrics (interfaces.md §4) and the per-cycle plans
-// (interfaces.md §2).
+// the one-screen summary and writes the metrics (FORMATS.md §4) and the per-cycle plans
+// (FORMATS.md §2).
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -500,7 +500,7 @@ TEST_F(TwinCliTest, GoodRunPrintsTheSummaryAndWritesMetricsAndLog) {
                                                     << r.out;
   }
 
-  // --json: every field of interfaces.md §4 with its type
+  // --json: every field of FORMATS.md §4 with its type
   const json m = json::parse(ReadAll(json_file));
   ASSERT_TRUE(m.is_object());
   EXPECT_EQ(m.at("scenario"), "cli_crossing");
@@ -529,7 +529,7 @@ TEST_F(TwinCliTest, GoodRunPrintsTheSummaryAndWritesMetricsAndLog) {
   EXPECT_EQ(m.at("seed"), 3);
   EXPECT_FALSE(fs::exists(json_file.string() + ".tmp"));
 
-  // --log: one JSON line per planning cycle, each a plan of interfaces.md §2
+  // --log: one JSON line per planning cycle, each a plan of FORMATS.md §2
   std::ifstream log(log_file);
   std::string line;
   int n = 0;

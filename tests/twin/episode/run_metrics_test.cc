@@ -20,7 +20,7 @@ TEST(RunMetrics, SummarizeUsesNearestRankPercentiles) {
   EXPECT_DOUBLE_EQ(none.max, 0.0);
 }
 
-// interfaces.md §4: every field, absent optionals as null
+// FORMATS.md §4: every field, absent optionals as null
 TEST(RunMetrics, JsonCarriesEveryContractField) {
   RunMetrics m;
   m.scenario = "s";
