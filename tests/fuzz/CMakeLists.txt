@@ -66,6 +66,7 @@ ddplan_add_fuzz_target(scenario_parser_fuzz SOURCES scenario_parser_fuzz.cc
   ${PROJECT_SOURCE_DIR}/twin/scenario/scenario.cc
   ${PROJECT_SOURCE_DIR}/twin/io/yaml_document.cc
   ${PROJECT_SOURCE_DIR}/twin/io/yaml_fields.cc
+  ${PROJECT_SOURCE_DIR}/twin/io/number_format.cc
   ${PROJECT_SOURCE_DIR}/twin/io/model_paths.cc
   ${PROJECT_SOURCE_DIR}/twin/world/agent_body.cc
   LIBS ddplan_planner_fuzz yaml-cpp)
