@@ -92,6 +92,8 @@ cmake --build build-asan -j"$jobs"
 stage "ASan + UBSan tests"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# leaks inside third-party libraries (OSMesa), each with its reason in the file
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
 ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^twin_sweep$'
 # the full sweep ran in Release; instrumented, every 8th case of it
 stage "ASan + UBSan: one shard of the twin sweep"

@@ -53,11 +53,13 @@ double MinOver(const json& v, int from, int to) {
 // the decision to the reveal serves both.
 json TwoFutureProblem() {
   json p = Base(1.5);
-  p["futures"] = json::array(
-      {json{{"name", "A"}, {"probability", 0.6}, {"obstacles", {Rect("red", 2.5, 5.0, 3.0, 12.0)}}},
-       json{{"name", "B"},
-            {"probability", 0.4},
-            {"obstacles", {Rect("blue", 3.0, 5.0, -1.0, 4.5)}}}});
+  p["futures"] =
+      json::array({json{{"name", "A"},
+                        {"probability", 0.6},
+                        {"obstacles", json::array({Rect("red", 2.5, 5.0, 3.0, 12.0)})}},
+                   json{{"name", "B"},
+                        {"probability", 0.4},
+                        {"obstacles", json::array({Rect("blue", 3.0, 5.0, -1.0, 4.5)})}}});
   p["decision"] = {{"mode", "search"}, {"reveal_time", 1.0}};
   return p;
 }
@@ -171,7 +173,7 @@ json PedestrianProblem() {
       json::array({json{{"name", "walks_on"}, {"probability", 0.8}, {"obstacles", json::array()}},
                    json{{"name", "crosses"},
                         {"probability", 0.2},
-                        {"obstacles", {Rect("ped", 1.5, 4.0, 4.0, 6.0)}}}});
+                        {"obstacles", json::array({Rect("ped", 1.5, 4.0, 4.0, 6.0)})}}});
   p["decision"] = {{"mode", "search"}, {"reveal_time", 1.0}};
   return p;
 }
@@ -238,7 +240,7 @@ TEST(SpeedPlannerTest, FallbackShiftsThePreviousPlanWhileItStillAvoidsTheObstacl
   ASSERT_EQ(first.status, PlanStatus::kOk);
   json jumped = PedestrianProblem();
   jumped["ego"]["s"] = 8.0;
-  jumped["futures"][0]["obstacles"] = {Rect("a", 0.0, 0.3, 7.9, 8.1)};
+  jumped["futures"][0]["obstacles"] = json::array({Rect("a", 0.0, 0.3, 7.9, 8.1)});
   const PlanningProblem bad = ProblemFromJson(jumped);
   const Plan second = planner.MakePlan(bad);
   EXPECT_EQ(second.status, PlanStatus::kFallback);
@@ -258,7 +260,7 @@ TEST(SpeedPlannerTest, AfterMaxConsecutiveFallbacksThePlannerBrakes) {
   const PlanningProblem ok = ProblemFromJson(PedestrianProblem());
   json jumped = PedestrianProblem();
   jumped["ego"]["s"] = 8.0;  // inside an obstacle the previous plan stays clear of
-  jumped["futures"][0]["obstacles"] = {Rect("a", 0.0, 0.3, 7.9, 8.1)};
+  jumped["futures"][0]["obstacles"] = json::array({Rect("a", 0.0, 0.3, 7.9, 8.1)});
   const PlanningProblem bad = ProblemFromJson(jumped);
   for (int round = 0; round < 2; ++round) {
     ASSERT_EQ(planner.MakePlan(ok).status, PlanStatus::kOk) << round;
@@ -289,7 +291,8 @@ TEST(SpeedPlannerTest, AnObstacleAcrossThePreviousPlanBrakesInThatCycle) {
     q["ego"] = {{"s", went.s[1]}, {"v", went.v[1]}, {"a", went.a[1]}};
     q["futures"][0]["probability"] = 0.1;
     q["futures"][1]["probability"] = 0.9;
-    q["futures"][1]["obstacles"] = {Rect("ped", 0.0, 3.0, went.s[1] + 0.4, went.s[1] + 1.0)};
+    q["futures"][1]["obstacles"] =
+        json::array({Rect("ped", 0.0, 3.0, went.s[1] + 0.4, went.s[1] + 1.0)});
     const Plan second = planner.MakePlan(ProblemFromJson(q));
     EXPECT_EQ(second.status, PlanStatus::kEmergency) << kind;
     const BranchTrajectory& brake = second.branches[0].trajectory;
@@ -308,8 +311,8 @@ TEST(SpeedPlannerTest, WaitingAtRestWhereMovingIsInfeasibleIsAnOkPlan) {
     json p = PedestrianProblem();
     p["planner"] = kind;
     p["ego"] = {{"s", 3.0}, {"v", 0.0}, {"a", 0.0}};
-    p["futures"][0]["obstacles"] = {Rect("ped", 0.0, 1.5, 2.8, 3.6)};
-    p["futures"][1]["obstacles"] = {Rect("ped", 0.0, 2.5, 2.8, 3.6)};
+    p["futures"][0]["obstacles"] = json::array({Rect("ped", 0.0, 1.5, 2.8, 3.6)});
+    p["futures"][1]["obstacles"] = json::array({Rect("ped", 0.0, 2.5, 2.8, 3.6)});
     for (int cycle = 0; cycle < 3; ++cycle) {
       const Plan plan = planner.MakePlan(ProblemFromJson(p));
       EXPECT_EQ(plan.status, PlanStatus::kOk) << kind;
@@ -331,7 +334,7 @@ TEST(SpeedPlannerTest, WaitingAtRestWhereMovingIsInfeasibleIsAnOkPlan) {
   // moving (not at rest) into the same obstacle is an emergency, not a wait
   json moving = PedestrianProblem();
   moving["ego"] = {{"s", 3.0}, {"v", 0.5}, {"a", 0.0}};
-  moving["futures"][0]["obstacles"] = {Rect("ped", 0.0, 1.5, 2.8, 3.6)};
+  moving["futures"][0]["obstacles"] = json::array({Rect("ped", 0.0, 1.5, 2.8, 3.6)});
   SpeedPlanner planner;
   EXPECT_EQ(planner.MakePlan(ProblemFromJson(moving)).status, PlanStatus::kEmergency);
 }
