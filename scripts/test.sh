@@ -94,7 +94,10 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # leaks inside third-party libraries (OSMesa), each with its reason in the file
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
-ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^twin_sweep$'
+# the tree_ipm-versus-Ipopt agreement test checks 100 of its 500 problems here (instrumented at
+# -O1 all 500 take 217 s of one core, 12 times the Release run, which checks all 500)
+DDPLAN_QP_AGREEMENT_PROBLEMS=${DDPLAN_QP_AGREEMENT_PROBLEMS:-100} \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^twin_sweep$'
 # the full sweep ran in Release; instrumented, every 8th case of it
 stage "ASan + UBSan: one shard of the twin sweep"
 build-asan/bin/twin sweep models/scenarios/*.yaml --shard 0/8
