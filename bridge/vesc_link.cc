@@ -26,6 +26,14 @@ std::string Seconds(double s) {
 
 }  // namespace
 
+void BoundRepliesFor(const AckermannCalibration& calibration, VescLinkOptions& options) {
+  const double offset = calibration.speed_to_erpm_offset;
+  const double erpm_limit =
+      std::max(std::abs(calibration.erpm_max - offset), std::abs(calibration.erpm_min - offset));
+  options.max_reply_erpm = kReplySpeedFactor * erpm_limit;
+  options.max_reply_erpm_rate = kReplyAcceleration * std::abs(calibration.speed_to_erpm_gain);
+}
+
 LinkLostError::LinkLostError(LinkStatus status)
     : std::runtime_error(status.reason), status_(std::move(status)) {}
 
@@ -38,6 +46,8 @@ VescLink::VescLink(Transport& transport, Clock clock, const VescLinkOptions& opt
   RequirePositive(options_.brake_below_erpm, "brake_below_erpm");
   RequirePositive(options_.stale_command_after, "stale_command_after");
   RequirePositive(options_.stop_hold, "stop_hold");
+  RequirePositive(options_.max_reply_erpm, "max_reply_erpm");
+  RequirePositive(options_.max_reply_erpm_rate, "max_reply_erpm_rate");
   if (!(options_.brake_current >= 0.0) || !std::isfinite(options_.brake_current)) {
     throw std::invalid_argument("VESC link brake_current must be finite and not negative");
   }
@@ -46,6 +56,9 @@ VescLink::VescLink(Transport& transport, Clock clock, const VescLinkOptions& opt
   }
   if (options_.telemetry_capacity == 0) {
     throw std::invalid_argument("VESC link telemetry_capacity must be at least 1");
+  }
+  if (options_.max_rejected_in_a_row == 0) {
+    throw std::invalid_argument("VESC link max_rejected_in_a_row must be at least 1");
   }
   // fail on a bad brake current now, not in the middle of a stop
   (void)EncodeCommandFrame(VescSetCurrentBrake{options_.brake_current});
@@ -76,6 +89,12 @@ void VescLink::GoDown(LinkState state, std::string reason, bool writable) {
     AppendCommandFrame(VescSetCurrentBrake{options_.brake_current}, tx_);
     stop_written_ = transport_.Write(tx_);
   }
+}
+
+void VescLink::Stop(const std::string& reason) {
+  if (Down()) return;
+  now_ = clock_();
+  GoDown(status_.state == LinkState::kReady ? LinkState::kLost : LinkState::kFailedToStart, reason);
 }
 
 bool VescLink::Emit(std::initializer_list<VescCommand> commands) {
@@ -171,7 +190,19 @@ void VescLink::HandleReply(std::span<const std::uint8_t> payload) {
       ++ignored_replies_;
       return;
     }
+    // an impossible reply still shows the controller is alive; its content is not trusted
     last_reply_ = now_;
+    if (!Believable(values.erpm)) {
+      ++rejected_replies_;
+      if (++rejected_in_a_row_ >= options_.max_rejected_in_a_row) {
+        GoDown(LinkState::kLost, transport_.name() + ": " + std::to_string(rejected_in_a_row_) +
+                                     " GET_VALUES replies in a row beyond the car's speed or "
+                                     "acceleration (last ERPM " +
+                                     std::to_string(values.erpm) + ")");
+      }
+      return;
+    }
+    rejected_in_a_row_ = 0;
     MotorTelemetry t;
     t.stamp = now_;
     t.erpm = values.erpm;
@@ -187,9 +218,18 @@ void VescLink::HandleReply(std::span<const std::uint8_t> payload) {
       ++dropped_telemetry_;
     }
     telemetry_.push_back(t);
+    accepted_ = t;
     return;
   }
   ++ignored_replies_;
+}
+
+bool VescLink::Believable(double erpm) const {
+  if (!(std::abs(erpm - options_.erpm_at_rest) <= options_.max_reply_erpm)) return false;
+  if (!accepted_) return true;
+  // replies answer polls a period apart, whenever they are read: two can arrive in one read
+  const double dt = std::max(now_ - accepted_->stamp, options_.poll_period);
+  return std::abs(erpm - accepted_->erpm) <= options_.max_reply_erpm_rate * dt;
 }
 
 void VescLink::SendTargets(const ActuatorTargets& targets) {

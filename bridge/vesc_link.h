@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bridge/ackermann_calibration.h"
 #include "bridge/actuator_link.h"
 #include "bridge/transport.h"
 #include "bridge/vesc_commands.h"
@@ -36,7 +37,27 @@ struct VescLinkOptions {
   double stale_command_after = 0.1;  ///< without SendTargets for this long the link brakes
   double stop_hold = 1.0;            ///< after a loss, brake this long, then SET_CURRENT 0
   std::size_t telemetry_capacity = 256;  ///< unread samples kept (oldest dropped beyond)
+  /// A GET_VALUES reply with |erpm − erpm_at_rest| above this is impossible, so rejected (the
+  /// default: kReplySpeedFactor × the F1TENTH ERPM limit 23250; BoundRepliesFor sets a car's).
+  double max_reply_erpm = 3.0 * 23250.0;
+  /// ERPM per second between a reply and the last one accepted, above which it is rejected
+  /// (the default: kReplyAcceleration in the F1TENTH 4614 ERPM per m/s).
+  double max_reply_erpm_rate = 250.0 * 4614.0;
+  /// This many rejected replies in a row are a link fault (kLost): 5 polls, 0.1 s at 50 Hz,
+  /// the telemetry deadline's time.
+  std::size_t max_rejected_in_a_row = 5;
 };
+
+/// A believable wheel speed is at most this many times the car's top speed (its calibration's
+/// ERPM limit): above anything the car, or the twin starting it at twice its top speed, reaches.
+inline constexpr double kReplySpeedFactor = 3.0;
+/// A believable wheel speed changes by at most this (m/s²) between replies: a stop from top
+/// speed within one 20 ms poll (≈ 250 m/s², a crash) passes; a reply of ERPM 2³¹ − 1 does not.
+inline constexpr double kReplyAcceleration = 250.0;
+
+/// Sets the reply bounds of `options` for a car: kReplySpeedFactor × the larger of its ERPM
+/// limits (from speed_to_erpm_offset), kReplyAcceleration in its ERPM per m/s.
+void BoundRepliesFor(const AckermannCalibration& calibration, VescLinkOptions& options);
 
 /// Thrown by SendTargets and PollTelemetry once the link is down; carries the status.
 class LinkLostError : public std::runtime_error {
@@ -62,6 +83,9 @@ class LinkLostError : public std::runtime_error {
 /// then writes SET_CURRENT_BRAKE unless a write just failed, drops unread telemetry,
 /// and, if still serviced, writes SET_CURRENT 0 after stop_hold (the firmware's own timeout
 /// releases the brake after its timeout_msec anyway). A down link stays down.
+/// Impossible replies: a GET_VALUES reply beyond max_reply_erpm, or changing faster than
+/// max_reply_erpm_rate from the last one accepted, is rejected (counted, never telemetry) but
+/// still shows the controller is alive; max_rejected_in_a_row in a row are a loss (kLost).
 class VescLink final : public ActuatorLink {
  public:
   /// Seconds, never decreasing (lock-step: simulated time; on the car: a steady clock).
@@ -86,6 +110,12 @@ class VescLink final : public ActuatorLink {
   /// link faults: call it to wait for kReady, or to keep a lost link's stop sequence going.
   const LinkStatus& Service();
 
+  /// Takes the link down now as a loss does, with `reason` as the status' reason: a ready link
+  /// writes SET_CURRENT_BRAKE (and, if still serviced, releases it after stop_hold); a
+  /// starting one fails to start, having driven nothing. For an owner that ends the run (a
+  /// stop signal). A link already down stays as it was.
+  void Stop(const std::string& reason);
+
   /// What the controller said it is, once ready.
   const std::optional<VescFwVersion>& firmware() const { return firmware_; }
   const VescDecoderCounters& decoder_counters() const { return decoder_.counters(); }
@@ -95,12 +125,16 @@ class VescLink final : public ActuatorLink {
   std::uint64_t polls_sent() const { return polls_sent_; }
   /// Samples dropped because the owner did not read them in time.
   std::uint64_t dropped_telemetry() const { return dropped_telemetry_; }
+  /// GET_VALUES replies rejected as impossible (beyond the reply bounds of the options).
+  std::uint64_t rejected_replies() const { return rejected_replies_; }
 
  private:
   bool Down() const;
   // `writable`: false after a write fault, when writing the stop is pointless
   void GoDown(LinkState state, std::string reason, bool writable = true);
   void HandleReply(std::span<const std::uint8_t> payload);
+  // whether a GET_VALUES reply's ERPM is within the reply bounds (speed, then rate)
+  bool Believable(double erpm) const;
   bool Emit(std::initializer_list<VescCommand> commands);
 
   Transport& transport_;
@@ -124,6 +158,9 @@ class VescLink final : public ActuatorLink {
   std::uint64_t polls_sent_ = 0;
   std::uint64_t ignored_replies_ = 0;
   std::uint64_t dropped_telemetry_ = 0;
+  std::uint64_t rejected_replies_ = 0;
+  std::size_t rejected_in_a_row_ = 0;
+  std::optional<MotorTelemetry> accepted_;  // the last reply accepted: the rate's reference
   std::vector<std::uint8_t> rx_;
   std::vector<std::uint8_t> tx_;
 };

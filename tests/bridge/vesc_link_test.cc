@@ -4,7 +4,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -339,6 +342,114 @@ TEST(VescLinkTest, AFullTelemetryQueueDropsTheOldest) {
   EXPECT_EQ(rig.link->PollTelemetry()->tachometer, 3);
 }
 
+// The car's telemetry through the bridge, one tick at a time: the VESC answers with `erpm`.
+struct OdometryRig : Rig {
+  std::optional<Odometry> Tick(std::int32_t erpm) {
+    now += kTick;
+    bridge.Send({1.0, 0.0});
+    VescValues v;
+    v.erpm = erpm;
+    vesc.SetValues(v);
+    vesc.Service(now);
+    return bridge.ReadOdometry();
+  }
+  ActuatorBridge bridge{AckermannCalibration{}, *link};
+};
+
+constexpr std::int32_t kWildErpm = std::numeric_limits<std::int32_t>::max();  // ≈ 4.65e5 m/s
+
+// Issue #18: one valid-CRC GET_VALUES reply of ERPM 2³¹ − 1 used to be integrated into the
+// odometry (and end the run as a physics or input error); a reply beyond the car's speed, or
+// one changing faster than the car can accelerate, is rejected and counted instead.
+TEST(VescLinkTest, AnImpossibleReplyIsRejectedCountedAndNeverOdometry) {
+  OdometryRig rig;
+  rig.Connect();
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(rig.Tick(4614));  // 1 m/s
+  const Odometry before = *rig.bridge.last_odometry();
+  // beyond the speed bound; then 64614 ERPM (14 m/s, within it) 20 ms after 1 m/s
+  for (const std::int32_t wild : {kWildErpm, 4614 + 60000}) {
+    EXPECT_FALSE(rig.Tick(wild).has_value()) << wild;
+    EXPECT_EQ(rig.bridge.last_odometry()->x, before.x) << wild;
+  }
+  EXPECT_EQ(rig.link->rejected_replies(), 2u);
+  EXPECT_EQ(rig.link->Status().state, LinkState::kReady);
+  const std::optional<Odometry> after = rig.Tick(4614);
+  ASSERT_TRUE(after.has_value());
+  EXPECT_DOUBLE_EQ(after->speed, 1.0);
+  EXPECT_NEAR(after->x - before.x, 3 * kTick * 1.0, 1e-9);  // 1 m/s over the three ticks
+}
+
+TEST(VescLinkTest, FiveImpossibleRepliesInARowAreALostLinkThatBrakes) {
+  OdometryRig rig;
+  rig.Connect();
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(rig.Tick(4614));
+  for (int i = 0; i < 4; ++i) {  // a good reply between them starts the count again
+    ASSERT_FALSE(rig.Tick(-kWildErpm));
+    ASSERT_FALSE(rig.Tick(kWildErpm));
+    ASSERT_TRUE(rig.Tick(4614));
+  }
+  for (int i = 0; i < 4; ++i) ASSERT_FALSE(rig.Tick(kWildErpm)) << i;
+  ASSERT_EQ(rig.link->Status().state, LinkState::kReady);
+  try {
+    rig.Tick(kWildErpm);
+    FAIL() << "the fifth impossible reply in a row did not take the link down";
+  } catch (const LinkLostError& e) {
+    EXPECT_EQ(e.status().state, LinkState::kLost);
+    EXPECT_EQ(std::string(e.what()),
+              "memory pipe a: 5 GET_VALUES replies in a row beyond the car's speed or "
+              "acceleration (last ERPM 2147483647)");
+  }
+  EXPECT_EQ(rig.link->rejected_replies(), 13u);
+  rig.vesc.Service(rig.now);
+  EXPECT_EQ(rig.vesc.command(), (VescMotorCommand{VescControlMode::kCurrentBrake, 20.0}));
+}
+
+TEST(VescLinkTest, BoundRepliesForTakesTheCarsErpmLimitAndGain) {
+  AckermannCalibration c;
+  c.speed_to_erpm_gain = -3000.0;
+  c.speed_to_erpm_offset = 1000.0;
+  c.erpm_min = -20000.0;
+  c.erpm_max = 15000.0;
+  VescLinkOptions o;
+  BoundRepliesFor(c, o);
+  EXPECT_DOUBLE_EQ(o.max_reply_erpm, kReplySpeedFactor * 21000.0);
+  EXPECT_DOUBLE_EQ(o.max_reply_erpm_rate, kReplyAcceleration * 3000.0);
+  // the defaults are the default (F1TENTH) calibration's
+  VescLinkOptions defaults, derived;
+  BoundRepliesFor(AckermannCalibration{}, derived);
+  EXPECT_DOUBLE_EQ(defaults.max_reply_erpm, derived.max_reply_erpm);
+  EXPECT_DOUBLE_EQ(defaults.max_reply_erpm_rate, derived.max_reply_erpm_rate);
+}
+
+// A stop signal ends the run through Stop: the car brakes as on a lost link.
+TEST(VescLinkTest, StopBrakesAndTakesTheLinkDown) {
+  Rig rig;
+  rig.Connect();
+  rig.Tick({9000.0, 0.5});
+  ASSERT_EQ(rig.vesc.command().mode, VescControlMode::kRpm);
+  rig.link->Stop("stopped by SIGTERM");
+  EXPECT_EQ(rig.link->Status().state, LinkState::kLost);
+  EXPECT_EQ(rig.link->Status().reason, "stopped by SIGTERM");
+  rig.vesc.Service(rig.now);
+  EXPECT_EQ(rig.vesc.command(), (VescMotorCommand{VescControlMode::kCurrentBrake, 20.0}));
+  EXPECT_THROW(rig.link->SendTargets({9000.0, 0.5}), LinkLostError);
+  EXPECT_THROW(rig.link->PollTelemetry(), LinkLostError);
+  rig.link->Stop("again");  // a down link stays as it was
+  EXPECT_EQ(rig.link->Status().reason, "stopped by SIGTERM");
+}
+
+TEST(VescLinkTest, StopWhileStartingDrivesNothing) {
+  MemoryPipe pipe;
+  double now = 0.0;
+  VescLink link(pipe.a(), [&now] { return now; });
+  link.Stop("stopped by SIGINT");
+  EXPECT_EQ(link.Status().state, LinkState::kFailedToStart);
+  VescDecoder seen;
+  const std::vector<Bytes> sent = Drain(pipe.b(), seen);
+  ASSERT_EQ(sent.size(), 1u);  // the constructor's FW_VERSION, nothing else
+  EXPECT_EQ(EncodeVescFrame(sent[0]), Hex("02 01 00 00 00 03"));
+}
+
 TEST(VescLinkTest, RejectsBadOptionsAndTargets) {
   MemoryPipe pipe;
   double now = 0.0;
@@ -348,6 +459,15 @@ TEST(VescLinkTest, RejectsBadOptionsAndTargets) {
   EXPECT_THROW(VescLink(pipe.a(), clock, bad), std::invalid_argument);
   bad = {};
   bad.brake_current = -1.0;
+  EXPECT_THROW(VescLink(pipe.a(), clock, bad), std::invalid_argument);
+  bad = {};
+  bad.max_reply_erpm = 0.0;
+  EXPECT_THROW(VescLink(pipe.a(), clock, bad), std::invalid_argument);
+  bad = {};
+  bad.max_reply_erpm_rate = std::nan("");
+  EXPECT_THROW(VescLink(pipe.a(), clock, bad), std::invalid_argument);
+  bad = {};
+  bad.max_rejected_in_a_row = 0;
   EXPECT_THROW(VescLink(pipe.a(), clock, bad), std::invalid_argument);
   EXPECT_THROW(VescLink(pipe.a(), nullptr), std::invalid_argument);
   VescLink link(pipe.a(), clock);
