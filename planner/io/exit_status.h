@@ -17,6 +17,9 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 /// A bug in ddplan: sysexits.h's EX_SOFTWARE ("internal software error").
 inline constexpr int kExitInternalError = 70;
+/// A run that signal N stopped (twin: the car told to brake, the outputs written) exits
+/// kExitSignalBase + N, the status a shell gives a process that signal ended (130 for SIGINT).
+inline constexpr int kExitSignalBase = 128;
 
 /// What to tell the user about a failure: the exit status and one line (without the tool's
 /// "plan: " prefix).

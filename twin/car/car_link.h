@@ -76,6 +76,10 @@ class CarLink final {
   /// Throws bridge::LinkLostError once the link is down.
   std::optional<bridge::DriveCommand> Tick(const Decide& decide);
 
+  /// Ends the drive now (a stop signal): the link goes down with `reason`, as a lost link
+  /// does, so a ready controller gets SET_CURRENT_BRAKE; later Ticks throw LinkLostError.
+  void Stop(const std::string& reason) { link_->Stop(reason); }
+
   bridge::VescLink& link() { return *link_; }
   VescEmulator* emulator() { return emulator_.get(); }
   const BridgeSpec& spec() const { return spec_; }

@@ -14,8 +14,10 @@
 // option, or the --bridge that cannot be opened or does not answer), found before the run;
 // 3 the link to the car was lost during the run (the car was told to brake; the metrics are
 // still written); 4 the physics went unstable (one line with the simulated time; nothing is
-// written); 70 an internal error, a bug in ddplan (planner/io/exit_status.h). Outputs (--json,
-// --log) are written all or nothing (twin/io/output_files.h).
+// written); 70 an internal error, a bug in ddplan (planner/io/exit_status.h); 128 + N `run`
+// was stopped by signal N (SIGINT, SIGTERM, SIGHUP, SIGQUIT: 130, 143, 129, 131; the car was
+// told to brake; the metrics are still written). Outputs (--json, --log) are written all or
+// nothing (twin/io/output_files.h).
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -35,6 +37,7 @@
 #include "planner/qp/qp_registry.h"
 #include "twin/clip/clip_session.h"
 #include "twin/episode/episode.h"
+#include "twin/episode/stop_signals.h"
 #include "twin/io/input_error.h"
 #include "twin/io/model_paths.h"
 #include "twin/io/number_format.h"
@@ -246,15 +249,28 @@ int Run(const RunArgs& args, const std::string& solver) {
         clip_options, twin::OverlayIdentity{sc.name, planner_name, twin::TruthText(sc.TruthMap())});
     clip->Attach(&opt);
   }
+  // a stop signal brakes the car and ends the run as a lost link does, outputs written
+  const twin::StopSignals stop_signals;
+  opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   PrintSummary(m);
   if (clip) PrintClip(clip->Finish(), clip_options);
   if (!json_out.empty()) outputs.Stream("--json") << twin::ToJson(m).dump(2) << "\n";
   outputs.Commit();
+  const std::optional<std::string> stopped = stop_signals.StopReason();
+  if (stopped && m.link_lost == stopped) {
+    std::cerr << "twin: " << *stopped << " at " << twin::FormatFixed(m.sim_time_s)
+              << " s (brake commanded)\n";
+    return planner::kExitSignalBase + stop_signals.received();
+  }
   if (m.link_lost) {
     std::cerr << "twin: link to the car lost at " << twin::FormatFixed(m.sim_time_s)
               << " s: " << *m.link_lost << " (brake commanded)\n";
     return kLinkLost;
+  }
+  if (stopped) {  // it came after the last tick: the run is whole
+    std::cerr << "twin: " << *stopped << " after the run's last tick\n";
+    return planner::kExitSignalBase + stop_signals.received();
   }
   return 0;
 }
@@ -339,10 +355,11 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   run->add_option("--json", a.json_out, "write the run metrics (models/FORMATS.md §4) to FILE");
   run->add_option("--log", a.log_out, "write every cycle's plan as JSON lines to FILE");
   run->add_option("--solver", solver, "QP backend");
-  run->add_flag("--realtime", a.realtime, "pace simulated time by the wall clock");
+  run->add_flag("--realtime", a.realtime,
+                "pace simulated time by the wall clock (always so with --bridge serial)");
   run->add_option("--bridge", a.link.bridge,
                   "memory (default) | pty (the emulator behind a pseudo-terminal) | "
-                  "serial:DEVICE (a real car's VESC)");
+                  "serial:DEVICE (a real car's VESC, paced in real time)");
   run->add_flag("--perfect-localisation", a.link.perfect_localisation,
                 "feed the stack the physics' pose every tick (no noise, no latency)");
   a.margin_opt =

@@ -121,7 +121,9 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   planner::AutonomyStack stack(std::move(config));
   // the car: VESC frames to the emulator (or the real car), the bridge, the autonomy stack.
   // Lock-step runs keep the link on simulated time, so they stay deterministic.
-  CarLink car_link(opt.bridge, car, world, LinkClock(opt.realtime, world, wall_start), opt.vesc);
+  // the real car is always paced: lock-step would burst a run's frames at its controller
+  const bool realtime = opt.realtime || opt.bridge.real_car();
+  CarLink car_link(opt.bridge, car, world, LinkClock(realtime, world, wall_start), opt.vesc);
   car_link.Connect();
   // what the twin measures: perception of the agents and of the ego, the metrics on the truth
   const std::uint64_t seed = opt.seed ? *opt.seed : sc.seed.value_or(0);
@@ -157,6 +159,14 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
       if (opt.on_stack) opt.on_stack(stack, now);
       return cmd;
     };
+    // a stop (a signal) ends the run as a lost link does: the car is told to brake
+    if (opt.stop) {
+      if (std::optional<std::string> why = opt.stop()) {
+        car_link.Stop(*why);
+        lost = std::move(why);
+        break;
+      }
+    }
     std::optional<bridge::DriveCommand> cmd;
     try {
       cmd = car_link.Tick(decide);
@@ -178,7 +188,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
     }
     metrics.OnTick(world.Ego().speed);
     if (opt.on_tick) opt.on_tick(world, world.time());
-    if (opt.realtime) {
+    if (realtime) {
       std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
                                                      std::chrono::duration<double>(world.time())));
     }

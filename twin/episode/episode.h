@@ -29,7 +29,9 @@ struct EpisodeOptions {
   planner::PlannerKind planner = planner::PlannerKind::kMulti;
   std::string solver;                 ///< QP backend; empty: the default
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (observation noise)
-  bool realtime = false;              ///< pace simulated time by the wall clock
+  /// Pace simulated time by the wall clock. A serial bridge (the real car) always is: its
+  /// controller's deadlines are real seconds, and it must not get a run's frames in a burst.
+  bool realtime = false;
   /// Which link carries the VESC frames (--bridge): memory (default), pty, serial:DEVICE.
   BridgeSpec bridge;
   /// The emulated controller (memory and pty): command timeout, actuation latency, ...
@@ -58,12 +60,17 @@ struct EpisodeOptions {
   /// Called once at t = 0 before the first physics step and after every physics step, with
   /// the world and its time: frames at exact times (physics-step resolution). Read-only.
   std::function<void(const World& world, double t)> on_step;
+  /// Asked once per tracking tick, before the car's half: a reason ends the run as a lost link
+  /// does (the link writes SET_CURRENT_BRAKE, the metrics' link_lost is the reason). `twin
+  /// run` answers it from its StopSignals (twin/episode/stop_signals.h).
+  std::function<std::optional<std::string>()> stop;
 };
 
 /// Runs the scenario with its agents following their truth. Throws InputError for bad
 /// options, BridgeSetupError when the link cannot be set up, ModelLoadError / PhysicsWarning
 /// from the world (a run that goes unstable ends with a clear message instead of producing
-/// nonsense). A link lost during the run ends it early: the metrics' link_lost says why.
+/// nonsense). A link lost during the run, or options.stop, ends it early: the metrics'
+/// link_lost says why.
 RunMetrics RunEpisode(const Scenario& scenario, const std::filesystem::path& models_dir,
                       const EpisodeOptions& options);
 

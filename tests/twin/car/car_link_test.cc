@@ -79,6 +79,33 @@ TEST_F(CarLinkTest, ADeviceThatCannotBeOpenedIsASetupError) {
       BridgeSetupError);
 }
 
+// A stop signal's path: Stop brakes the car (the emulator applies SET_CURRENT_BRAKE) and the
+// next tick reports the link down.
+TEST_F(CarLinkTest, StopBrakesTheCarAndEndsTheTicks) {
+  World world(Models(), Scene("street"), {});
+  world.Reset({0.0, -0.3, 0.0}, 1.0);
+  CarLink link(BridgeSpec::Parse("memory"), car_, world, [&world] { return world.time(); });
+  link.Connect();
+  const auto drive = [](const std::optional<bridge::Odometry>&) {
+    return std::optional<bridge::DriveCommand>({1.0, 0.0});
+  };
+  for (int tick = 0; tick < 10; ++tick) {
+    ASSERT_TRUE(link.Tick(drive));
+    world.Step(10);
+  }
+  ASSERT_EQ(link.emulator()->firmware().command().mode, bridge::VescControlMode::kRpm);
+  link.Stop("stopped by SIGINT");
+  world.Step(1);  // the emulator reads the frames as the physics steps
+  EXPECT_EQ(link.emulator()->firmware().command(),
+            (bridge::VescMotorCommand{bridge::VescControlMode::kCurrentBrake, 20.0}));
+  try {
+    link.Tick(drive);
+    FAIL() << "a stopped link ticked";
+  } catch (const bridge::LinkLostError& e) {
+    EXPECT_EQ(std::string(e.what()), "stopped by SIGINT");
+  }
+}
+
 // A real car whose VESC answers for half a second and then goes silent, on the far end of a
 // pty: the run ends with link_lost within a second of the last reply, and the car was told
 // to brake after the silence began.

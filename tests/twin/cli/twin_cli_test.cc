@@ -3,14 +3,20 @@
 // the one-screen summary and writes the metrics (FORMATS.md §4) and the per-cycle plans
 // (FORMATS.md §2).
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -18,9 +24,11 @@
 #include <utility>
 #include <vector>
 
+#include "bridge/pty_transport.h"
+#include "bridge/vesc_firmware_model.h"
+#include "tests/test_paths.h"
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/twin_cli_runner.h"
-#include "tests/test_paths.h"
 
 namespace ddp::twin {
 namespace {
@@ -586,6 +594,142 @@ TEST_F(TwinCliTest, GoodRunPrintsTheSummaryAndWritesMetricsAndLog) {
   }
   EXPECT_EQ(n, m.at("cycles").get<int>());
   EXPECT_FALSE(fs::exists(log_file.string() + ".tmp"));
+}
+
+// ---- issue #18: the real car stops on every way out. `twin run --bridge serial:PTY` against a
+// stand-in VESC on the pty's master in this process (bridge::VescFirmwareModel), the twin a
+// child process started without a shell.
+
+// What a stand-in VESC saw of one run.
+struct StandInRun {
+  int status = -1;                ///< the exit status; -1 if the process did not exit by itself
+  double wall_s = 0.0;            ///< from start to exit
+  bridge::VescMotorCommand last;  ///< the motor command in force once it exited
+  std::string err;
+};
+
+// Starts build/bin/twin with `args` (stdout, stderr into files in `dir`), the stop signals at
+// their default disposition and unblocked, whatever the test runner set.
+pid_t SpawnTwin(const std::vector<std::string>& args, const fs::path& dir) {
+  const std::string twin = (ddp::test::BinDir() / "twin").string();
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  std::vector<char*> argv{const_cast<char*>(twin.c_str())};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t defaults, none;
+  sigemptyset(&defaults);
+  for (const int signo : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&defaults, signo);
+  sigemptyset(&none);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  pid_t pid = -1;
+  const int failed = posix_spawn(&pid, twin.c_str(), &files, &attr, argv.data(), environ);
+  posix_spawnattr_destroy(&attr);
+  posix_spawn_file_actions_destroy(&files);
+  return failed == 0 ? pid : -1;
+}
+
+// Runs `twin run SCENARIO --bridge serial:PTY args...` against a stand-in VESC reporting `erpm`;
+// `signo` (0: none) is sent once the twin drives (the first SET_RPM).
+StandInRun RunAgainstStandIn(const fs::path& scenario, const std::vector<std::string>& args,
+                             std::int32_t erpm, int signo, const fs::path& dir) {
+  bridge::PtyTransport far_end;
+  bridge::VescFirmwareModel vesc(far_end);
+  bridge::VescValues values;
+  values.erpm = erpm;
+  values.input_voltage = 11.1;
+  vesc.SetValues(values);
+  std::vector<std::string> all{"run", scenario.string(), "--bridge",
+                               "serial:" + far_end.slave_path()};
+  all.insert(all.end(), args.begin(), args.end());
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto seconds = [t0] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  StandInRun r;
+  const pid_t pid = SpawnTwin(all, dir);
+  if (pid < 0) return r;
+  bool sent = signo == 0, exited = false;
+  int raw = 0;
+  while (!exited && seconds() < 60.0) {
+    far_end.WaitReadable(0.002);
+    vesc.Service(seconds());
+    if (!sent && vesc.command().mode == bridge::VescControlMode::kRpm) {
+      sent = ::kill(pid, signo) == 0;
+    }
+    exited = ::waitpid(pid, &raw, WNOHANG) == pid;
+  }
+  if (!exited) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &raw, 0);
+  }
+  r.wall_s = seconds();
+  // the frames written just before it exited
+  far_end.WaitReadable(0.05);
+  vesc.Service(seconds());
+  r.status = exited && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.last = vesc.command();
+  r.err = ReadAll(dir / "stderr.txt");
+  return r;
+}
+
+// A stop signal during a serial run used to end the process on the spot, the car driving on
+// its last SET_RPM: now the car gets SET_CURRENT_BRAKE within a tick, the metrics are written
+// as for a lost link, and the status is 128 + the signal's number.
+TEST_F(TwinCliTest, AStopSignalDuringASerialRunBrakesTheCarAndWritesTheMetrics) {
+  const fs::path scenario = Scenario("s.yaml", "duration: 1.0", "duration: 4.0");
+  for (const int signo : {SIGTERM, SIGINT}) {
+    const std::string name = signo == SIGTERM ? "SIGTERM" : "SIGINT";
+    SCOPED_TRACE(name);
+    const fs::path json_file = dir_ / (name + ".json");
+    const StandInRun r =
+        RunAgainstStandIn(scenario, {"--json", json_file.string()}, 4614, signo, dir_);
+    EXPECT_EQ(r.status, 128 + signo) << r.err;
+    EXPECT_EQ(r.last, (bridge::VescMotorCommand{bridge::VescControlMode::kCurrentBrake, 20.0}));
+    EXPECT_EQ(r.err.rfind("twin: stopped by " + name + " at ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(" s (brake commanded)\n"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    ASSERT_TRUE(fs::exists(json_file));
+    const json m = json::parse(ReadAll(json_file));
+    EXPECT_EQ(m.at("link_lost"), "stopped by " + name);
+    EXPECT_LT(m.at("sim_time_s").get<double>(), 3.0);  // ended early
+  }
+}
+
+// A serial run without --realtime used to run lock-step: 16 s of scenario in 0.3 s, a burst of
+// frames at the controller. The real car is always paced by the wall clock.
+TEST_F(TwinCliTest, ASerialRunIsPacedInRealTimeWithoutRealtime) {
+  const fs::path json_file = dir_ / "m.json";
+  const StandInRun r =
+      RunAgainstStandIn(Scenario("s.yaml"), {"--json", json_file.string()}, 4614, 0, dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GE(r.wall_s, 0.95);  // the scenario's 1 s of simulated time
+  const json m = json::parse(ReadAll(json_file));
+  EXPECT_NEAR(m.at("sim_time_s").get<double>(), 1.0, 1e-9);
+  EXPECT_GE(m.at("wall_time_s").get<double>(), 0.95);
+}
+
+// One valid-CRC GET_VALUES reply of ERPM 2³¹ − 1 used to end the run with exit 4 (physics
+// went unstable) or 2 (ego.v out of range) and no metrics: impossible replies are rejected,
+// and five in a row are a lost link, exit 3 with the metrics written.
+TEST_F(TwinCliTest, ImpossibleOdometryRepliesEndASerialRunAsALostLink) {
+  const fs::path json_file = dir_ / "m.json";
+  const StandInRun r = RunAgainstStandIn(Scenario("s.yaml"), {"--json", json_file.string()},
+                                         std::numeric_limits<std::int32_t>::max(), 0, dir_);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("GET_VALUES replies in a row beyond the car's speed or acceleration"),
+            std::string::npos)
+      << r.err;
+  const json m = json::parse(ReadAll(json_file));
+  EXPECT_NE(m.at("link_lost").get<std::string>().find("beyond the car's speed"), std::string::npos);
+  EXPECT_EQ(r.last, (bridge::VescMotorCommand{bridge::VescControlMode::kCurrentBrake, 20.0}));
 }
 
 }  // namespace

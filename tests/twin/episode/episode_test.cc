@@ -256,5 +256,24 @@ TEST_F(EpisodeTest, OnTickIsCalledAfterEveryTrackingTick) {
   }
 }
 
+// A stop (twin run's signals) ends the run at the tick it is asked, as a lost link does.
+TEST_F(EpisodeTest, AStopEndsTheRunAtThatTickAsALostLinkDoes) {
+  const Scenario sc = Parse(Empty(1.0, 1.0, 15.0, 4.0));
+  for (const char* bridge : {"memory", "pty"}) {
+    int asked = 0;
+    EpisodeOptions opt;
+    opt.bridge = BridgeSpec::Parse(bridge);
+    opt.stop = [&asked]() -> std::optional<std::string> {
+      if (++asked <= 25) return std::nullopt;  // 25 ticks: 0.5 s
+      return "stopped by SIGTERM";
+    };
+    const RunMetrics m = RunEpisode(sc, Models(), opt);
+    EXPECT_EQ(m.link_lost, "stopped by SIGTERM") << bridge;
+    EXPECT_NEAR(m.sim_time_s, 0.5, 1e-9) << bridge;
+    EXPECT_EQ(asked, 26) << bridge;
+    EXPECT_FALSE(m.reached_goal) << bridge;
+  }
+}
+
 }  // namespace
 }  // namespace ddp::twin
