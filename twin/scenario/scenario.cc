@@ -10,6 +10,7 @@
 #include "planner/core/problem_validation.h"
 #include "twin/io/model_paths.h"
 #include "twin/io/number_format.h"
+#include "twin/io/safe_name.h"
 #include "twin/io/yaml_fields.h"
 #include "twin/scenario/scenario_limits.h"
 
@@ -69,9 +70,16 @@ double Positive(const Field& f) {
   return v;
 }
 
-std::string NonEmptyString(const Field& f) {
+// A scenario, agent or future name: data that becomes file names and gnuplot text, so it is
+// kept to the safe set (twin/io/safe_name.h): a shared file can neither run nor write anything.
+std::string SafeName(const Field& f) {
   std::string s = f.String();
   if (s.empty()) f.Fail("must not be empty");
+  if (!IsSafeName(s)) {
+    const std::string got =
+        s.size() <= kMaxNameLength ? "'" + s + "'" : std::to_string(s.size()) + " characters";
+    f.Fail("must be " + std::string(kSafeNameRule) + ", got " + got);
+  }
   return s;
 }
 
@@ -192,7 +200,7 @@ EgoTask ParseEgo(const Field& f) {
 
 AgentFuture ParseFuture(const Field& f, bool only_future) {
   f.CheckKeys({"name", "probability", "path", "speed"});
-  std::string name = NonEmptyString(f.Get("name"));
+  std::string name = SafeName(f.Get("name"));
   double p = 1.0;
   // a lone future is certain; with several, each must say how likely it is
   const std::optional<Field> pf = only_future ? f.Find("probability") : f.Get("probability");
@@ -206,7 +214,7 @@ AgentFuture ParseFuture(const Field& f, bool only_future) {
 ScenarioAgent ParseAgent(const Field& f) {
   f.CheckKeys({"name", "type", "size", "futures", "truth", "margin"});
   ScenarioAgent a;
-  a.name = NonEmptyString(f.Get("name"));
+  a.name = SafeName(f.Get("name"));
   const Field type = f.Get("type");
   const std::optional<AgentKind> kind = ParseKind(type.String());
   if (!kind) type.Fail("must be pedestrian or car, got '" + type.String() + "'");
@@ -444,7 +452,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
   if (!root.IsMap()) root.Fail("expected a mapping of keys to values at the top level");
   root.CheckKeys({"name", "description", "scene", "duration", "ego", "agents", "expectations",
                   "observation_noise", "seed", "localisation"});
-  std::string name = NonEmptyString(root.Get("name"));
+  std::string name = SafeName(root.Get("name"));
   std::string description;
   if (auto d = root.Find("description")) description = d->String();
   const Field scene = root.Get("scene");

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/twin/mujoco_test_fixture.h"
 #include "twin/world/world.h"
@@ -189,6 +191,37 @@ TEST(ScenarioTest, DuplicateNamesAreRejected) {
                           "  - name: ped\n    type: car\n    size: [1, 1]\n    futures:\n"
                           "      - {name: parked, path: [[0, 0], [1, 0]], speed: 0}\n";
   EXPECT_THAT(ErrorOf(two), HasSubstr("agents[1].name: agent 'ped' is named twice"));
+}
+
+// Names are data (FORMATS.md §3): a name a shell or gnuplot would run, or a path would follow
+// out of its folder, is refused at parse, naming the field (`twin` exits 2 for InputError).
+TEST(ScenarioTest, NamesOutsideTheSafeSetAreRefusedNamingTheField) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"\"a';touch X;'b\"", "'a';touch X;'b'"},
+      {"'g\"; x=system(\"touch X\"); y=\"'", "'g\"; x=system(\"touch X\"); y=\"'"},
+      {"../../ESCAPED", "'../../ESCAPED'"},
+      {"-rf", "'-rf'"},
+      {".hidden", "'.hidden'"},
+      {"\"a b\"", "'a b'"},
+      {"\"a\\nb\"", "'a\\nb'"},  // the message stays one line
+      {std::string(65, 'a'), "65 characters"}};
+  const std::string rule =
+      "must be 1 to 64 characters of A-Z a-z 0-9 _ . -, the first neither "
+      "'.' nor '-', got ";
+  for (const auto& [yaml, got] : bad) {
+    EXPECT_THAT(ErrorOf(With("name: test_scenario", "name: " + yaml)),
+                HasSubstr("bad.yaml: name: " + rule + got));
+    EXPECT_THAT(ErrorOf(With("  - name: ped", "  - name: " + yaml)),
+                HasSubstr("bad.yaml: agents[0].name: " + rule + got));
+    EXPECT_THAT(ErrorOf(With("name: crosses", "name: " + yaml)),
+                HasSubstr("bad.yaml: agents[0].futures[1].name: " + rule + got));
+  }
+  // the edges of the set
+  EXPECT_EQ(ErrorOf(With("name: test_scenario", "name: " + std::string(64, 'a'))), "");
+  EXPECT_EQ(ErrorOf(With("name: test_scenario", "name: A.b-c_9")), "");
+  EXPECT_EQ(ErrorOf(With("name: test_scenario", "name: 42")), "");
+  EXPECT_THAT(ErrorOf(With("name: test_scenario", "name: ''")),
+              HasSubstr("bad.yaml: name: must not be empty"));
 }
 
 TEST(ScenarioTest, LoneFutureNeedsNeitherProbabilityNorTruth) {
