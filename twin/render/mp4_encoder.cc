@@ -2,71 +2,18 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <sstream>
-#include <string_view>
 #include <vector>
 
-extern char** environ;
+#include "twin/render/subprocess.h"
 
 namespace ddp::twin::render {
 namespace {
-
-std::filesystem::path FindOnPath(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::string_view dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
-  while (!dirs.empty()) {
-    const size_t colon = std::min(dirs.find(':'), dirs.size());
-    std::filesystem::path candidate =
-        std::filesystem::path(std::string(dirs.substr(0, colon))) / name;
-    if (access(candidate.c_str(), X_OK) == 0) return candidate;
-    dirs.remove_prefix(std::min(colon + 1, dirs.size()));
-  }
-  return {};
-}
-
-// runs argv with stdin from `in_fd` (or /dev/null), stdout to `out_fd` (or /dev/null) and
-// stderr to `err_path` (or /dev/null); returns the child's pid or -1
-pid_t Spawn(const std::vector<std::string>& args, int in_fd, int out_fd,
-            const std::filesystem::path& err_path) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (in_fd >= 0) {
-    posix_spawn_file_actions_adddup2(&actions, in_fd, 0);
-  } else {
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  }
-  if (out_fd >= 0) {
-    posix_spawn_file_actions_adddup2(&actions, out_fd, 1);
-  } else {
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  }
-  posix_spawn_file_actions_addopen(&actions, 2, err_path.empty() ? "/dev/null" : err_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return rc == 0 ? pid : -1;
-}
-
-int WaitExit(pid_t pid) {
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 
 // writes all of buf to fd without letting a closed pipe raise SIGPIPE in the process
 bool WriteAll(int fd, const std::uint8_t* buf, size_t n) {
@@ -110,8 +57,16 @@ std::filesystem::path CheckFfmpeg() {
   }
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw FfmpegUnavailable("ffmpeg check: pipe failed");
-  const pid_t pid =
-      Spawn({ffmpeg.string(), "-hide_banner", "-h", "encoder=libx264"}, -1, fds[1], {});
+  SpawnOptions help;
+  help.stdout_fd = fds[1];
+  pid_t pid = -1;
+  try {
+    pid = Spawn({ffmpeg.string(), "-hide_banner", "-h", "encoder=libx264"}, help);
+  } catch (const SpawnError&) {
+    close(fds[0]);
+    close(fds[1]);
+    throw FfmpegUnavailable(ffmpeg.string() + " cannot be started");
+  }
   close(fds[1]);
   std::string out;
   char buf[4096];
@@ -123,7 +78,6 @@ std::filesystem::path CheckFfmpeg() {
     out.append(buf, static_cast<size_t>(n));
   }
   close(fds[0]);
-  if (pid < 0) throw FfmpegUnavailable(ffmpeg.string() + " cannot be started");
   const int rc = WaitExit(pid);
   if (rc != 0 || out.find("libx264") == std::string::npos ||
       out.find("is not recognized") != std::string::npos) {
@@ -182,14 +136,19 @@ Mp4Encoder::Mp4Encoder(std::filesystem::path target, int width, int height,
                                          "-f",
                                          "mp4",
                                          temp_.string()};
-  pid_ = Spawn(args, fds[0], -1, log_);
-  close(fds[0]);
-  if (pid_ < 0) {
+  SpawnOptions encode;
+  encode.stdin_fd = fds[0];
+  encode.stderr_file = log_;
+  try {
+    pid_ = Spawn(args, encode);
+  } catch (const SpawnError&) {
+    close(fds[0]);
     close(fds[1]);
     std::error_code ec;
     std::filesystem::remove(log_, ec);
     throw FfmpegUnavailable(ffmpeg.string() + " cannot be started");
   }
+  close(fds[0]);
   pipe_ = fds[1];
 }
 

@@ -2,7 +2,8 @@
 
 /// @file
 /// H.264 MP4 through the ffmpeg command-line tool: raw rgb24 frames on its stdin, libx264
-/// (veryfast, crf 23, yuv420p, +faststart). The encoder runs in its own process, so it uses
+/// (veryfast, crf 23, yuv420p, +faststart), started with an argument vector, never a shell
+/// (twin/render/subprocess.h). The encoder runs in its own process, so it uses
 /// the other core; writing a frame to the pipe costs about 0.3 ms (rendering.md), which is
 /// why linking libavcodec would buy nothing measurable.
 

@@ -24,6 +24,17 @@ TEST(Mp4EncoderTest, RejectsOddSizesAndWrongFrames) {
   EXPECT_GT(fs::file_size(dir / "a.mp4"), 0u);
 }
 
+TEST(Mp4EncoderTest, AnFfmpegThatCannotStartIsUnavailableAndLeavesNothing) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "mp4_encoder_test_missing";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Mp4Options missing;
+  missing.ffmpeg = dir / "no_ffmpeg";
+  EXPECT_THROW(Mp4Encoder(dir / "a.mp4", 64, 48, missing), FfmpegUnavailable);
+  EXPECT_TRUE(fs::is_empty(dir));  // neither the clip, its temporary nor the log
+  fs::remove_all(dir);
+}
+
 TEST(Mp4EncoderTest, AFailingFfmpegIsAnErrorNotASignal) {
   const fs::path dir = fs::path(::testing::TempDir()) / "mp4_encoder_test_fail";
   fs::remove_all(dir);
