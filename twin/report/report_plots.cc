@@ -1,17 +1,16 @@
 #include "twin/report/report_plots.h"
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "planner/core/planning_problem.h"
+#include "twin/io/safe_name.h"
+#include "twin/render/subprocess.h"
 #include "twin/scenario/truth_text.h"
 
 namespace ddp::twin {
@@ -26,11 +25,15 @@ constexpr std::array<const char*, planner::kAllPlanners.size()> kPlannerColours 
 constexpr std::array<const char*, 6> kFutureColours = {"#ff7f0e", "#9467bd", "#8c564b",
                                                        "#e377c2", "#17becf", "#bcbd22"};
 
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
-
-int Shell(const std::string& cmd) {
-  const int raw = std::system(cmd.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+// gnuplot with `args`, its output discarded; its exit status, -1 when it cannot be started
+int Gnuplot(const std::vector<std::string>& args, const render::SpawnOptions& options = {}) {
+  std::vector<std::string> argv = {"gnuplot"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  try {
+    return render::RunProgram(argv, options);
+  } catch (const render::SpawnError&) {
+    return -1;
+  }
 }
 
 void WriteFile(const fs::path& p, const std::string& text) {
@@ -42,9 +45,12 @@ void WriteFile(const fs::path& p, const std::string& text) {
 void RunGnuplot(const fs::path& relative) {
   const fs::path script = fs::absolute(relative);
   const fs::path log = script.string() + ".log";
-  // the script names its data and output relative to its own folder
-  if (Shell("cd " + Quote(script.parent_path()) + " && gnuplot " + Quote(script.filename()) +
-            " >/dev/null 2>" + Quote(log)) != 0) {
+  // the script names its data and output relative to its own folder; "./" keeps a name
+  // starting with '-' from being read as an option
+  render::SpawnOptions in_folder;
+  in_folder.working_dir = script.parent_path();
+  in_folder.stderr_file = log;
+  if (Gnuplot({"./" + script.filename().string()}, in_folder) != 0) {
     std::ifstream in(log);
     std::string line;
     std::getline(in, line);
@@ -60,19 +66,23 @@ std::string FinishPlot(const fs::path& dir, const std::string& stem, const std::
   script += "plot ";
   for (size_t i = 0; i < plots.size(); ++i) script += (i ? ", \\\n     " : "") + plots[i];
   script += "\n";
-  WriteFile(dir / (stem + ".dat"), data);
-  WriteFile(dir / (stem + ".gp"), script);
-  RunGnuplot(dir / (stem + ".gp"));
+  WriteFile(PathInside(dir, stem + ".dat"), data);
+  WriteFile(PathInside(dir, stem + ".gp"), script);
+  RunGnuplot(PathInside(dir, stem + ".gp"));
   return stem + ".png";
 }
 
-std::string Header(const std::string& terminal, const fs::path& png, const std::string& title) {
+std::string Header(const std::string& terminal, const std::string& png, const std::string& title) {
   std::ostringstream s;
-  s << "set terminal " << terminal << " size 800,450" << (terminal == "pngcairo" ? " font 'sans,10'" : "")
-    << "\nset termoption noenhanced\nset output " << Quote(png.filename()) << "\nset title \""
-    << title << "\"\nset grid\nset key inside right bottom box opaque\n";
+  s << "set terminal " << terminal << " size 800,450"
+    << (terminal == "pngcairo" ? " font 'sans,10'" : "")
+    << "\nset termoption noenhanced\nset output " << GnuplotString(png) << "\nset title "
+    << GnuplotString(title) << "\nset grid\nset key inside right bottom box opaque\n";
   return s.str();
 }
+
+// The data file of a plot, as the script names it.
+std::string DataFile(const std::string& stem) { return GnuplotString(stem + ".dat"); }
 
 // The parts of the joint futures' names ("a=x,b=y") that differ between them: a label
 // without the agents every future agrees on (a parked car, certain walkers).
@@ -116,7 +126,7 @@ struct Group {
 std::string SpeedPlot(const fs::path& dir, const std::string& stem, const Group& g,
                       const std::string& terminal) {
   std::ostringstream data, gp;
-  gp << Header(terminal, dir / (stem + ".png"), Title(g.scenario, g.truth, "true speed (seed 0)"))
+  gp << Header(terminal, stem + ".png", Title(g.scenario, g.truth, "true speed (seed 0)"))
      << "set xlabel 't (s)'\nset ylabel 'speed (m/s)'\nset yrange [0:*]\n"
      << "set key inside left bottom box opaque\n";
   const auto multi = g.by_planner.find(planner::ToString(planner::PlannerKind::kMulti));
@@ -135,9 +145,9 @@ std::string SpeedPlot(const fs::path& dir, const std::string& stem, const Group&
     data << "# " << name << ": t (s), true speed (m/s)\n";
     for (const auto& [t, v] : it->second->speed) data << t << " " << v << "\n";
     data << "\n\n";
-    plots.push_back("'" + stem + ".dat' index " + std::to_string(block++) +
-                    " using 1:2 with lines lw 2 lc rgb '" + kPlannerColours[i] + "' title '" +
-                    name + "'");
+    plots.push_back(DataFile(stem) + " index " + std::to_string(block++) +
+                    " using 1:2 with lines lw 2 lc rgb '" + kPlannerColours[i] + "' title " +
+                    GnuplotString(name));
   }
   return FinishPlot(dir, stem, data.str(), gp.str(), plots);
 }
@@ -149,7 +159,7 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
   const double td = st.decision_step * st.dt;
   char when[96];
   std::snprintf(when, sizeof when, "multi's last plan before the reveal (%.1f s)", st.t);
-  gp << Header(terminal, dir / (stem + ".png"), Title(g.scenario, g.truth, when))
+  gp << Header(terminal, stem + ".png", Title(g.scenario, g.truth, when))
      << "set xlabel 't from the plan (s)'\nset ylabel 's along the ego path (m)'\n"
      << "set style fill transparent solid 0.3 noborder\n"
      << "set arrow from " << td << ", graph 0 to " << td
@@ -169,9 +179,10 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
       data << "\n\n";
       char prob[32];
       std::snprintf(prob, sizeof prob, " (p %.2f)", st.futures[f].probability);
-      plots.push_back("'" + stem + ".dat' index " + std::to_string(block++) +
-                      " using 1:2:3 with filledcurves lc rgb '" + colour + "' " +
-                      (titled ? "notitle" : "title 'obstacles: " + labels[f] + prob + "'"));
+      plots.push_back(
+          DataFile(stem) + " index " + std::to_string(block++) +
+          " using 1:2:3 with filledcurves lc rgb '" + colour + "' " +
+          (titled ? "notitle" : "title " + GnuplotString("obstacles: " + labels[f] + prob)));
       titled = true;
     }
   }
@@ -182,9 +193,9 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
     data << "# branch " << b.future << ": t, s\n";
     for (size_t k = 0; k < b.s.size(); ++k) data << k * st.dt << " " << b.s[k] << "\n";
     data << "\n\n";
-    plots.push_back("'" + stem + ".dat' index " + std::to_string(block++) +
-                    " using 1:2 with lines lw 2 lc rgb '" + colour + "' title 'branch: " +
-                    (f < labels.size() ? labels[f] : b.future) + "'");
+    plots.push_back(DataFile(stem) + " index " + std::to_string(block++) +
+                    " using 1:2 with lines lw 2 lc rgb '" + colour + "' title " +
+                    GnuplotString("branch: " + (f < labels.size() ? labels[f] : b.future)));
   }
   // the trunk over the branches: steps 0..d, shared by all
   if (!st.branches.empty()) {
@@ -194,13 +205,26 @@ std::string StPlot(const fs::path& dir, const std::string& stem, const Group& g,
       data << k * st.dt << " " << s[k] << "\n";
     }
     data << "\n\n";
-    plots.push_back("'" + stem + ".dat' index " + std::to_string(block++) +
+    plots.push_back(DataFile(stem) + " index " + std::to_string(block++) +
                     " using 1:2 with lines lw 4 lc rgb '#1f77b4' title 'trunk (to t_d)'");
   }
   return FinishPlot(dir, stem, data.str(), gp.str(), plots);
 }
 
 }  // namespace
+
+std::string GnuplotString(std::string_view text) {
+  std::string quoted = "'";
+  for (const char c : text) {
+    // a line break would end the command: the rest of the line would be gnuplot's to run
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      throw std::invalid_argument("a gnuplot string cannot hold control characters: " +
+                                  std::string(text));
+    }
+    quoted += c == '\'' ? std::string("''") : std::string(1, c);
+  }
+  return quoted + "'";
+}
 
 std::string TruthSlug(const std::string& truth) {
   std::string s;
@@ -219,11 +243,11 @@ std::string TruthSlug(const std::string& truth) {
 }
 
 std::string FindGnuplotTerminal() {
-  if (Shell("gnuplot --version >/dev/null 2>&1") != 0) {
+  if (Gnuplot({"--version"}) != 0) {
     throw GnuplotUnavailable("gnuplot not found on PATH (Debian: apt-get install gnuplot-nox)");
   }
   for (const char* t : {"pngcairo", "png"}) {
-    if (Shell(std::string("gnuplot -e 'set terminal ") + t + "' >/dev/null 2>&1") == 0) return t;
+    if (Gnuplot({"-e", std::string("set terminal ") + t}) == 0) return t;
   }
   throw GnuplotUnavailable("gnuplot has neither the pngcairo nor the png terminal");
 }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "twin/report/report_case.h"
@@ -38,6 +39,11 @@ struct PlotFiles {
 std::vector<PlotFiles> WritePlots(const std::filesystem::path& dir,
                                   const std::vector<CaseResult>& results,
                                   const std::string& terminal);
+
+/// `text` as a single-quoted gnuplot string: a quote doubled, nothing else special (gnuplot
+/// expands `command` and @macro inside double quotes, never inside single ones). Throws
+/// std::invalid_argument for a control character (a line break would end the command).
+std::string GnuplotString(std::string_view text);
 
 /// "ped=crosses,car=turns" → "ped-crosses_car-turns" (a file name part).
 std::string TruthSlug(const std::string& truth_text);
