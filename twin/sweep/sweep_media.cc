@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "twin/io/safe_name.h"
 #include "twin/render/png_io.h"
 #include "twin/scenario/truth_text.h"
 
@@ -39,13 +40,14 @@ std::string SweepMedia::GroupKey(const SweepCase& c) {
 }
 
 fs::path SweepMedia::ComparisonPath(const SweepCase& c) const {
-  return dir_ / (GroupKey(c) + "__compare.png");
+  return PathInside(dir_, GroupKey(c) + "__compare.png");
 }
 
 std::unique_ptr<ClipSession> SweepMedia::Begin(const SweepCase& c) const {
   render::ClipOptions o = base_;
-  o.mp4 = dir_ / (Stem(c) + ".mp4");
-  o.sheet = dir_ / (Stem(c) + ".png");
+  // a name is data (FORMATS.md §3): the files stay in the media folder
+  o.mp4 = PathInside(dir_, Stem(c) + ".mp4");
+  o.sheet = PathInside(dir_, Stem(c) + ".png");
   o.frames_dir.clear();
   if (const auto g = groups_.find(GroupKey(c)); g != groups_.end()) {
     for (const render::SheetFrame& f : g->second.times) o.keep_times.push_back(f.time_s);

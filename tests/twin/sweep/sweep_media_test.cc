@@ -22,6 +22,7 @@
 #include "twin/io/model_paths.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/png_io.h"
+#include "twin/render/subprocess.h"
 
 namespace ddp::twin {
 namespace {
@@ -54,6 +55,26 @@ TEST(SweepMediaStem, NamesScenarioTruthAndPlanner) {
                             ModelsDir()),
               planner::PlannerKind::kMostLikely};
   EXPECT_EQ(SweepMedia::Stem(c), "media__ped-crosses__most_likely");
+}
+
+// a name is data: a stem that would leave the media folder is refused at the join, before any
+// file is named (the parser refuses such a name already: FORMATS.md §3)
+TEST(SweepMediaPaths, StayInsideTheMediaFolder) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("twin_sweep_media_paths_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  SweepCase c{ParseScenario(testing::CrossingScenarioYaml("media", "1.0", "crosses"), "t.yaml",
+                            ModelsDir()),
+              planner::PlannerKind::kMulti};
+  const SweepMedia media(dir / "media", render::ClipOptions{});
+  EXPECT_EQ(media.ComparisonPath(c), dir / "media" / "media__ped-crosses__compare.png");
+  c.scenario.name = "../../ESCAPED";
+  EXPECT_THROW(media.ComparisonPath(c), std::invalid_argument);
+  EXPECT_THROW(media.Begin(c), std::invalid_argument);
+  c.scenario.name = "sub/dir";
+  EXPECT_THROW(media.Begin(c), std::invalid_argument);
+  EXPECT_TRUE(fs::is_empty(dir / "media"));
+  fs::remove_all(dir);
 }
 
 std::string ReadAll(const fs::path& p) {
@@ -112,6 +133,32 @@ TEST(SweepMediaCli, WritesClipsSheetsAndComparisonsWithUnchangedMetrics) {
     EXPECT_LT(compare.height, 3 * 300);
     EXPECT_GT(compare.width, 2 * 320);
   }
+  fs::remove_all(dir);
+}
+
+// issue #18: `name: "../../ESCAPED"` made `sweep --media` write its clips and sheets outside the
+// media folder; now the scenario is refused (exit 2, naming the field) before anything is made
+TEST(SweepMediaCli, ANameThatIsAPathExits2AndWritesNothing) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("twin_sweep_escape_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a" / "b");
+  const fs::path scenario = dir / "a" / "b" / "escape.yaml";
+  std::ofstream(scenario) << testing::CrossingScenarioYaml("../../ESCAPED", "1.0", "crosses");
+  const fs::path media = dir / "a" / "b" / "media";
+  render::SpawnOptions o;
+  o.stderr_file = dir / "a" / "b" / "err.txt";
+  EXPECT_EQ(render::RunProgram({(ddp::test::BinDir() / "twin").string(), "sweep", scenario.string(),
+                                "--media", media.string()},
+                               o),
+            2);
+  const std::string message = ReadAll(o.stderr_file);
+  EXPECT_NE(message.find("escape.yaml: name: must be 1 to 64 characters"), std::string::npos)
+      << message;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find("ESCAPED"), std::string::npos) << e.path();
+  }
+  EXPECT_TRUE(!fs::exists(media) || fs::is_empty(media));
   fs::remove_all(dir);
 }
 
