@@ -60,14 +60,14 @@ ddplan_add_fuzz_target(problem_planner_fuzz
   SOURCES problem_planner_fuzz.cc ${PROJECT_SOURCE_DIR}/tests/planner/plan_checker.cc
   LIBS ddplan_planner_fuzz)
 
-# bytes → twin::ParseScenario, with only the parser's part of the twin (no MuJoCo)
+# bytes → twin::ParseScenario, with only the parser's part of the twin (no MuJoCo): the scenario
+# parser, the whole io stage it stands on (globbed: a new io helper of the parser's cannot be
+# left out of this list, as number_format and safe_name once were) and the agents' body kinds
 find_package(yaml-cpp REQUIRED)
+file(GLOB ddplan_fuzz_twin_io_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/twin/io/*.cc)
 ddplan_add_fuzz_target(scenario_parser_fuzz SOURCES scenario_parser_fuzz.cc
   ${PROJECT_SOURCE_DIR}/twin/scenario/scenario.cc
-  ${PROJECT_SOURCE_DIR}/twin/io/yaml_document.cc
-  ${PROJECT_SOURCE_DIR}/twin/io/yaml_fields.cc
-  ${PROJECT_SOURCE_DIR}/twin/io/number_format.cc
-  ${PROJECT_SOURCE_DIR}/twin/io/model_paths.cc
+  ${ddplan_fuzz_twin_io_sources}
   ${PROJECT_SOURCE_DIR}/twin/world/agent_body.cc
   LIBS ddplan_planner_fuzz yaml-cpp)
 target_compile_definitions(scenario_parser_fuzz PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
