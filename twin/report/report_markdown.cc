@@ -1,5 +1,6 @@
 #include "twin/report/report_markdown.h"
 
+#include <ostream>
 #include <sstream>
 
 #include "planner/core/planning_problem.h"
@@ -30,14 +31,16 @@ std::string Cell(const std::string& s) {
 
 }  // namespace
 
-std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
-                           const std::vector<RobustnessRow>& robustness,
-                           const std::vector<PlotFiles>& plots) {
-  std::ostringstream md;
+namespace {
+
+// how the report was made: command, scenarios, seeds, statistics
+void WriteMethod(std::ostream& md, const ReportMethod& m) {
   md << "# Claims report\n\n"
-     << "```sh\n" << m.command << "\n```\n\n"
+     << "```sh\n"
+     << m.command << "\n```\n\n"
      << "- Scenarios: ";
-  for (size_t i = 0; i < m.scenarios.size(); ++i) md << (i ? ", " : "") << "`" << m.scenarios[i] << "`";
+  for (size_t i = 0; i < m.scenarios.size(); ++i)
+    md << (i ? ", " : "") << "`" << m.scenarios[i] << "`";
   md << ".\n- Every scenario × truth (each combination of the agents' futures) × planner "
         "(multi, most_likely, conservative) × "
      << m.seeds
@@ -62,11 +65,15 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
      << FormatFixed(m.claim_options.clearance_floor_m)
      << " m. An \"unlikely truth\" is any joint future "
         "less probable than the most probable one.\n\n";
+}
 
+// the claims table, each verdict with its numbers
+void WriteClaims(std::ostream& md, const ClaimsReport& claims) {
   md << "## Claims\n\n| # | claim | from | n | numbers | verdict |\n|---|---|---|---|---|---|\n";
   for (const ClaimRow& r : claims.claims) {
     std::string numbers;
-    for (const LabelledRate& x : r.rates) numbers += (numbers.empty() ? "" : "; ") + x.label + ": " + Rate(x.rate);
+    for (const LabelledRate& x : r.rates)
+      numbers += (numbers.empty() ? "" : "; ") + x.label + ": " + Rate(x.rate);
     for (const LabelledMean& x : r.means) {
       numbers += (numbers.empty() ? "" : "; ") + x.label + ": " + Mean(x.mean) + " " + x.unit;
     }
@@ -74,7 +81,10 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
        << Cell(r.reference) << " | " << r.n << " " << r.unit << " | " << Cell(numbers) << " | **"
        << ToString(r.verdict) << "**: " << Cell(r.why) << " |\n";
   }
+}
 
+// time to the goal per scenario and truth, multi against conservative
+void WriteTimes(std::ostream& md, const ClaimsReport& claims) {
   md << "\n## Time to the goal, multi against conservative\n\n"
         "Seeds where both reached the goal; gain = conservative − multi (> 0: multi sooner). "
         "The weighted row weighs each truth by its probability, per seed, over the seeds where "
@@ -89,7 +99,10 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
        << Mean(t.gain_s) << " | " << (t.pairs ? FormatFixed(t.gain_percent, 1) + " %" : "–")
        << " |\n";
   }
+}
 
+// the three planners' speed at the reveal
+void WriteReveals(std::ostream& md, const ClaimsReport& claims) {
   md << "\n## Speed at the reveal\n\n"
         "The ego's true speed (m/s) at the first planning cycle that told the futures apart "
         "(each planner's own run; the reveal follows from the agents' observations, so it "
@@ -97,11 +110,14 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
         "| scenario | truth | n | reveal (s) | multi | most_likely | conservative |\n"
         "|---|---|---|---|---|---|---|\n";
   for (const RevealRow& r : claims.reveals) {
-    md << "| " << r.scenario << " | " << Cell(r.truth) << " | " << r.n << " | "
-       << Mean(r.reveal_s) << " | " << Mean(r.multi_mps) << " | " << Mean(r.most_likely_mps)
-       << " | " << Mean(r.conservative_mps) << " |\n";
+    md << "| " << r.scenario << " | " << Cell(r.truth) << " | " << r.n << " | " << Mean(r.reveal_s)
+       << " | " << Mean(r.multi_mps) << " | " << Mean(r.most_likely_mps) << " | "
+       << Mean(r.conservative_mps) << " |\n";
   }
+}
 
+// the perturbations beyond the paper, per level and planner
+void WriteRobustness(std::ostream& md, const std::vector<RobustnessRow>& robustness) {
   md << "\n## Robustness beyond the paper\n\n"
         "Perturbations the paper does not test, over the same scenarios, truths and seeds: "
         "observation noise scaled (the planner's noise model is told the new level; a "
@@ -118,18 +134,36 @@ std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
        << " |\n";
   }
   md << "\n(emergency stops, fallbacks: runs with at least one such plan.)\n";
+}
 
+// the plots of seed 0, when there are any
+void WritePlots(std::ostream& md, const std::vector<PlotFiles>& plots) {
   if (!plots.empty()) {
     md << "\n## Plots\n\nSeed 0 of each scenario and truth: the true speed of the three "
           "planners (the reveal dashed), and multi's last plan before the reveal in the ST "
           "plane — each future's obstacles as bands, the trunk up to t_d, a branch per "
           "future. Each plot's data and gnuplot script lie beside it.\n\n";
     for (const PlotFiles& p : plots) {
-      md << "### " << p.scenario << ", truth " << p.truth << "\n\n![speed](" << p.speed_png << ")\n";
+      md << "### " << p.scenario << ", truth " << p.truth << "\n\n![speed](" << p.speed_png
+         << ")\n";
       if (p.st_png) md << "![ST graph before the reveal](" << *p.st_png << ")\n";
       md << "\n";
     }
   }
+}
+
+}  // namespace
+
+std::string ReportMarkdown(const ReportMethod& m, const ClaimsReport& claims,
+                           const std::vector<RobustnessRow>& robustness,
+                           const std::vector<PlotFiles>& plots) {
+  std::ostringstream md;
+  WriteMethod(md, m);
+  WriteClaims(md, claims);
+  WriteTimes(md, claims);
+  WriteReveals(md, claims);
+  WriteRobustness(md, robustness);
+  WritePlots(md, plots);
   return md.str();
 }
 
