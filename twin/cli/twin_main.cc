@@ -373,7 +373,7 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
   run->add_option("--sheet", clip.sheet, "contact sheet PNG: start, reveal, closest approach, end");
   run->add_option("--size", clip.size, "WxH, even (default 640x480)");
-  run->add_option("--fps", clip.fps, "frames per simulated second, (0, 240] (default 30)");
+  run->add_option("--fps", clip.fps, "frames per simulated second, [1, 240] (default 30)");
   run->add_option("--camera", clip.camera, "chase|top|side (default chase)");
   run->add_option("--quality", clip.quality, "fast|pretty (default fast)");
   run->add_option("--overlay", clip.overlay, "all|none|hud,st,paths,speed (default all)");

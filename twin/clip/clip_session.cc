@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "twin/render/frame_clock.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
 
@@ -34,9 +35,9 @@ auto Named(const char* option, const std::string& value, F parse) {
 double ParseFps(const std::string& text) {
   char* end = nullptr;
   const double fps = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(fps) || fps <= 0.0 ||
-      fps > 240.0) {
-    throw InputError("--fps '" + text + "': expected a number in (0, 240]");
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(fps) ||
+      fps < render::kMinClipFps || fps > render::kMaxClipFps) {
+    throw InputError("--fps '" + text + "': expected a number in [1, 240]");
   }
   return fps;
 }

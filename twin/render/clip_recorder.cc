@@ -10,8 +10,8 @@
 namespace ddp::twin::render {
 
 void ValidateClipOptions(const ClipOptions& o) {
-  if (!(o.fps > 0.0) || !(o.fps <= 240.0)) {
-    throw std::invalid_argument("--fps: " + std::to_string(o.fps) + " (expected (0, 240])");
+  if (!(o.fps >= kMinClipFps) || !(o.fps <= kMaxClipFps)) {
+    throw std::invalid_argument("--fps: " + std::to_string(o.fps) + " (expected [1, 240])");
   }
   const FrameSize& s = o.render.size;
   if (s.width < 16 || s.height < 16 || s.width > 4096 || s.height > 4096 ||

@@ -10,6 +10,13 @@
 
 namespace ddp::twin::render {
 
+/// The frame rates a clip accepts (`--fps`, README "Clips"). Below 1 fps a frame's physics
+/// step, k / (fps · timestep), leaves the 64-bit range after a few frames (1e-20 fps: step
+/// 5e22 at frame 1) and FirstFrameAtOrAfter's search never ends; above 240 every frame is a
+/// duplicate of its neighbour at the usual 2 ms step.
+inline constexpr double kMinClipFps = 1.0;
+inline constexpr double kMaxClipFps = 240.0;
+
 /// Maps frames to physics steps for one clip. Cheap to copy.
 class FrameClock final {
  public:

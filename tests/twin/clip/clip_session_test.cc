@@ -53,6 +53,8 @@ const std::vector<BadOption> kBadOptions = {
     {"--size", "641x480"}, {"--size", "640"},  {"--size", "8x8"},    {"--fps", "0"},
     {"--fps", "abc"},      {"--fps", "500"},   {"--camera", "fish"}, {"--overlay", "hud,foo"},
     {"--quality", "ugly"}, {"--gl", "vulkan"},
+    // below 1 fps a frame's physics step overflows (1e-20 ran forever in FirstFrameAtOrAfter)
+    {"--fps", "1e-20"},    {"--fps", "0.5"},   {"--fps", "240.5"},
 };
 
 TEST(ParseClipRequest, DefaultsAreTheDocumentedOnes) {
@@ -86,6 +88,15 @@ TEST(ParseClipRequest, ReadsEveryOption) {
   EXPECT_TRUE(o.render.overlays.hud && o.render.overlays.st);
   EXPECT_FALSE(o.render.overlays.paths || o.render.overlays.speed);
   EXPECT_EQ(o.gl, render::GlBackend::kOsmesa);
+}
+
+TEST(ParseClipRequest, FpsAcceptsItsDocumentedBounds) {
+  for (const char* fps : {"1", "240"}) {
+    ClipRequest r;
+    r.clip = "out.mp4";
+    r.fps = fps;
+    EXPECT_EQ(ParseClipRequest(r).fps, std::stod(fps));
+  }
 }
 
 TEST(ParseClipRequest, BadValuesNameTheOption) {
