@@ -19,6 +19,7 @@
 #include "planner/decide/speed_planner.h"
 #include "planner/io/cli_numbers.h"
 #include "planner/io/exit_status.h"
+#include "planner/io/input_file.h"
 #include "planner/io/plan_json.h"
 #include "planner/io/problem_json.h"
 #include "planner/qp/qp_registry.h"
@@ -96,6 +97,7 @@ int Main(int argc, char** argv) {
   options.pairing = pairing == "exhaustive" ? PlannerOptions::Pairing::kExhaustive
                                             : PlannerOptions::Pairing::kClosest;
 
+  ddp::planner::RequireRegularFile(path);  // a FIFO would block the open: exit 2, no hang
   const std::optional<std::string> text = ReadBounded(path);
   if (!text) {
     std::cerr << "plan: " << path << ": cannot open file\n";

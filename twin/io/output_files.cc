@@ -26,6 +26,49 @@ mode_t NewFileMode() {
   return 0666 & ~mask;
 }
 
+// `path` absolute, its symbolic links resolved, also a final link whose target does not exist
+// yet (weakly_canonical stops there): so a link to another output's (future) file is that file
+// (40: the kernel's ELOOP bound).
+fs::path Resolve(const fs::path& path, std::error_code& ec) {
+  fs::path resolved = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  for (int hops = 0; !ec && hops < 40; ++hops) {
+    std::error_code missing;  // a path that does not exist is no link: not an error
+    if (!fs::is_symlink(fs::symlink_status(resolved, missing))) break;
+    const fs::path target = fs::read_symlink(resolved, ec);
+    if (!ec) resolved = fs::weakly_canonical(resolved.parent_path() / target, ec);
+  }
+  return resolved;
+}
+
+// Whether `path` lies inside the directory `dir` (both resolved), `dir` itself excluded.
+bool Inside(const fs::path& path, const fs::path& dir) {
+  auto p = path.begin();
+  for (auto d = dir.begin(); d != dir.end(); ++d, ++p) {
+    if (d->empty()) continue;  // the trailing "" of "a/b/"
+    if (p == path.end() || *p != *d) return false;
+  }
+  return p != path.end();
+}
+
+// Two existing paths that are one file (hard links too), or two spellings of one path.
+bool SameFile(const fs::path& a, const fs::path& b) {
+  if (a == b) return true;
+  std::error_code ec;
+  return fs::equivalent(a, b, ec) && !ec;
+}
+
+// A unique hidden name beside `target`: ".NAME.<tag>-XXXXXX", created as an empty file or
+// directory (so no one else takes it); empty when the folder refuses.
+fs::path HiddenBeside(const fs::path& target, const char* tag, bool directory) {
+  std::string pattern =
+      (target.parent_path() / ("." + target.filename().string() + "." + tag + "-XXXXXX")).string();
+  if (directory) return ::mkdtemp(pattern.data()) ? fs::path(pattern) : fs::path();
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) return {};
+  ::close(fd);
+  return pattern;
+}
+
 }  // namespace
 
 OutputFiles::~OutputFiles() {
@@ -47,6 +90,45 @@ void OutputFiles::AddWrittenElsewhere(const std::string& option, const fs::path&
   Register(std::move(out));
 }
 
+void OutputFiles::AddDirectory(const std::string& option, const fs::path& path) {
+  Output out;
+  out.option = option;
+  out.path = path;
+  out.directory = true;
+  out.staged = true;
+  Register(std::move(out));
+}
+
+void OutputFiles::Container(const std::string& option, const fs::path& path) {
+  Output out;
+  out.option = option;
+  out.path = path;
+  out.directory = true;
+  out.container = true;
+  Register(std::move(out));
+}
+
+void OutputFiles::AddInput(const std::string& what, const fs::path& path) {
+  std::error_code ec;
+  if (path.empty() || !fs::exists(path, ec)) return;  // its reader says it is missing
+  Input in{what, path, Resolve(path, ec)};
+  if (ec) return;
+  for (const Output& out : outputs_) CheckAgainstInput(out, in);
+  inputs_.push_back(std::move(in));
+}
+
+void OutputFiles::CheckAgainstInput(const Output& out, const Input& in) const {
+  const std::string name = Named(out.option, out.path);
+  if (SameFile(out.resolved, in.resolved)) {
+    throw OutputPathError(name + ": is " + in.what + " " + in.path.string() +
+                          " (an output never replaces an input)");
+  }
+  if (out.directory && Inside(in.resolved, out.resolved)) {
+    throw OutputPathError(name + ": holds " + in.what + " " + in.path.string() +
+                          " (an output folder never holds an input)");
+  }
+}
+
 void OutputFiles::Reserve(const std::string& option, const fs::path& path, bool directory) {
   Output out;
   out.option = option;
@@ -63,15 +145,7 @@ void OutputFiles::Register(Output out) {
     throw OutputPathError(name + ": names a directory, not a file");
   }
   std::error_code ec;
-  out.resolved = fs::weakly_canonical(fs::absolute(out.path, ec), ec);
-  // weakly_canonical stops at a link whose target does not exist yet: follow it by hand, so
-  // a link to another output's (future) file is that file (40: the kernel's ELOOP bound)
-  for (int hops = 0; !ec && hops < 40; ++hops) {
-    std::error_code missing;  // a path that does not exist is no link: not an error
-    if (!fs::is_symlink(fs::symlink_status(out.resolved, missing))) break;
-    const fs::path target = fs::read_symlink(out.resolved, ec);
-    if (!ec) out.resolved = fs::weakly_canonical(out.resolved.parent_path() / target, ec);
-  }
+  out.resolved = Resolve(out.path, ec);
   if (ec) throw OutputPathError(name + ": " + ec.message());
   const fs::file_status st = fs::status(out.resolved, ec);
   if (fs::exists(st)) {
@@ -84,23 +158,49 @@ void OutputFiles::Register(Output out) {
       throw OutputPathError(name + ": exists and is not a regular file");
     }
   }
-  // a directory output is created with its parents by its writer; a file needs its folder
-  if (!out.directory && !fs::is_directory(out.resolved.parent_path(), ec)) {
+  // a reserved directory is created with its parents by its writer; a file or a staged
+  // directory needs its folder (its temporary lies beside it)
+  const bool needs_folder = !out.directory || out.staged;
+  if (needs_folder && !fs::is_directory(out.resolved.parent_path(), ec)) {
     throw OutputPathError(name + ": no directory " + out.path.parent_path().string());
   }
   for (const Output& other : outputs_) {
+    if (out.container || other.container) continue;  // it holds outputs: inputs only
     if (other.resolved == out.resolved) {
       throw OutputPathError(name + ": the same " + (out.directory ? "path" : "file") + " as " +
                             other.option + " " + other.path.string());
     }
+    // a file inside a folder another output writes would be written over, or write over
+    if (other.directory && Inside(out.resolved, other.resolved)) {
+      throw OutputPathError(name + ": inside the folder of " + other.option + " " +
+                            other.path.string());
+    }
+    if (out.directory && Inside(other.resolved, out.resolved)) {
+      throw OutputPathError(name + ": holds " + other.option + " " + other.path.string() +
+                            " (an output inside another output's folder)");
+    }
   }
+  for (const Input& in : inputs_) CheckAgainstInput(out, in);
   outputs_.push_back(std::move(out));
 }
 
 void OutputFiles::Begin() {
   const mode_t fresh_mode = NewFileMode();
   for (Output& out : outputs_) {
-    if (out.external || out.stream || !out.temporary.empty()) continue;
+    if (out.external || out.container || out.stream || !out.temporary.empty()) continue;
+    if (out.staged) {
+      out.staging = HiddenBeside(out.resolved, "tmp", true);
+      std::error_code ec;
+      if (!out.staging.empty()) fs::create_directory(out.staging / out.resolved.filename(), ec);
+      if (out.staging.empty() || ec) {
+        const std::string why = out.staging.empty() ? std::strerror(errno) : ec.message();
+        RemoveTemporaries();
+        throw OutputPathError(Named(out.option, out.path) + ": cannot create a folder in " +
+                              out.resolved.parent_path().string() + ": " + why);
+      }
+      out.temporary = out.staging / out.resolved.filename();
+      continue;
+    }
     // ".NAME.tmp-XXXXXX" beside the target: the same file system (rename is atomic), hidden,
     // and a name mkstemp guarantees did not exist
     std::string pattern =
@@ -167,41 +267,111 @@ void OutputFiles::Commit() {
                              " failed; no output was written");
     }
   }
-  for (Output& out : outputs_) {
-    if (!out.stream && !out.elsewhere) continue;
-    std::error_code ec;
-    fs::rename(out.temporary, out.resolved, ec);
-    if (ec) {
-      RemoveTemporaries();
-      throw OutputWriteError(Named(out.option, out.path) + ": cannot rename " +
-                             out.temporary.string() + " into place: " + ec.message());
+  try {
+    for (Output& out : outputs_) {
+      if (out.stream || out.elsewhere || out.staged) PlaceOne(out);
     }
+  } catch (const OutputWriteError& e) {
+    const std::string lost = PutBack();
+    RemoveTemporaries();
+    throw OutputWriteError(std::string(e.what()) +
+                           (lost.empty() ? "; every output is as it was" : lost));
+  }
+  // every output is in place: the replaced targets can go
+  for (Output& out : outputs_) {
+    std::error_code ec;
+    if (!out.backup.empty()) fs::remove_all(out.backup, ec);
+    if (!out.staging.empty()) fs::remove_all(out.staging, ec);
+    out.backup.clear();
+    out.staging.clear();
     out.temporary.clear();
   }
   committed_ = true;
 }
 
+void OutputFiles::PlaceOne(Output& out) {
+  const std::string name = Named(out.option, out.path);
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(out.resolved, ec);
+  if (fs::exists(st) && fs::is_directory(st) != out.staged) {
+    // changed kind since Register (a file output's target became a folder): never replaced
+    throw OutputWriteError(name + ": is no longer a " + (out.staged ? "directory" : "regular file"));
+  }
+  if (fs::exists(st)) {
+    // keep what it replaces: a hard link leaves the target in place until the rename
+    out.backup = HiddenBeside(out.resolved, "bak", out.staged);
+    if (out.backup.empty()) {
+      throw OutputWriteError(name + ": cannot keep a backup of it: " + std::strerror(errno));
+    }
+    if (!out.staged) {
+      ::unlink(out.backup.c_str());
+      out.backup_linked = ::link(out.resolved.c_str(), out.backup.c_str()) == 0;
+    }
+    if (!out.backup_linked) {
+      // a directory (onto the empty one HiddenBeside made), or no hard links on this file system
+      fs::rename(out.resolved, out.backup, ec);
+      if (ec) {
+        const std::string why = ec.message();
+        fs::remove(std::exchange(out.backup, {}), ec);
+        throw OutputWriteError(name + ": cannot keep a backup of it: " + why);
+      }
+    }
+  }
+  fs::rename(out.temporary, out.resolved, ec);
+  if (ec) {
+    throw OutputWriteError(name + ": cannot rename " + out.temporary.string() +
+                           " into place: " + ec.message());
+  }
+  out.placed = true;
+}
+
+std::string OutputFiles::PutBack() noexcept {
+  std::string lost;
+  for (Output& out : outputs_) {
+    std::error_code ec;
+    if (out.placed && out.backup.empty()) {
+      fs::remove_all(out.resolved, ec);  // there was none
+    } else if (out.placed || (!out.backup.empty() && !out.backup_linked)) {
+      if (out.placed && out.staged) fs::remove_all(out.resolved, ec);
+      fs::rename(out.backup, out.resolved, ec);  // over the new file: atomic
+    } else if (!out.backup.empty()) {
+      fs::remove(out.backup, ec);  // a link to the target, which never moved
+    }
+    if (ec) {
+      lost += "; could not put back " + Named(out.option, out.path) +
+              (out.backup.empty() ? "" : " (its previous content is " + out.backup.string() + ")");
+    }
+    if (!ec) out.backup.clear();
+    out.placed = false;
+    out.backup_linked = false;
+  }
+  return lost;
+}
+
 void OutputFiles::RemoveTemporaries() noexcept {
   for (Output& out : outputs_) {
     if (out.stream) out.stream.reset();  // closes it
-    if (!out.temporary.empty()) {
-      std::error_code ec;
+    std::error_code ec;
+    if (!out.staging.empty()) {
+      fs::remove_all(out.staging, ec);  // the staged directory and all it holds
+    } else if (!out.temporary.empty()) {
       fs::remove(out.temporary, ec);
-      out.temporary.clear();
     }
+    out.staging.clear();
+    out.temporary.clear();
   }
 }
 
 OutputFiles::Output& OutputFiles::Find(const std::string& option) {
   for (Output& out : outputs_) {
-    if (out.option == option && !out.external) return out;
+    if (out.option == option && !out.external && !out.container) return out;
   }
   throw std::logic_error("OutputFiles: no output " + option);
 }
 
 const OutputFiles::Output& OutputFiles::Find(const std::string& option) const {
   for (const Output& out : outputs_) {
-    if (out.option == option && !out.external) return out;
+    if (out.option == option && !out.external && !out.container) return out;
   }
   throw std::logic_error("OutputFiles: no output " + option);
 }

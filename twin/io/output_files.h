@@ -2,17 +2,29 @@
 
 /// @file
 /// The files a command writes, all or nothing (`twin run --json/--log/--clip/--sheet`, `twin
-/// sweep --json`). Every path is checked before the run starts: not a directory or other
-/// non-regular file, in an existing folder, and no two outputs (nor the directories other code
-/// writes: --frames, --media) on one file. Begin() then creates each output's temporary file
-/// with a unique name beside its target (mkstemp: ".NAME.tmp-XXXXXX", so a user's NAME.tmp is
-/// never touched) — a folder that cannot be written fails there, still before the run — and
-/// Commit() renames them into place only once every one of them has been written completely.
-/// Anything else (an exception, a failed write) removes the temporaries and leaves every
-/// target as it was. Files written by other code (the clip's MP4, its sheet PNG) take part
-/// through AddWrittenElsewhere: that code writes the temporary, Commit renames it with the
-/// rest. Directories (--frames, --media) are only checked up front (Reserve): their files are
-/// written one by one as the run goes, and a failed run may leave some of them.
+/// sweep --json`, `twin report`'s report.md, runs.json and plots/). Every path is checked
+/// before the run starts: not a directory or other non-regular file, in an existing folder, no
+/// two outputs (nor the directories other code writes: --frames, --media) on one file, no
+/// output inside another output's directory, and no output on an input (AddInput: the
+/// scenario, the car file; compared by file identity, symbolic links followed) nor a directory
+/// output holding one. Begin() then creates each output's temporary with a unique name beside
+/// its target (mkstemp: ".NAME.tmp-XXXXXX", so a user's NAME.tmp is never touched) — a folder
+/// that cannot be written fails there, still before the run — and Commit() puts them in place
+/// only once every one of them has been written completely.
+///
+/// Commit's order and guarantee: for each output in the order added, the target it replaces
+/// (if any) is first kept as a hidden backup ".NAME.bak-XXXXXX" beside it (a hard link, so the
+/// target never goes missing; a directory, or a file system without links, is renamed), then
+/// the temporary is renamed onto the target. If any of these steps fails, every output already
+/// put in place is put back (its backup renamed over it, or the new file removed where there
+/// was none) before Commit throws: each target is as it was. Only once every rename succeeded
+/// are the backups removed. (A crash between the two leaves a backup file, never a mix
+/// without one.) Anything else (an exception, a failed write, a stop signal unwinding the
+/// command) removes the temporaries and leaves every target as it was. Files written by
+/// other code (the clip's MP4, its sheet PNG) take part through AddWrittenElsewhere, a
+/// directory (report's plots/) through AddDirectory. Directories reserved with Reserve
+/// (--frames, --media) are only checked up front: their files are written one by one as the
+/// run goes.
 
 #include <filesystem>
 #include <fstream>
@@ -60,6 +72,24 @@ class OutputFiles final {
   /// nothing — if it is missing, not a regular file or empty (not written completely).
   void AddWrittenElsewhere(const std::string& option, const std::filesystem::path& path);
 
+  /// Registers a directory that other code fills (report's plots/): Begin creates the staging
+  /// folder ".NAME.tmp-XXXXXX/" beside it, and TemporaryOf(option) is "<staging>/NAME", a
+  /// directory of the target's own name (a script run inside it sees the name it will have).
+  /// Commit renames it onto the target; an existing target directory is replaced whole (it is
+  /// the backup until every rename succeeded). Checks as Add, with a directory for a file.
+  void AddDirectory(const std::string& option, const std::filesystem::path& path);
+
+  /// Registers a file or directory the command reads (`what`: "the scenario", "the car
+  /// file"): Throws OutputPathError naming the output's option and the input when an output
+  /// (registered before or after) is the same file, symbolic links followed, or a directory
+  /// output (AddDirectory, Reserve, Container) holds it. A path that does not exist is ignored
+  /// (its reader reports it).
+  void AddInput(const std::string& what, const std::filesystem::path& path);
+
+  /// Registers the folder the command's own outputs lie in (report's --out), only so that no
+  /// input lies inside it (AddInput): outputs may. It need not exist yet.
+  void Container(const std::string& option, const std::filesystem::path& path);
+
   /// Registers a path written by other code outside the commit (--frames or --media: a
   /// directory, which may not exist yet; its files appear as the run goes), only for the
   /// checks of Add: its kind, its folder, and no other output on it.
@@ -74,10 +104,10 @@ class OutputFiles final {
   /// added (or added by AddWrittenElsewhere: it has no stream).
   std::ostream& Stream(const std::string& option);
 
-  /// Flushes and closes every temporary; if all were written completely, renames each onto
-  /// its target, else removes them all and throws OutputWriteError naming the first that
-  /// failed. (Renames within one folder do not fail once the file is written, so the targets
-  /// change together.)
+  /// Flushes and closes every temporary; if all were written completely, puts each in place
+  /// in the order of the file comment (backup, rename; backups removed at the end), else
+  /// removes them all. Throws OutputWriteError naming the first output that failed; then every
+  /// target is as it was (the message says which one could not be put back, if any).
   void Commit();
 
   /// The temporary file of `option` (after Begin): the path an AddWrittenElsewhere output's
@@ -92,15 +122,30 @@ class OutputFiles final {
     bool directory = false;
     bool external = false;   // a directory written by other code: checked only (Reserve)
     bool elsewhere = false;  // a file other code writes into `temporary` (AddWrittenElsewhere)
-    std::filesystem::path temporary;
+    bool staged = false;     // a directory filled in `temporary` (AddDirectory)
+    bool container = false;  // holds outputs, checked against inputs only (Container)
+    std::filesystem::path temporary;  // staged: <staging>/NAME
+    std::filesystem::path staging;    // staged: the ".NAME.tmp-XXXXXX" folder around it
+    std::filesystem::path backup;     // during Commit: the replaced target, kept until the end
+    bool backup_linked = false;       // the backup is a hard link: the target never moved
+    bool placed = false;              // during Commit: renamed onto the target
     std::unique_ptr<std::ofstream> stream;
   };
+  struct Input {
+    std::string what;
+    std::filesystem::path path;
+    std::filesystem::path resolved;
+  };
   void Register(Output out);
+  void CheckAgainstInput(const Output& out, const Input& in) const;
+  void PlaceOne(Output& out);
+  std::string PutBack() noexcept;
   Output& Find(const std::string& option);
   const Output& Find(const std::string& option) const;
   void RemoveTemporaries() noexcept;
 
   std::vector<Output> outputs_;
+  std::vector<Input> inputs_;
   bool committed_ = false;
 };
 

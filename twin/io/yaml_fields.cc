@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/io/input_file.h"
 #include "twin/io/yaml_document.h"
 
 namespace ddp::twin {
@@ -128,11 +129,16 @@ std::string EscapeControl(std::string_view text) {
 }
 
 std::string ReadTextFile(const std::filesystem::path& file, std::uintmax_t max_bytes) {
+  try {
+    planner::RequireRegularFile(file.string());  // a FIFO would block the open below
+  } catch (const InputError& e) {
+    throw InputError(EscapeControl(e.what()));
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(EscapeControl(file.string() + ": cannot read the file"));
   std::string text;
   char buf[65536];
-  // read in blocks, never more than one block past the limit: /dev/zero ends here too
+  // read in blocks, never more than one block past the limit
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<size_t>(in.gcount()));
     if (text.size() > max_bytes) {

@@ -2,9 +2,22 @@
 
 #include <utility>
 
+#include "twin/io/input_error.h"
 #include "twin/io/number_format.h"
 
 namespace ddp::twin {
+
+void RequireDistinctNames(const std::vector<Scenario>& scenarios) {
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (scenarios[j].name == scenarios[i].name) {
+        throw InputError(scenarios[i].source.string() + ": name: '" + scenarios[i].name +
+                         "' is also the name of " + scenarios[j].source.string() +
+                         " (scenario names must differ within one command)");
+      }
+    }
+  }
+}
 
 std::vector<SweepCase> EnumerateSweep(const std::vector<Scenario>& scenarios) {
   std::vector<SweepCase> cases;

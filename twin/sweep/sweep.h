@@ -21,6 +21,11 @@ struct SweepCase {
   planner::PlannerKind planner = planner::PlannerKind::kMulti;
 };
 
+/// Throws InputError naming both files when two scenarios share a `name`: a sweep's (and a
+/// report's) relative expectations, media files and plots key on it, so the two would judge
+/// and overwrite each other's runs.
+void RequireDistinctNames(const std::vector<Scenario>& scenarios);
+
 /// Scenarios × truths (agents' futures, last agent fastest) × planner::kAllPlanners, in that
 /// order: a stable order, so shards are reproducible.
 std::vector<SweepCase> EnumerateSweep(const std::vector<Scenario>& scenarios);

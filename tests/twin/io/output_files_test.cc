@@ -251,5 +251,119 @@ TEST_F(OutputFilesTest, AFileNotWrittenElsewhereRenamesNothing) {
   }
 }
 
+// `--json X.yaml` replaced the scenario it ran (issue 18): an output is never an input, by
+// file identity (links and hard links followed), whichever is registered first
+TEST_F(OutputFilesTest, AnOutputOnAnInputIsRefused) {
+  std::ofstream(dir_ / "s.yaml") << "name: s\n";
+  fs::create_symlink(dir_ / "s.yaml", dir_ / "link.yaml");
+  fs::create_hard_link(dir_ / "s.yaml", dir_ / "hard.yaml");
+  const std::string d = dir_.string();
+  OutputFiles out;
+  out.AddInput("the scenario", dir_ / "s.yaml");
+  EXPECT_EQ(PathErrorOf([&] { out.Add("--json", dir_ / "s.yaml"); }),
+            "--json " + d + "/s.yaml: is the scenario " + d +
+                "/s.yaml (an output never replaces an input)");
+  EXPECT_NE(PathErrorOf([&] { out.Add("--json", dir_ / "link.yaml"); }), "");
+  EXPECT_NE(PathErrorOf([&] { out.Add("--log", dir_ / "hard.yaml"); }), "");
+  OutputFiles later;
+  later.Add("--json", dir_ / "link.yaml");
+  EXPECT_NE(PathErrorOf([&] { later.AddInput("the car file", dir_ / "s.yaml"); }).find("--json"),
+            std::string::npos);
+  EXPECT_EQ(PathErrorOf([&] { later.AddInput("the scenario", dir_ / "missing.yaml"); }), "");
+  EXPECT_EQ(Read(dir_ / "s.yaml"), "name: s\n");
+}
+
+// `sweep --json` inside `--media`, `--log` inside `--frames`, report's --out holding an input
+TEST_F(OutputFilesTest, NoOutputLiesInsideAnotherOutputsFolder) {
+  fs::create_directories(dir_ / "media");
+  const std::string d = dir_.string();
+  OutputFiles out;
+  out.Reserve("--media", dir_ / "media", true);
+  EXPECT_EQ(PathErrorOf([&] { out.Add("--json", dir_ / "media" / "all.json"); }),
+            "--json " + d + "/media/all.json: inside the folder of --media " + d + "/media");
+  OutputFiles run;
+  run.Add("--log", dir_ / "media" / "log.jsonl");
+  EXPECT_NE(PathErrorOf([&] { run.Reserve("--frames", dir_ / "media", true); }).find("holds"),
+            std::string::npos);
+  EXPECT_EQ(PathErrorOf([&] { run.Reserve("--frames", dir_ / "frames", true); }), "");
+  std::ofstream(dir_ / "media" / "s.yaml") << "x";
+  OutputFiles report;
+  report.Container("--out", dir_ / "media");
+  report.Add("--out (report.md)", dir_ / "media" / "report.md");  // its own outputs may
+  EXPECT_EQ(PathErrorOf([&] { report.AddInput("the scenario", dir_ / "media" / "s.yaml"); }),
+            "--out " + d + "/media: holds the scenario " + d +
+                "/media/s.yaml (an output folder never holds an input)");
+  EXPECT_TRUE(Listing() == (std::set<std::string>{"media"}));
+}
+
+// a later rename that fails puts back what the earlier ones replaced (issue 18): here the
+// third target is replaced by a directory after Begin, so its rename cannot succeed
+TEST_F(OutputFilesTest, AFailedRenameLeavesEveryTargetAsItWas) {
+  std::ofstream(dir_ / "a.json") << "old a";
+  std::ofstream(dir_ / "c.json") << "old c";
+  OutputFiles out;
+  out.Add("--json", dir_ / "a.json");
+  out.Add("--log", dir_ / "b.jsonl");  // new: removed again
+  out.Add("--sheet", dir_ / "c.json");
+  out.Begin();
+  out.Stream("--json") << "new a";
+  out.Stream("--log") << "new b";
+  out.Stream("--sheet") << "new c";
+  fs::remove(dir_ / "c.json");
+  fs::create_directories(dir_ / "c.json" / "full");  // a rename onto it fails
+  try {
+    out.Commit();
+    ADD_FAILURE() << "committed";
+  } catch (const OutputWriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("--sheet"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("every output is as it was"), std::string::npos);
+  }
+  EXPECT_EQ(Read(dir_ / "a.json"), "old a");
+  EXPECT_FALSE(fs::exists(dir_ / "b.jsonl"));
+  EXPECT_TRUE(fs::is_directory(dir_ / "c.json" / "full"));
+  EXPECT_EQ(Listing(), (std::set<std::string>{"a.json", "c.json"}));  // no temporary, no backup
+}
+
+// a replaced target is kept until the end, then removed: nothing hidden stays beside it
+TEST_F(OutputFilesTest, ACommitLeavesNoBackup) {
+  std::ofstream(dir_ / "a.json") << "old a";
+  OutputFiles out;
+  out.Add("--json", dir_ / "a.json");
+  out.Begin();
+  out.Stream("--json") << "new a";
+  out.Commit();
+  EXPECT_EQ(Read(dir_ / "a.json"), "new a");
+  EXPECT_EQ(Listing(), (std::set<std::string>{"a.json"}));
+}
+
+// report's plots/: filled in a staging folder under its own name, replacing the old one whole
+TEST_F(OutputFilesTest, AStagedDirectoryReplacesTheOldOneOnCommit) {
+  fs::create_directories(dir_ / "plots");
+  std::ofstream(dir_ / "plots" / "old.png") << "old";
+  OutputFiles out;
+  out.AddDirectory("--out (plots/)", dir_ / "plots");
+  out.Add("--json", dir_ / "runs.json");
+  out.Begin();
+  const fs::path staged = out.TemporaryOf("--out (plots/)");
+  EXPECT_EQ(staged.filename(), "plots");
+  EXPECT_TRUE(fs::is_directory(staged));
+  std::ofstream(staged / "new.png") << "new";
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "old.png"));  // nothing moves before Commit
+  out.Commit();
+  EXPECT_EQ(Read(dir_ / "plots" / "new.png"), "new");
+  EXPECT_FALSE(fs::exists(dir_ / "plots" / "old.png"));
+  EXPECT_EQ(Listing(), (std::set<std::string>{"plots", "runs.json"}));
+}
+
+TEST_F(OutputFilesTest, AStagedDirectoryWithoutCommitIsRemovedWithAllItHolds) {
+  {
+    OutputFiles out;
+    out.AddDirectory("--out (plots/)", dir_ / "plots");
+    out.Begin();
+    std::ofstream(out.TemporaryOf("--out (plots/)") / "half.png") << "half";
+  }
+  EXPECT_EQ(Listing(), (std::set<std::string>{}));
+}
+
 }  // namespace
 }  // namespace ddp::twin

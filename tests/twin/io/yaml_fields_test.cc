@@ -2,7 +2,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 
@@ -156,9 +160,30 @@ TEST(YamlFieldsTest, MessagesStayOneLine) {
 }
 
 TEST(YamlFieldsTest, FilesAreReadUpToALimit) {
+  const std::filesystem::path big =
+      std::filesystem::temp_directory_path() / ("ddp_yaml_big_" + std::to_string(::getpid()));
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << std::string(kMaxYamlBytes + 10, 'a');
+  }
+  EXPECT_EQ(ErrorOf([&] { ReadTextFile(big, 1000); }), big.string() + ": larger than 1000 bytes");
+  EXPECT_THAT(ErrorOf([&] { Field::Load(big); }), HasSubstr("larger than 1048576 bytes"));
+  std::filesystem::remove(big);
+}
+
+// a FIFO blocked the open forever (issue 18); a directory or a device is no input either
+TEST(YamlFieldsTest, InputsMustBeRegularFiles) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ddp_yaml_kinds_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fifo = dir / "pipe.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(ErrorOf([&] { Field::Load(fifo); }), fifo.string() + ": not a regular file (a FIFO)");
+  EXPECT_EQ(ErrorOf([&] { Field::Load(dir); }),
+            dir.string() + ": not a regular file (a directory)");
   EXPECT_EQ(ErrorOf([] { ReadTextFile("/dev/zero", 1000); }),
-            "/dev/zero: larger than 1000 bytes");  // a device that never ends, refused at once
-  EXPECT_THAT(ErrorOf([] { Field::Load("/dev/zero"); }), HasSubstr("larger than 1048576 bytes"));
+            "/dev/zero: not a regular file (a device)");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -177,5 +177,24 @@ TEST(Sweep, AnyOfHoldsWhenOneOfItsChecksDoes) {
   EXPECT_TRUE(FailedExpectations(sc, m).empty());
 }
 
+// two files with one name would judge each other's relative expectations: refused, both named
+TEST(Sweep, TwoScenariosWithOneNameAreRefusedNamingBothFiles) {
+  Scenario a = Crossing();
+  a.source = "a/one.yaml";
+  Scenario b = Crossing();
+  b.source = "b/two.yaml";
+  Scenario c = Crossing();
+  c.name = "other";
+  EXPECT_NO_THROW(RequireDistinctNames({a, c}));
+  try {
+    RequireDistinctNames({a, c, b});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("b/two.yaml"));
+    EXPECT_THAT(e.what(), HasSubstr("a/one.yaml"));
+    EXPECT_THAT(e.what(), HasSubstr("'crossing'"));
+  }
+}
+
 }  // namespace
 }  // namespace ddp::twin
