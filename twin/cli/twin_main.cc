@@ -46,20 +46,18 @@
 #include "twin/io/yaml_fields.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
+#include "twin/report/command_exit.h"
 #include "twin/report/report_command.h"
 #include "twin/scenario/scenario.h"
 #include "twin/scenario/truth_text.h"
 #include "twin/sweep/sweep.h"
 #include "twin/sweep/sweep_media.h"
-#include "twin/world/mujoco_errors.h"
-#include "twin/world/physics_guard.h"
 
 namespace {
 
 using namespace ddp;
 using planner::kExitBadInput;
 constexpr int kLinkLost = 3;
-constexpr int kPhysicsUnstable = 4;
 
 // The car link options of `twin run` (README, "Driving the real car").
 struct LinkChoice {
@@ -183,6 +181,15 @@ std::optional<double> ParseMargin(const CLI::Option* given, const std::string& t
   return v;
 }
 
+// The files a command reads, so that no output is one of them (twin/io/output_files.h): the
+// scenarios and the car's model files.
+void AddInputs(twin::OutputFiles& outputs, const std::vector<std::string>& scenarios,
+               const std::filesystem::path& models) {
+  for (const std::string& f : scenarios) outputs.AddInput("the scenario", f);
+  outputs.AddInput("the car file", models / "car.yaml");
+  outputs.AddInput("the car model", models / "car.xml");
+}
+
 twin::Scenario Load(const std::string& file, const std::filesystem::path& models,
                     std::optional<double> margin) {
   twin::Scenario sc = twin::LoadScenario(file, models);
@@ -190,7 +197,7 @@ twin::Scenario Load(const std::string& file, const std::filesystem::path& models
   return sc;
 }
 
-int Run(const RunArgs& args, const std::string& solver) {
+int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals& stop_signals) {
   const std::string& file = args.file;
   const std::string& planner_name = args.planner_name;
   const std::string& json_out = args.json_out;
@@ -209,7 +216,9 @@ int Run(const RunArgs& args, const std::string& solver) {
   if (!clip_request.sheet.empty()) outputs.AddWrittenElsewhere("--sheet", clip_request.sheet);
   if (!clip_request.frames.empty()) outputs.Reserve("--frames", clip_request.frames, true);
   const std::filesystem::path models = twin::ModelsDir();
+  AddInputs(outputs, {file}, models);
   twin::Scenario sc = Load(file, models, margin);
+  outputs.AddInput("the scene file", sc.scene_file);
   for (const std::string& t : args.truths) {
     const size_t eq = t.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {
@@ -250,7 +259,6 @@ int Run(const RunArgs& args, const std::string& solver) {
     clip->Attach(&opt);
   }
   // a stop signal brakes the car and ends the run as a lost link does, outputs written
-  const twin::StopSignals stop_signals;
   opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   PrintSummary(m);
@@ -275,7 +283,7 @@ int Run(const RunArgs& args, const std::string& solver) {
   return 0;
 }
 
-int Sweep(const SweepArgs& args, const std::string& solver) {
+int Sweep(const SweepArgs& args, const std::string& solver, const twin::StopSignals& stop_signals) {
   const std::string& json_out = args.json_out;
   const std::string& media_dir = args.media_dir;
   const twin::ShardSpec shard = twin::ParseShard(args.shard);  // InputError: exit 2
@@ -284,8 +292,10 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
   if (!media_dir.empty()) outputs.Reserve("--media", media_dir, true);
   const std::optional<double> margin = ParseMargin(args.margin_opt, args.margin);
   const std::filesystem::path models = twin::ModelsDir();
+  AddInputs(outputs, args.files, models);
   std::vector<twin::Scenario> scenarios;
   for (const std::string& f : args.files) scenarios.push_back(Load(f, models, margin));
+  twin::RequireDistinctNames(scenarios);
   const std::vector<twin::SweepCase> cases =
       twin::Shard(twin::EnumerateSweep(scenarios), shard.index, shard.count);
   std::unique_ptr<twin::SweepMedia> media;
@@ -297,9 +307,13 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
     twin::EpisodeOptions opt;
     opt.planner = c.planner;
     opt.solver = solver;
+    // a stop signal ends the run at its next tick; the throw then unwinds the clip (its
+    // ffmpeg stopped, its temporaries removed) and the outputs: nothing is written
+    opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
     std::unique_ptr<twin::ClipSession> clip;
     if (media) (clip = media->Begin(c))->Attach(&opt);
     runs.push_back(twin::RunEpisode(c.scenario, models, opt));
+    twin::StopSignals::ThrowIfReceived();
     if (media) media->End(c, *clip);
   }
   nlohmann::json all = nlohmann::json::array();
@@ -342,6 +356,7 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
   }
   std::cout << "\n";
   if (!json_out.empty()) outputs.Stream("--json") << all.dump(2) << "\n";
+  twin::StopSignals::ThrowIfReceived();  // a signal during the table: nothing committed
   outputs.Commit();
   return failed ? 1 : 0;
 }
@@ -417,22 +432,8 @@ CLI::App* AddReportCommand(CLI::App& app, twin::ReportRequest& r, std::string& s
 
 // The exit status and one line for the exception being handled (call only inside a catch).
 int ReportCurrentException() {
-  try {
-    throw;
-  } catch (const twin::PhysicsWarning& e) {
-    return Report("physics went unstable at simulated t = " + twin::FormatFixed(e.sim_time(), 3) +
-                      " s: " + e.what(),
-                  kPhysicsUnstable);
-  } catch (const twin::PhysicsUnstable& e) {  // its message names the simulated time
-    return Report("physics went unstable at simulated t = " + twin::FormatFixed(e.sim_time(), 3) +
-                      " s: " + e.detail(),
-                  kPhysicsUnstable);
-  } catch (const twin::MujocoError& e) {  // World::Step adds the simulated time
-    return Report(std::string("physics failed: ") + e.what(), kPhysicsUnstable);
-  } catch (...) {  // bad input (InputError, ValidationError) 2, a bug 70, another failure 1
-    const planner::ExitReport report = planner::ReportCurrentException();
-    return Report(report.message, report.status);
-  }
+  const planner::ExitReport report = twin::ReportCommandException();
+  return Report(report.message, report.status);
 }
 
 int Main(int argc, char** argv) {
@@ -471,12 +472,15 @@ int Main(int argc, char** argv) {
         throw twin::InputError(std::string("--solver: ") + e.what());
       }
     }
-    if (*run) return Run(run_args, solver);
+    // every command: a stop signal only sets a flag, acted on by the command (README,
+    // "Outputs and signals"); `run` brakes and writes its outputs, the others clean up
+    const twin::StopSignals stop_signals;
+    if (*run) return Run(run_args, solver, stop_signals);
     if (*report) {
       report_req.solver = solver;
       return twin::RunReport(report_req, std::cout, std::cerr);
     }
-    return Sweep(sweep_args, solver);
+    return Sweep(sweep_args, solver, stop_signals);
   } catch (...) {
     return ReportCurrentException();
   }

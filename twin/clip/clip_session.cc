@@ -86,6 +86,13 @@ void PreflightClip(const render::ClipOptions& o) {
   if (!o.frames_dir.empty() && fs::exists(o.frames_dir) && !fs::is_directory(o.frames_dir)) {
     throw InputError("--frames " + o.frames_dir.string() + ": not a directory");
   }
+  // frame_000001.png of an earlier run would be written over, or mixed with this run's
+  std::error_code ec;
+  if (!o.frames_dir.empty() && fs::is_directory(o.frames_dir, ec) &&
+      !fs::is_empty(o.frames_dir, ec)) {
+    throw InputError("--frames " + o.frames_dir.string() +
+                     ": not empty (frames never replace files: give a new or an empty folder)");
+  }
   if (!o.mp4.empty()) render::CheckFfmpeg();
   render::ProbeGl(o.gl);
 }

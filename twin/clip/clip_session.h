@@ -42,7 +42,8 @@ struct ClipRequest {
 render::ClipOptions ParseClipRequest(const ClipRequest& request);
 
 /// What must hold before a run with a clip starts: the output directories exist, ffmpeg
-/// with libx264 runs (for an MP4) and a GL context of the backend can be made. Throws
+/// with libx264 runs (for an MP4), --frames is a new or an empty folder (frames never replace
+/// files of an earlier run) and a GL context of the backend can be made. Throws
 /// InputError (a missing directory, naming the option), render::FfmpegUnavailable
 /// or render::GlUnavailable, each with one line. Writes nothing.
 void PreflightClip(const render::ClipOptions& options);

@@ -41,7 +41,16 @@ StopSignals::~StopSignals() {
   g_installed = false;
 }
 
+StopRequested::StopRequested(int signo)
+    : std::runtime_error("stopped by " + StopSignals::Name(signo)), signo_(signo) {}
+
 int StopSignals::received() const { return g_received; }
+
+int StopSignals::Received() { return g_installed ? static_cast<int>(g_received) : 0; }
+
+void StopSignals::ThrowIfReceived() {
+  if (const int signo = Received(); signo != 0) throw StopRequested(signo);
+}
 
 std::optional<std::string> StopSignals::StopReason() const {
   if (g_received == 0) return std::nullopt;

@@ -13,20 +13,40 @@
 #include <string>
 #include <vector>
 
+#include "planner/io/exit_status.h"
+
 namespace ddp::twin {
 
-/// A job that threw in its child; what() is the child's message.
-struct ChildJobError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+/// A job that threw in its child; what() is the child's message, status() the exit status
+/// the command would give for it (its JobFailureReport), so a command's status does not
+/// depend on whether the job ran in a child.
+class ChildJobError : public std::runtime_error {
+ public:
+  ChildJobError(const std::string& message, int status)
+      : std::runtime_error(message), status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
 };
+
+/// Called in a child, inside the handler of the exception its job threw: the exit status and
+/// the one line the command gives for it (e.g. 4 for a physics blow-up, 70 for a bug). None:
+/// status 1 and what().
+using JobFailureReport = std::function<planner::ExitReport()>;
 
 /// Calls work(i) for i in [0, n) and returns the strings it returned, in order of i. With
 /// jobs ≤ 1 everything runs in the calling process; otherwise each i runs in a forked child
 /// that sends its string back through a pipe. A job that throws (or a child that dies) ends
 /// the pool: the other children are waited for and ChildJobError is thrown with the first
-/// failing job's message. `done(i)` (optional) is called in the parent as each job finishes.
-std::vector<std::string> RunJobs(size_t n, int jobs,
-                                 const std::function<std::string(size_t)>& work,
-                                 const std::function<void(size_t)>& done = {});
+/// failing job's message and status. `done(i)` (optional) is called in the parent as each job
+/// finishes. `check` (optional) is called before each job and, with children, at least every
+/// 100 ms while they run (a stop signal's StopSignals::ThrowIfReceived): whatever it — or
+/// anything else in the parent — throws first kills every running child (SIGKILL: a job only
+/// computes, it writes no file) and reaps it, so no worker outlives the pool.
+std::vector<std::string> RunJobs(size_t n, int jobs, const std::function<std::string(size_t)>& work,
+                                 const std::function<void(size_t)>& done = {},
+                                 const JobFailureReport& report_failure = {},
+                                 const std::function<void()>& check = {});
 
 }  // namespace ddp::twin

@@ -9,18 +9,24 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
-#include "twin/report/claims.h"
+#include "twin/episode/stop_signals.h"
 #include "twin/io/model_paths.h"
 #include "twin/io/output_files.h"
+#include "twin/io/safe_name.h"
+#include "twin/io/shard_spec.h"
+#include "twin/report/claims.h"
+#include "twin/report/command_exit.h"
 #include "twin/report/process_pool.h"
+#include "twin/report/report_case.h"
 #include "twin/report/report_markdown.h"
 #include "twin/report/report_plots.h"
-#include "twin/report/report_case.h"
 #include "twin/report/robustness.h"
 #include "twin/scenario/scenario.h"
-#include "twin/io/shard_spec.h"
+#include "twin/scenario/truth_text.h"
+#include "twin/sweep/sweep.h"
 
 namespace ddp::twin {
 
@@ -65,19 +71,66 @@ std::vector<double> Levels(const std::string& option, const std::string& text, b
   return levels;
 }
 
-// DIR exists (made here if its parent does) and takes files.
-void PrepareOut(const std::string& out) {
+// DIR names a directory or nothing yet, in an existing folder: checked only (CheckRequest),
+// made by MakeOut once every input is checked.
+void CheckOut(const std::string& out) {
   if (out.empty()) throw ReportUsageError("--out: required; the directory for the report");
   const fs::path dir(out);
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) Bad("--out", out, "exists and is not a directory");
-  } else {
-    const fs::path parent = fs::absolute(dir).parent_path();
-    if (!fs::is_directory(parent, ec)) Bad("--out", out, "its parent directory does not exist");
-    if (!fs::create_directory(dir, ec) || ec) Bad("--out", out, "cannot create it");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) Bad("--out", out, "cannot write there");
+  } else if (!fs::is_directory(fs::absolute(dir).parent_path(), ec)) {
+    Bad("--out", out, "its parent directory does not exist");
   }
-  if (::access(dir.c_str(), W_OK | X_OK) != 0) Bad("--out", out, "cannot write there");
+}
+
+// --out, made if missing; removed again (if still empty) when the report does not finish — a
+// failure or a stop signal unwinding it — so a report that wrote nothing leaves nothing.
+class OutFolder final {
+ public:
+  explicit OutFolder(const std::string& out) : dir_(out) {
+    std::error_code ec;
+    if (fs::is_directory(dir_, ec)) return;
+    if (!fs::create_directory(dir_, ec) || ec) Bad("--out", out, "cannot create it");
+    made_ = true;
+  }
+  ~OutFolder() {
+    std::error_code ec;
+    if (made_ && !kept_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
+  }
+  OutFolder(const OutFolder&) = delete;
+  OutFolder& operator=(const OutFolder&) = delete;
+  void Keep() { kept_ = true; }
+
+ private:
+  fs::path dir_;
+  bool made_ = false;
+  bool kept_ = false;
+};
+
+// Every plot's file names (twin/report/report_plots) fit in plots/ before anything is made:
+// one folder entry each (PathInside), within NAME_MAX, quotable for gnuplot.
+void CheckPlotNames(const fs::path& plots, const std::vector<ReportCase>& cases) {
+  // the longest name a plot writes: STEM__speed.gp.log (RunGnuplot's stderr)
+  constexpr size_t kLongestSuffix = std::string_view("__speed.gp.log").size();
+  constexpr size_t kMaxFileName = 255;  // NAME_MAX of the usual file systems
+  for (const ReportCase& c : cases) {
+    if (!c.trace) continue;
+    const std::string stem = c.scenario.name + "__" + TruthSlug(TruthText(c.scenario.TruthMap()));
+    try {
+      (void)PathInside(plots, stem + "__speed.gp.log");
+      (void)GnuplotString(stem);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(c.scenario.source.string() + ": name: '" + c.scenario.name +
+                       "' cannot name a plot: " + e.what());
+    }
+    if (stem.size() + kLongestSuffix > kMaxFileName) {
+      throw InputError(c.scenario.source.string() + ": name: '" + c.scenario.name +
+                       "' with its truth makes plot file names longer than " +
+                       std::to_string(kMaxFileName) + " bytes");
+    }
+  }
 }
 
 // The request's options, checked: every one before any input is read or any case run.
@@ -125,7 +178,7 @@ ReportOptions CheckRequest(const ReportRequest& req) {
     }
     o.margin = v;
   }
-  PrepareOut(req.out);
+  CheckOut(req.out);
   if (!req.no_plots) {
     try {
       o.terminal = FindGnuplotTerminal();
@@ -155,14 +208,18 @@ std::vector<CaseResult> RunCases(const std::vector<ReportCase>& cases, const fs:
   results.reserve(cases.size());
   if (jobs <= 1) {
     for (size_t i = 0; i < cases.size(); ++i) {
+      StopSignals::ThrowIfReceived();  // between runs: the unwinding removes the temporaries
       results.push_back(RunReportCase(cases[i], models, solver));
       done(i);
     }
     return results;
   }
+  // a child's failure comes back with the status it would have here (4 for a physics
+  // blow-up, 70 for a bug), so the report's exit status does not depend on --jobs
   const std::vector<std::string> texts = RunJobs(
       cases.size(), jobs,
-      [&](size_t i) { return ToJson(RunReportCase(cases[i], models, solver)).dump(); }, done);
+      [&](size_t i) { return ToJson(RunReportCase(cases[i], models, solver)).dump(); }, done,
+      ReportCommandException, StopSignals::ThrowIfReceived);
   for (const std::string& t : texts) {
     results.push_back(CaseResultFromJson(nlohmann::json::parse(t)));
   }
@@ -188,22 +245,33 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
   const auto wall_start = std::chrono::steady_clock::now();
   const ReportOptions o = CheckRequest(req);
   const fs::path dir(req.out);
-  // report.md and runs.json all or nothing (twin/io/output_files), their temporaries made before
-  // any run; the plots are files of their own in plots/, written as they are drawn
+  // every input before anything is made: the scenarios, their names (one each, usable as the
+  // plots' file names), no output on an input nor --out holding one
+  std::optional<OutFolder> made;  // before outputs: removed after their temporaries are
   OutputFiles outputs;
-  outputs.Add("--out (runs.json)", dir / "runs.json");
-  outputs.Add("--out (report.md)", dir / "report.md");
-  if (!req.no_plots) outputs.Reserve("--out (plots/)", dir / "plots", true);
+  outputs.Container("--out", dir);
   const fs::path models = ModelsDir();
+  for (const std::string& f : req.scenarios) outputs.AddInput("the scenario", f);
+  outputs.AddInput("the car file", models / "car.yaml");
+  outputs.AddInput("the car model", models / "car.xml");
   std::vector<Scenario> scenarios;
   for (const std::string& f : req.scenarios) {
     scenarios.push_back(LoadScenario(f, models));
     if (o.margin) OverrideMargins(scenarios.back(), *o.margin);
+    outputs.AddInput("the scene file", scenarios.back().scene_file);
   }
-  outputs.Begin();
-
+  RequireDistinctNames(scenarios);
   const std::vector<ReportCase> cases = ShardReport(
       EnumerateReport(scenarios, o.seeds, o.perturbations), o.shard.index, o.shard.count);
+  if (!req.no_plots) CheckPlotNames(dir / "plots", cases);
+  // report.md, runs.json and plots/ all or nothing (twin/io/output_files), their temporaries
+  // made before any run; plots/ is drawn into a staging folder and replaces the old one whole
+  made.emplace(req.out);
+  outputs.Add("--out (runs.json)", dir / "runs.json");
+  outputs.Add("--out (report.md)", dir / "report.md");
+  if (!req.no_plots) outputs.AddDirectory("--out (plots/)", dir / "plots");
+  outputs.Begin();
+
   const std::vector<CaseResult> results = RunCases(cases, models, req.solver, o.jobs, log);
   std::vector<ReportRun> runs;
   nlohmann::json all = nlohmann::json::array();
@@ -215,10 +283,15 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
   const ClaimsReport claims = ComputeClaims(runs, method.claim_options);
   const std::vector<RobustnessRow> robustness = ComputeRobustness(runs);
   std::vector<PlotFiles> plots;
-  if (!req.no_plots) plots = WritePlots(dir, results, o.terminal);
+  if (!req.no_plots) {
+    // WritePlots draws into <folder>/plots: the staging folder holding plots/'s temporary
+    plots = WritePlots(outputs.TemporaryOf("--out (plots/)").parent_path(), results, o.terminal);
+  }
   outputs.Stream("--out (runs.json)") << all.dump(1) << "\n";
   outputs.Stream("--out (report.md)") << ReportMarkdown(method, claims, robustness, plots);
+  StopSignals::ThrowIfReceived();  // a signal while drawing: nothing committed
   outputs.Commit();
+  made->Keep();
 
   for (const ClaimRow& r : claims.claims) {
     out << r.id << "  " << ToString(r.verdict) << "  " << r.claim << ": " << r.why << "\n";

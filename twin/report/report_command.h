@@ -3,10 +3,13 @@
 /// @file
 /// `twin report SCENARIOS... --seeds N --out DIR`: runs every scenario × truth × planner ×
 /// seed (and each robustness perturbation), in parallel child processes, and writes
-/// DIR/report.md, DIR/runs.json and DIR/plots/ (README, "The claims report"). report.md and
-/// runs.json are written all or nothing (twin/io/output_files: their temporaries are made before
-/// the first run; a failed run leaves both as they were). twin_main.cc only parses the command
-/// line into a ReportRequest.
+/// DIR/report.md, DIR/runs.json and DIR/plots/ (README, "The claims report"). Nothing is made
+/// before every input is checked: the options, gnuplot, every scenario parsed, their names
+/// distinct and usable as plot file names, no output on an input; only then is DIR created.
+/// report.md, runs.json and plots/ are written all or nothing (twin/io/output_files: their
+/// temporaries are made before the first run, plots/ drawn in a staging folder; a failed run
+/// or a stop signal leaves all three as they were, and removes DIR again if it made it).
+/// twin_main.cc only parses the command line into a ReportRequest.
 
 #include <ostream>
 #include <string>
@@ -41,7 +44,8 @@ struct ReportRequest {
 
 /// Validates the request (ReportUsageError), finds gnuplot unless no_plots (a missing one is
 /// a ReportUsageError, found before any run), loads the scenarios (InputError), runs and
-/// writes the report. Progress goes to `log`, the verdicts and the files written to `out`.
+/// writes the report. A job failing in a child process throws ChildJobError with the status
+/// it would have had here (twin/report/command_exit.h); a stop signal, StopRequested. Progress goes to `log`, the verdicts and the files written to `out`.
 /// Returns 0 once the report is written: a claim that fails is a finding, not an error.
 int RunReport(const ReportRequest& request, std::ostream& out, std::ostream& log);
 

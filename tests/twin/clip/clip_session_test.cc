@@ -133,6 +133,26 @@ TEST(PreflightClip, AMissingDirectoryNamesTheOption) {
   }
 }
 
+// --frames wrote over an earlier run's frames (issue 18): a folder with anything in it is refused
+TEST(PreflightClip, FramesRefuseAFolderThatIsNotEmpty) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                    ("frames_full_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "frame_000000.png") << "an earlier run's";
+  ClipRequest r;
+  r.frames = dir.string();
+  try {
+    PreflightClip(ParseClipRequest(r));
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--frames " + dir.string() +
+                                         ": not empty (frames never replace files: give a new "
+                                         "or an empty folder)");
+  }
+  EXPECT_EQ(testing::ReadAll(dir / "frame_000000.png"), "an earlier run's");
+  std::filesystem::remove_all(dir);
+}
+
 // --- the command line ---
 
 using testing::Quote;

@@ -95,5 +95,22 @@ TEST(StopSignals, NamesTheSignals) {
   EXPECT_EQ(StopSignals::Name(SIGUSR1), "signal " + std::to_string(SIGUSR1));
 }
 
+// what code without the StopSignals at hand (a sweep's loop, the report's pool) asks
+TEST(StopSignals, ThrowIfReceivedThrowsOnlyOnceASignalCame) {
+  EXPECT_NO_THROW(StopSignals::ThrowIfReceived());  // none installed
+  const StopSignals stop;
+  EXPECT_EQ(StopSignals::Received(), 0);
+  EXPECT_NO_THROW(StopSignals::ThrowIfReceived());
+  ASSERT_EQ(std::raise(SIGTERM), 0);
+  EXPECT_EQ(StopSignals::Received(), SIGTERM);
+  try {
+    StopSignals::ThrowIfReceived();
+    ADD_FAILURE() << "no throw";
+  } catch (const StopRequested& e) {
+    EXPECT_EQ(e.signo(), SIGTERM);
+    EXPECT_STREQ(e.what(), "stopped by SIGTERM");
+  }
+}
+
 }  // namespace
 }  // namespace ddp::twin
