@@ -1,15 +1,14 @@
 #pragma once
 
 // Runs build/bin/twin from a test, capturing its exit status, stdout and stderr (the twin CLI
-// tests and the clip CLI tests share it).
+// tests and the clip CLI tests share it). No shell: the arguments are split into words as a
+// shell would (tests/spawn_program.h) and twin is spawned with them.
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "tests/spawn_program.h"
 #include "tests/test_paths.h"
 
 namespace ddp::twin::testing {
@@ -30,15 +29,16 @@ struct CliRun {
   std::string err;
 };
 
-/// Runs `env twin args` through the shell (`env`, e.g. "PATH=/x", applies to twin alone),
-/// with stdout and stderr captured in files under `dir`.
+/// Runs twin with `args` (words as a shell splits them: blanks, '...' quotes) and `env`
+/// (e.g. "PATH=/x", entries separated by blanks, for twin alone), with stdout and stderr
+/// captured in files under `dir`. The status is 128 + N when signal N ended it.
 inline CliRun RunTwin(const std::string& args, const std::filesystem::path& dir,
                       const std::string& env = "") {
   const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = env + " " + Quote(ddp::test::BinDir() / "twin") + " " +
-                          args + " >" + Quote(out) + " 2>" + Quote(err);
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(out), ReadAll(err)};
+  std::vector<std::string> argv = {(ddp::test::BinDir() / "twin").string()};
+  for (std::string& w : ddp::test::SplitWords(args)) argv.push_back(std::move(w));
+  const int status = ddp::test::RunProgram(argv, {out, err, ddp::test::SplitWords(env), false});
+  return {status, ReadAll(out), ReadAll(err)};
 }
 
 }  // namespace ddp::twin::testing

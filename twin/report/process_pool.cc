@@ -109,6 +109,7 @@ std::vector<std::string> RunJobs(size_t n, int jobs, const std::function<std::st
   std::vector<Running> running;
   size_t next = 0;
   std::optional<ChildJobError> failure;
+  size_t failed_job = n;  // the lowest failing job: the one a serial run stops at
   try {
     while (next < n || !running.empty()) {
       if (check) check();
@@ -157,8 +158,11 @@ std::vector<std::string> RunJobs(size_t n, int jobs, const std::function<std::st
         if (ok) {
           results[r.job] = r.buffer.substr(1);
           if (done) done(r.job);
-        } else if (!failure) {
+        } else if (r.job < failed_job) {
+          // jobs start in order, so every job before it has started: the lowest failure is the
+          // serial run's, whatever order they end in
           failure = Decode(r, status);
+          failed_job = r.job;
         }
         running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
       }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "planner/core/input_limits.h"
+#include "tests/spawn_program.h"
 #include "tests/test_paths.h"
 
 namespace {
@@ -31,11 +32,11 @@ CliRun RunPlan(const std::string& problem_text, const std::string& extra = "") {
       dir + "/plan_cli_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".json";
   const std::string out = in + ".out", err = in + ".err";
   std::ofstream(in) << problem_text;
-  const std::string cmd =
-      (ddp::test::BinDir() / "plan").string() + " " + extra + " " + in + " >" + out + " 2>" + err;
-  const int raw = std::system(cmd.c_str());
+  std::vector<std::string> argv = {(ddp::test::BinDir() / "plan").string()};
+  for (std::string& w : ddp::test::SplitWords(extra)) argv.push_back(std::move(w));
+  argv.push_back(in);
   CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.status = ddp::test::RunProgram(argv, {out, err, {}, false});
   std::stringstream so, se;
   so << std::ifstream(out).rdbuf();
   se << std::ifstream(err).rdbuf();
@@ -205,8 +206,7 @@ TEST(PlanCliTest, InputBytesAreLimitedBeforeParsing) {
   EXPECT_EQ(big.status, 2);
   EXPECT_NE(big.err.find("kMaxProblemBytes"), std::string::npos) << big.err;
   // an endless input is refused after kMaxProblemBytes + 1 bytes (issue #12: 2.6 GB in 5 s)
-  const std::string cmd = (ddp::test::BinDir() / "plan").string() + " /dev/zero 2>/dev/null";
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  EXPECT_EQ(ddp::test::RunProgram({(ddp::test::BinDir() / "plan").string(), "/dev/zero"}), 2);
 }
 
 TEST(PlanCliTest, NestingDepthIsLimitedBeforeParsing) {
@@ -288,10 +288,8 @@ TEST(PlanCliTest, SamplesPerBandAreLimited) {
 }
 
 TEST(PlanCliTest, MissingFileAndBadOptions) {
-  const std::string cmd =
-      (ddp::test::BinDir() / "plan").string() + " /nonexistent.json 2>/dev/null";
-  const int raw = std::system(cmd.c_str());
-  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  EXPECT_EQ(ddp::test::RunProgram({(ddp::test::BinDir() / "plan").string(), "/nonexistent.json"}),
+            2);
   EXPECT_EQ(RunPlan(kGood, "--solver nope").status, 2);
   EXPECT_EQ(RunPlan(kGood, "--pairing sometimes").status, 2);
 }

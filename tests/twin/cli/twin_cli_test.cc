@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -471,17 +472,89 @@ TEST_F(TwinCliTest, APhysicsBlowUpExits4NamingTheSimulatedTime) {
   text.replace(text.find("scene: street"), 13, "scene: stiff_wall");
   std::ofstream(dir_ / "s.yaml") << text;
   const fs::path json_file = dir_ / "m.json";
-  const std::string cmd = Quote(root / "build" / "bin" / "twin") + " run " +
-                          Quote(dir_ / "s.yaml") + " --json " + Quote(json_file) + " >" +
-                          Quote(dir_ / "o.txt") + " 2>" + Quote(dir_ / "e.txt");
-  const int raw = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(raw));
-  EXPECT_EQ(WEXITSTATUS(raw), 4);
+  const int status = ddp::test::RunProgram(
+      {(root / "build" / "bin" / "twin").string(), "run", (dir_ / "s.yaml").string(), "--json",
+       json_file.string()},
+      {dir_ / "o.txt", dir_ / "e.txt", {}, false});
+  EXPECT_EQ(status, 4);
   const std::string err = ReadAll(dir_ / "e.txt");
   EXPECT_EQ(err.rfind("twin: physics went unstable at simulated t = ", 0), 0u) << err;
   EXPECT_NE(err.find(" s: the car moves at "), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(json_file));
+  // the report's exit status does not depend on --jobs (issue 18: 1 with 2 jobs, 4 with 1): a
+  // child's failure comes back with its category and message
+  std::string lines[2];
+  for (const int jobs : {1, 2}) {
+    const fs::path out = dir_ / ("report" + std::to_string(jobs));
+    const int rc = ddp::test::RunProgram(
+        {(root / "build" / "bin" / "twin").string(), "report", (dir_ / "s.yaml").string(),
+         "--seeds", "1", "--no-plots", "--noise", "none", "--shift", "none", "--speed", "none",
+         "--latency", "none", "--out", out.string(), "--jobs", std::to_string(jobs)},
+        {dir_ / "o.txt", dir_ / "e.txt", {}, false});
+    EXPECT_EQ(rc, 4) << jobs << " job(s): " << ReadAll(dir_ / "e.txt");
+    const std::string report_err = ReadAll(dir_ / "e.txt");
+    lines[jobs - 1] = report_err.substr(report_err.rfind("twin: "));
+    EXPECT_EQ(lines[jobs - 1].rfind("twin: physics went unstable at simulated t = ", 0), 0u);
+    EXPECT_FALSE(fs::exists(out)) << "made --out and left it";
+  }
+  EXPECT_EQ(lines[0], lines[1]);
+}
+
+// `--json X.yaml` replaced the scenario it ran; outputs inside other outputs' folders replaced
+// media files (issue 18): exit 2 naming the option and the path, nothing written
+TEST_F(TwinCliTest, NoOutputIsAnInputOrInsideAnotherOutputsFolder) {
+  const fs::path scenario = Scenario("s.yaml");
+  const std::string before = ReadAll(scenario);
+  const CliRun on_input = Twin("run " + Quote(scenario) + " --json " + Quote(scenario));
+  EXPECT_EQ(on_input.status, 2) << on_input.err;
+  EXPECT_EQ(on_input.err, "twin: --json " + scenario.string() + ": is the scenario " +
+                              scenario.string() + " (an output never replaces an input)\n");
+  fs::create_symlink(scenario, dir_ / "link.json");
+  EXPECT_EQ(Twin("sweep " + Quote(scenario) + " --json " + Quote(dir_ / "link.json")).status, 2);
+  const fs::path car = ddp::test::SourceDir() / "models" / "car.yaml";
+  const std::string car_before = ReadAll(car);
+  const CliRun on_car = Twin("run " + Quote(scenario) + " --log " + Quote(car));
+  EXPECT_EQ(on_car.status, 2) << on_car.err;
+  EXPECT_NE(on_car.err.find("--log " + car.string() + ": is the car file"), std::string::npos)
+      << on_car.err;
+  EXPECT_EQ(ReadAll(car), car_before);
+  fs::create_directories(dir_ / "media");
+  const CliRun in_media = Twin("sweep " + Quote(scenario) + " --media " + Quote(dir_ / "media") +
+                               " --json " + Quote(dir_ / "media" / "all.json"));
+  EXPECT_EQ(in_media.status, 2) << in_media.err;
+  EXPECT_NE(in_media.err.find("--media " + (dir_ / "media").string() + ": holds --json"),
+            std::string::npos)
+      << in_media.err;
+  const CliRun in_frames = Twin("run " + Quote(scenario) + " --frames " + Quote(dir_ / "media") +
+                                " --log " + Quote(dir_ / "media" / "log.jsonl"));
+  EXPECT_EQ(in_frames.status, 2) << in_frames.err;
+  EXPECT_NE(in_frames.err.find("--log"), std::string::npos) << in_frames.err;
+  EXPECT_TRUE(fs::is_empty(dir_ / "media"));
+  EXPECT_EQ(ReadAll(scenario), before);
+  EXPECT_EQ(Listing(dir_), (std::set<std::string>{"s.yaml", "link.json", "media"}));
+}
+
+// a FIFO as the scenario hung in open (issue 18); a directory is no scenario either
+TEST_F(TwinCliTest, AScenarioThatIsNotARegularFileExits2NamingIt) {
+  const fs::path fifo = dir_ / "pipe.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const CliRun r = Twin("run " + Quote(fifo));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "twin: " + fifo.string() + ": not a regular file (a FIFO)\n");
+  const CliRun d = Twin("sweep " + Quote(dir_));
+  EXPECT_EQ(d.status, 2) << d.err;
+  EXPECT_EQ(d.err, "twin: " + dir_.string() + ": not a regular file (a directory)\n");
+}
+
+// two files with one name judged each other's relative expectations (issue 18)
+TEST_F(TwinCliTest, ASweepOfTwoScenariosWithOneNameExits2NamingBoth) {
+  const fs::path a = Scenario("a.yaml"), b = Scenario("b.yaml");
+  const CliRun r = Twin("sweep " + Quote(a) + " " + Quote(b));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.out, "") << "nothing ran";
+  EXPECT_NE(r.err.find(a.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(b.string()), std::string::npos) << r.err;
 }
 
 bool IsNumberArray(const json& a, size_t n) {

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "tests/skip_or_fail.h"
+#include "tests/spawn_program.h"
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/twin_cli_runner.h"
 #include "twin/render/contact_sheet.h"
@@ -263,11 +265,13 @@ TEST_F(ClipCliTest, ClipHasSimTimeTimesFpsFramesAndTheRunIsUnchanged) {
   const double sim = m1.at("sim_time_s").get<double>();
   const auto frames = static_cast<long>(std::ceil(sim * 25.0 - 1e-9));
   const fs::path probe = Out("probe.json");
-  const std::string cmd =
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=nb_read_frames,width,height:format=duration -of json " +
-      Quote(Out("c.mp4")) + " >" + Quote(probe);
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << "ffprobe (scripts/install-deps.sh installs ffmpeg)";
+  ASSERT_EQ(ddp::test::RunProgram({"ffprobe", "-v", "error", "-count_frames", "-select_streams",
+                                    "v:0", "-show_entries",
+                                    "stream=nb_read_frames,width,height:format=duration", "-of",
+                                    "json", Out("c.mp4").string()},
+                                   {probe, {}, {}, false}),
+            0)
+      << "ffprobe (scripts/install-deps.sh installs ffmpeg)";
   const json info = json::parse(ReadAll(probe));
   const json& stream = info.at("streams").at(0);
   EXPECT_EQ(stream.at("width").get<int>(), 320);
@@ -336,6 +340,31 @@ TEST_F(ClipCliTest, MetricsFailingAfterTheRunLeaveNoClip) {
   std::set<std::string> names;
   for (const auto& e : fs::directory_iterator(dir_ / "out")) names.insert(e.path().filename().string());
   EXPECT_EQ(names, (std::set<std::string>{"c.mp4"})) << "a temporary was left";
+}
+
+// SIGTERM during `run --clip`: the run ends braking and writes its outputs as before (the clip
+// finished, the metrics), and leaves no temporary and no ffmpeg behind; exit 143
+TEST_F(ClipCliTest, ASigtermEndsTheRunWithItsClipAndLeavesNoTemporaryOrChild) {
+  REQUIRE_EGL();
+  std::ofstream(scenario_) << testing::CrossingScenarioYaml("clip_crossing", "8.0", "crosses");
+  const ddp::test::StoppedRun run = ddp::test::StopWhen(
+      {(ddp::test::BinDir() / "twin").string(), "run", scenario_.string(), "--clip",
+       Out("c.mp4").string(), "--json", Out("m.json").string()},
+      {dir_ / "stdout.txt", dir_ / "stderr.txt", {}, false},
+      [&](pid_t pid) {
+        return ddp::test::NamesHolding(dir_ / "out", ".tmp-").size() >= 3 &&  // json, clip, own
+               ddp::test::ProcessesInGroup(pid).size() >= 2;
+      },
+      SIGTERM);
+  const std::string err = ReadAll(dir_ / "stderr.txt");
+  EXPECT_TRUE(run.was_ready) << err;
+  EXPECT_TRUE(run.exited) << "ended by the signal, not by twin";
+  EXPECT_EQ(run.status, 143) << err;
+  EXPECT_TRUE(run.left.empty()) << run.left.size() << " processes left";
+  EXPECT_NE(err.find("stopped by SIGTERM at "), std::string::npos) << err;
+  EXPECT_GT(fs::file_size(Out("c.mp4")), 0u);
+  EXPECT_EQ(json::parse(ReadAll(Out("m.json"))).at("link_lost"), "stopped by SIGTERM");
+  EXPECT_TRUE(ddp::test::NamesHolding(dir_ / "out", ".tmp-").empty());
 }
 
 }  // namespace

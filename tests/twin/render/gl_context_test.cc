@@ -11,6 +11,7 @@
 
 #include "gl_test_support.h"
 #include "tests/skip_or_fail.h"
+#include "tests/spawn_program.h"
 
 namespace ddp::twin::render {
 namespace {
@@ -58,10 +59,10 @@ TEST(GlContextTest, OsmesaRendersTheSameFrameAsEgl) {
   fs::create_directories(dir);
   const std::string probe = DDPLAN_RENDER_PROBE;
   const fs::path egl = dir / "egl.rgb", osmesa = dir / "osmesa.rgb";
-  const int egl_rc = std::system((probe + " --gl egl " + egl.string() + " > /dev/null").c_str());
-  if (WEXITSTATUS(egl_rc) == 3) DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine";
+  const int egl_rc = ddp::test::RunProgram({probe, "--gl", "egl", egl.string()});
+  if (egl_rc == 3) DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine";
   ASSERT_EQ(egl_rc, 0);
-  ASSERT_EQ(std::system((probe + " --gl osmesa " + osmesa.string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(ddp::test::RunProgram({probe, "--gl", "osmesa", osmesa.string()}), 0);
   const std::vector<char> a = ReadAll(egl), b = ReadAll(osmesa);
   ASSERT_EQ(a.size(), 3u * 640 * 480);
   EXPECT_TRUE(a == b) << "EGL and OSMesa frames differ";

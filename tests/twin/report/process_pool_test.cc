@@ -4,8 +4,11 @@
 #include "twin/report/process_pool.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +59,73 @@ TEST(ProcessPool, AFailingJobStopsThePoolWithItsMessage) {
   EXPECT_THROW(RunJobs(9, 1, work), std::invalid_argument);
   // a child that dies without a word
   EXPECT_THROW(RunJobs(2, 2, [](size_t) -> std::string { ::_exit(7); }), ChildJobError);
+}
+
+// the exit status a child's failure would have in-process comes back with it (issue 18: a
+// physics blow-up was 4 with one job and 1 with two); an internal error is 70 both ways
+TEST(ProcessPool, AChildsFailureKeepsTheStatusItsReportGives) {
+  const JobFailureReport classify = [] {
+    try {
+      throw;
+    } catch (const std::logic_error& e) {
+      return planner::ExitReport{planner::kExitInternalError, std::string("bug: ") + e.what()};
+    } catch (const std::exception& e) {
+      return planner::ExitReport{4, e.what()};
+    }
+  };
+  const auto physics = [](size_t i) -> std::string {
+    if (i == 1) throw std::runtime_error("unstable");
+    return "ok";
+  };
+  const auto bug = [](size_t i) -> std::string {
+    if (i == 2) throw std::logic_error("broken invariant");
+    return "ok";
+  };
+  try {
+    RunJobs(3, 2, physics, {}, classify);
+    FAIL() << "no exception";
+  } catch (const ChildJobError& e) {
+    EXPECT_EQ(e.status(), 4);
+    EXPECT_STREQ(e.what(), "unstable");
+  }
+  try {
+    RunJobs(3, 2, bug, {}, classify);
+    FAIL() << "no exception";
+  } catch (const ChildJobError& e) {
+    EXPECT_EQ(e.status(), planner::kExitInternalError);
+    EXPECT_STREQ(e.what(), "bug: broken invariant");
+  }
+  // without a report: status 1 and the message
+  try {
+    RunJobs(3, 2, physics);
+    FAIL() << "no exception";
+  } catch (const ChildJobError& e) {
+    EXPECT_EQ(e.status(), 1);
+  }
+}
+
+// a stop signal's check throws in the parent: every running child is killed and reaped
+TEST(ProcessPool, ACheckThatThrowsStopsAndReapsEveryChild) {
+  int calls = 0;
+  const auto check = [&calls] {
+    if (++calls > 3) throw std::runtime_error("stop");
+  };
+  const auto sleeper = [](size_t) -> std::string {
+    ::sleep(30);  // killed long before
+    return "late";
+  };
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(RunJobs(4, 2, sleeper, {}, {}, check), std::runtime_error);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  // no child left to wait for: every one was reaped
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);
+  EXPECT_EQ(errno, ECHILD);
+  // serially the check comes before each job
+  calls = 0;
+  size_t ran = 0;
+  EXPECT_THROW(RunJobs(9, 1, [&ran](size_t) { return std::to_string(++ran); }, {}, {}, check),
+               std::runtime_error);
+  EXPECT_EQ(ran, 3u);
 }
 
 }  // namespace

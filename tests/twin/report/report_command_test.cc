@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,9 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "tests/spawn_program.h"
 #include "tests/twin/crossing_scenario.h"
-#include "twin/scenario/scenario.h"
 #include "tests/twin/twin_cli_runner.h"
+#include "twin/scenario/scenario.h"
 
 namespace ddp::twin {
 namespace {
@@ -266,6 +268,53 @@ TEST_F(ReportCommandTest, WithoutGnuplotItRefusesUpFrontUnlessToldNoPlots) {
   EXPECT_NE(r.err.find("--no-plots"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out / "report.md"));
   EXPECT_FALSE(fs::exists(out / "runs.json"));
+}
+
+// report created --out before checking its inputs (issue 18): a bad scenario or a name used
+// twice leaves no folder
+TEST_F(ReportCommandTest, BadInputsLeaveNoOutFolder) {
+  const fs::path out = dir_ / "out";
+  std::ofstream(dir_ / "bad.yaml") << "name: [unclosed\n";
+  const CliRun bad = RunTwin("report " + Quote(short_) + " " + Quote(dir_ / "bad.yaml") +
+                                 " --seeds 1 --out " + Quote(out),
+                             dir_);
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_FALSE(fs::exists(out));
+  const CliRun twice = RunTwin("report " + Quote(short_) + " " + Quote(scenario_) +
+                                   " --seeds 1 --out " + Quote(out),
+                               dir_);  // both are named report_crossing
+  EXPECT_EQ(twice.status, 2) << twice.err;
+  EXPECT_NE(twice.err.find(short_.string()), std::string::npos) << twice.err;
+  EXPECT_NE(twice.err.find(scenario_.string()), std::string::npos) << twice.err;
+  EXPECT_FALSE(fs::exists(out));
+  const CliRun holds = RunTwin("report " + Quote(short_) + " --seeds 1 --out " + Quote(dir_), dir_);
+  EXPECT_EQ(holds.status, 2) << holds.err;
+  EXPECT_NE(holds.err.find("--out " + dir_.string() + ": holds the scenario"), std::string::npos)
+      << holds.err;
+}
+
+// SIGTERM while the report's workers run (issue 18: it left them and the temporaries): the
+// workers are stopped and reaped, the temporaries and the --out it made are gone, exit 143
+TEST_F(ReportCommandTest, ASigtermStopsTheWorkersAndLeavesNothing) {
+  const fs::path out = dir_ / "out";
+  const fs::path err = dir_ / "stderr.txt";
+  const ddp::test::StoppedRun run = ddp::test::StopWhen(
+      {(ddp::test::BinDir() / "twin").string(), "report", scenario_.string(), "--seeds", "20",
+       "--jobs", "2", "--out", out.string()},
+      {dir_ / "stdout.txt", err, {}, false},
+      [&](pid_t pid) {
+        return !ddp::test::NamesHolding(out, ".tmp-").empty() &&
+               ddp::test::ProcessesInGroup(pid).size() >= 3;  // twin and two workers
+      },
+      SIGTERM);
+  EXPECT_TRUE(run.was_ready) << ReadAll(err);
+  EXPECT_TRUE(run.exited) << "ended by the signal, not by twin";
+  EXPECT_EQ(run.status, 143) << ReadAll(err);
+  EXPECT_TRUE(run.left.empty()) << run.left.size() << " processes left";
+  const std::string text = ReadAll(err);
+  EXPECT_EQ(text.substr(text.rfind("twin: ")),
+            "twin: stopped by SIGTERM (temporaries removed, child processes stopped)\n");
+  EXPECT_FALSE(fs::exists(out)) << "the folder it made is still there";
 }
 
 }  // namespace

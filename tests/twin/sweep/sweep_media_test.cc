@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "tests/skip_or_fail.h"
+#include "tests/spawn_program.h"
 #include "tests/test_paths.h"
 #include "tests/twin/crossing_scenario.h"
 #include "twin/io/model_paths.h"
@@ -87,9 +89,9 @@ std::string ReadAll(const fs::path& p) {
 std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
 
 int Twin(const std::string& args) {
-  const std::string cmd = Quote(ddp::test::BinDir() / "twin") + " " + args + " >/dev/null";
-  const int raw = std::system(cmd.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::vector<std::string> argv = {(ddp::test::BinDir() / "twin").string()};
+  for (std::string& w : ddp::test::SplitWords(args)) argv.push_back(std::move(w));
+  return ddp::test::RunProgram(argv);
 }
 
 TEST(SweepMediaCli, WritesClipsSheetsAndComparisonsWithUnchangedMetrics) {
@@ -159,6 +161,40 @@ TEST(SweepMediaCli, ANameThatIsAPathExits2AndWritesNothing) {
     EXPECT_EQ(e.path().filename().string().find("ESCAPED"), std::string::npos) << e.path();
   }
   EXPECT_TRUE(!fs::exists(media) || fs::is_empty(media));
+  fs::remove_all(dir);
+}
+
+// SIGTERM while a clip is encoded (issue 18: an orphaned ffmpeg finished a 188 KB temporary):
+// ffmpeg is stopped and reaped, the encoder's and the outputs' temporaries removed, exit 143
+TEST(SweepMediaCli, ASigtermStopsFfmpegAndLeavesNoTemporary) {
+  try {
+    render::ProbeGl(render::GlBackend::kEgl);
+  } catch (const render::GlUnavailable& e) {
+    DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << e.what();
+  }
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("twin_sweep_sigterm_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scenario = dir / "crossing.yaml";
+  std::ofstream(scenario) << testing::CrossingScenarioYaml("media", "8.0", "crosses");
+  const fs::path media = dir / "media";
+  const ddp::test::StoppedRun run = ddp::test::StopWhen(
+      {(ddp::test::BinDir() / "twin").string(), "sweep", scenario.string(), "--media",
+       media.string(), "--json", (dir / "all.json").string()},
+      {dir / "out.txt", dir / "err.txt", {}, false},
+      [&](pid_t pid) {
+        return !ddp::test::NamesHolding(media, ".tmp-").empty() &&
+               ddp::test::ProcessesInGroup(pid).size() >= 2;  // twin and its ffmpeg
+      },
+      SIGTERM);
+  EXPECT_TRUE(run.was_ready) << ReadAll(dir / "err.txt");
+  EXPECT_TRUE(run.exited) << "ended by the signal, not by twin";
+  EXPECT_EQ(run.status, 143) << ReadAll(dir / "err.txt");
+  EXPECT_TRUE(run.left.empty()) << run.left.size() << " processes left";
+  EXPECT_TRUE(ddp::test::NamesHolding(media, ".tmp-").empty());
+  EXPECT_TRUE(ddp::test::NamesHolding(dir, ".tmp-").empty());
+  EXPECT_FALSE(fs::exists(dir / "all.json"));
   fs::remove_all(dir);
 }
 
