@@ -76,36 +76,19 @@ OutputFiles::~OutputFiles() {
 }
 
 void OutputFiles::Add(const std::string& option, const fs::path& path) {
-  Output out;
-  out.option = option;
-  out.path = path;
-  Register(std::move(out));
+  Register(option, path, Kind::kFile);
 }
 
 void OutputFiles::AddWrittenElsewhere(const std::string& option, const fs::path& path) {
-  Output out;
-  out.option = option;
-  out.path = path;
-  out.elsewhere = true;
-  Register(std::move(out));
+  Register(option, path, Kind::kElsewhere);
 }
 
 void OutputFiles::AddDirectory(const std::string& option, const fs::path& path) {
-  Output out;
-  out.option = option;
-  out.path = path;
-  out.directory = true;
-  out.staged = true;
-  Register(std::move(out));
+  Register(option, path, Kind::kStaged);
 }
 
 void OutputFiles::Container(const std::string& option, const fs::path& path) {
-  Output out;
-  out.option = option;
-  out.path = path;
-  out.directory = true;
-  out.container = true;
-  Register(std::move(out));
+  Register(option, path, Kind::kContainer);
 }
 
 void OutputFiles::AddInput(const std::string& what, const fs::path& path) {
@@ -130,15 +113,19 @@ void OutputFiles::CheckAgainstInput(const Output& out, const Input& in) const {
 }
 
 void OutputFiles::Reserve(const std::string& option, const fs::path& path, bool directory) {
+  Register(option, path, directory ? Kind::kReservedDirectory : Kind::kReservedFile);
+}
+
+void OutputFiles::Register(const std::string& option, const fs::path& path, Kind kind) {
   Output out;
   out.option = option;
   out.path = path;
-  out.directory = directory;
-  out.external = true;
-  Register(std::move(out));
-}
-
-void OutputFiles::Register(Output out) {
+  out.directory =
+      kind == Kind::kStaged || kind == Kind::kContainer || kind == Kind::kReservedDirectory;
+  out.external = kind == Kind::kReservedFile || kind == Kind::kReservedDirectory;
+  out.elsewhere = kind == Kind::kElsewhere;
+  out.staged = kind == Kind::kStaged;
+  out.container = kind == Kind::kContainer;
   const std::string name = Named(out.option, out.path);
   if (out.path.empty()) throw OutputPathError(out.option + ": no path given");
   if (!out.directory && !out.path.has_filename()) {
@@ -295,7 +282,8 @@ void OutputFiles::PlaceOne(Output& out) {
   const fs::file_status st = fs::symlink_status(out.resolved, ec);
   if (fs::exists(st) && fs::is_directory(st) != out.staged) {
     // changed kind since Register (a file output's target became a folder): never replaced
-    throw OutputWriteError(name + ": is no longer a " + (out.staged ? "directory" : "regular file"));
+    throw OutputWriteError(name + ": is no longer a " +
+                           (out.staged ? "directory" : "regular file"));
   }
   if (fs::exists(st)) {
     // keep what it replaces: a hard link leaves the target in place until the rename

@@ -136,7 +136,9 @@ class OutputFiles final {
     std::filesystem::path path;
     std::filesystem::path resolved;
   };
-  void Register(Output out);
+  // What a registration is: the public Add*, Container and Reserve, one each.
+  enum class Kind { kFile, kElsewhere, kStaged, kContainer, kReservedFile, kReservedDirectory };
+  void Register(const std::string& option, const std::filesystem::path& path, Kind kind);
   void CheckAgainstInput(const Output& out, const Input& in) const;
   void PlaceOne(Output& out);
   std::string PutBack() noexcept;

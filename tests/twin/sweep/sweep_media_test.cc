@@ -8,8 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -94,18 +94,32 @@ int Twin(const std::string& args) {
   return ddp::test::RunProgram(argv);
 }
 
-TEST(SweepMediaCli, WritesClipsSheetsAndComparisonsWithUnchangedMetrics) {
+// Why EGL cannot render here ("" if it can).
+std::string NoEglReason() {
   try {
     render::ProbeGl(render::GlBackend::kEgl);
   } catch (const render::GlUnavailable& e) {
-    DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << e.what();
+    return e.what();
   }
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("twin_sweep_media_" + std::to_string(::getpid()));
+  return "";
+}
+
+// A fresh folder of the test's own holding crossing.yaml, `duration` s long.
+fs::path FolderWithScenario(const std::string& name, const std::string& duration) {
+  const fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  std::ofstream(dir / "crossing.yaml")
+      << testing::CrossingScenarioYaml("media", duration, "crosses");
+  return dir;
+}
+
+TEST(SweepMediaCli, WritesClipsSheetsAndComparisonsWithUnchangedMetrics) {
+  if (const std::string no = NoEglReason(); !no.empty()) {
+    DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << no;
+  }
+  const fs::path dir = FolderWithScenario("twin_sweep_media", "1.0");
   const fs::path scenario = dir / "crossing.yaml";
-  std::ofstream(scenario) << testing::CrossingScenarioYaml("media", "1.0", "crosses");
 
   ASSERT_EQ(Twin("sweep " + Quote(scenario) + " --json " + Quote(dir / "plain.json")), 0);
   ASSERT_EQ(Twin("sweep " + Quote(scenario) + " --json " + Quote(dir / "media.json") + " --media " +
@@ -167,17 +181,11 @@ TEST(SweepMediaCli, ANameThatIsAPathExits2AndWritesNothing) {
 // SIGTERM while a clip is encoded (issue 18: an orphaned ffmpeg finished a 188 KB temporary):
 // ffmpeg is stopped and reaped, the encoder's and the outputs' temporaries removed, exit 143
 TEST(SweepMediaCli, ASigtermStopsFfmpegAndLeavesNoTemporary) {
-  try {
-    render::ProbeGl(render::GlBackend::kEgl);
-  } catch (const render::GlUnavailable& e) {
-    DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << e.what();
+  if (const std::string no = NoEglReason(); !no.empty()) {
+    DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << no;
   }
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("twin_sweep_sigterm_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = FolderWithScenario("twin_sweep_sigterm", "8.0");
   const fs::path scenario = dir / "crossing.yaml";
-  std::ofstream(scenario) << testing::CrossingScenarioYaml("media", "8.0", "crosses");
   const fs::path media = dir / "media";
   const ddp::test::StoppedRun run = ddp::test::StopWhen(
       {(ddp::test::BinDir() / "twin").string(), "sweep", scenario.string(), "--media",
