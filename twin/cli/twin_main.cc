@@ -14,10 +14,11 @@
 // option, or the --bridge that cannot be opened or does not answer), found before the run;
 // 3 the link to the car was lost during the run (the car was told to brake; the metrics are
 // still written); 4 the physics went unstable (one line with the simulated time; nothing is
-// written); 70 an internal error, a bug in ddplan (planner/io/exit_status.h); 128 + N `run`
-// was stopped by signal N (SIGINT, SIGTERM, SIGHUP, SIGQUIT: 130, 143, 129, 131; the car was
-// told to brake; the metrics are still written). Outputs (--json, --log) are written all or
-// nothing (twin/io/output_files.h).
+// written); 70 an internal error, a bug in ddplan (planner/io/exit_status.h); 128 + N the
+// command was stopped by signal N (SIGINT, SIGTERM, SIGHUP, SIGQUIT: 130, 143, 129, 131; `run`:
+// the car was told to brake, the metrics are still written; `sweep`, `report`: temporaries
+// removed, child processes stopped, nothing written). Outputs are written all or nothing and
+// never onto an input (twin/io/output_files.h); `report` gives the same status with any --jobs.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
