@@ -106,7 +106,7 @@ std::string NoEglReason() {
 
 // A fresh folder of the test's own holding crossing.yaml, `duration` s long.
 fs::path FolderWithScenario(const std::string& name, const std::string& duration) {
-  const fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
+  fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "crossing.yaml")
