@@ -1,35 +1,34 @@
 #pragma once
 
 /// @file
-/// Numbers read from a command line: every option parsed from text must be a finite number
-/// (CLI11's own Range lets "nan" through, since every comparison with NaN is false, and
-/// std::strtod reads "nan", "inf" and "infinity"). Header-only so that `plan` and `twin` use
-/// the same check; needs CLI11, which only the executables link.
+/// Numbers read from a command line, one way for every numeric option of `plan` and `twin`:
+/// plain decimal like the YAML's (planner/core/plain_number.h) — no hexadecimal (`--margin
+/// 0x10` is not 16 m), no spaces around it, no empty value read as "not given", no NaN or
+/// infinity (CLI11's own Range lets "nan" through, since every comparison with NaN is false)
+/// — and within the option's range, checked on the text before CLI11 converts it (so `--seed
+/// -1` is refused instead of wrapping to 2^64 − 1). Header-only so that `plan` and `twin` use
+/// the same checks; needs CLI11, which only the executables link (the twin library parses its
+/// own option strings with planner::ParsePlainNumber directly).
 
 #include <CLI/CLI.hpp>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include <cstdint>
 #include <optional>
 #include <sstream>
 #include <string>
 
+#include "planner/core/escape_control.h"
+#include "planner/core/plain_number.h"
+
 namespace ddp::planner {
 
-/// The whole of `text` as a finite double, or nothing ("nan", "inf", "1e999", "2x", "").
+/// The whole of `text` as a finite plain-decimal double, or nothing ("nan", "inf", "1e999",
+/// "2x", "", "0x10", " 1").
 inline std::optional<double> ParseFiniteDouble(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x)) {
-    return std::nullopt;
-  }
-  return x;
+  return ParsePlainNumber(text);
 }
 
-/// A CLI11 check: a finite number in [lo, hi]. CLI11 puts the option's name in front of the
-/// message ("--probability-floor: must be a finite number in [0, 1], got nan").
+/// A CLI11 check: a finite plain-decimal number in [lo, hi]. CLI11 puts the option's name in
+/// front of the message ("--probability-floor: must be a finite number in [0, 1], got nan").
 inline CLI::Validator FiniteRange(double lo, double hi) {
   std::ostringstream range;
   range << "[" << lo << ", " << hi << "]";
@@ -38,11 +37,26 @@ inline CLI::Validator FiniteRange(double lo, double hi) {
       [lo, hi, desc](std::string& text) -> std::string {
         const std::optional<double> x = ParseFiniteDouble(text);
         if (!x || *x < lo || *x > hi) {
-          return "must be a finite number in " + desc + ", got " + text;
+          return "must be a finite number in " + desc + ", got '" + EscapeControl(text) + "'";
         }
         return {};
       },
       "FINITE in " + desc, "FiniteRange");
+}
+
+/// A CLI11 check: a whole plain-decimal number in lo..hi ("--seed: must be a whole number in
+/// 0..9223372036854775807, got '-1'").
+inline CLI::Validator WholeRange(std::int64_t lo, std::int64_t hi) {
+  const std::string desc = std::to_string(lo) + ".." + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, desc](std::string& text) -> std::string {
+        const std::optional<std::int64_t> x = ParsePlainInteger(text);
+        if (!x || *x < lo || *x > hi) {
+          return "must be a whole number in " + desc + ", got '" + EscapeControl(text) + "'";
+        }
+        return {};
+      },
+      "WHOLE in " + desc, "WholeRange");
 }
 
 }  // namespace ddp::planner

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "planner/core/plain_number.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
 
@@ -32,10 +33,9 @@ auto Named(const char* option, const std::string& value, F parse) {
 }
 
 double ParseFps(const std::string& text) {
-  char* end = nullptr;
-  const double fps = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(fps) || fps <= 0.0 ||
-      fps > 240.0) {
+  const std::optional<double> v = planner::ParsePlainNumber(text);  // as every option's number
+  const double fps = v.value_or(0.0);
+  if (fps <= 0.0 || fps > 240.0) {
     throw InputError("--fps '" + text + "': expected a number in (0, 240]");
   }
   return fps;

@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -12,40 +11,11 @@
 #include <utility>
 #include <vector>
 
+#include "planner/core/plain_number.h"
 #include "twin/io/yaml_document.h"
 
 namespace ddp::twin {
 namespace {
-
-// Plain decimal: [sign] (digits [. digits*] | . digits) [(e|E) [sign] digits], where the whole
-// part has no leading zero (YAML 1.1 readers take 010 as octal 8; the author may have meant
-// either). Rejects 0x10 (strtod reads it as 16), 0o10, 0b1, .inf, .nan, 1_000.
-bool IsDecimal(const std::string& s, bool whole_only) {
-  size_t i = 0;
-  const size_t n = s.size();
-  auto digits = [&] {
-    const size_t start = i;
-    while (i < n && s[i] >= '0' && s[i] <= '9') ++i;
-    return i - start;
-  };
-  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-  const size_t whole_start = i;
-  const size_t whole = digits();
-  if (whole > 1 && s[whole_start] == '0') return false;
-  if (whole_only) return whole > 0 && i == n;
-  size_t fraction = 0;
-  if (i < n && s[i] == '.') {
-    ++i;
-    fraction = digits();
-  }
-  if (whole == 0 && fraction == 0) return false;
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-    if (digits() == 0) return false;
-  }
-  return i == n;
-}
 
 // Why a scalar that is not plain decimal was refused, for the message.
 std::string NotDecimalHint(const std::string& s) {
@@ -105,42 +75,20 @@ class TreeCheck {
 
 }  // namespace
 
-std::string EscapeControl(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (u < 0x20 || u == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 std::string ReadTextFile(const std::filesystem::path& file, std::uintmax_t max_bytes) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(EscapeControl(file.string() + ": cannot read the file"));
+  if (!in) throw InputError(planner::ShownName(file.string()) + ": cannot read the file");
   std::string text;
   char buf[65536];
   // read in blocks, never more than one block past the limit: /dev/zero ends here too
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<size_t>(in.gcount()));
     if (text.size() > max_bytes) {
-      throw InputError(
-          EscapeControl(file.string() + ": larger than " + std::to_string(max_bytes) + " bytes"));
+      throw InputError(planner::ShownName(file.string()) + ": larger than " +
+                       std::to_string(max_bytes) + " bytes");
     }
   }
-  if (in.bad()) throw InputError(EscapeControl(file.string() + ": cannot read the file"));
+  if (in.bad()) throw InputError(planner::ShownName(file.string()) + ": cannot read the file");
   return text;
 }
 
@@ -176,7 +124,9 @@ YamlDocument LoadDocument(const std::string& text, const std::string& file) {
 
 }  // namespace
 
-Field Field::Parse(const std::string& text, const std::string& file) {
+Field Field::Parse(const std::string& text, const std::string& given) {
+  // text parsed without a file name (a test, a tool) still names its source in messages
+  const std::string file = planner::ShownName(given);
   auto label = std::make_shared<const std::string>(file);
   const YamlDocument doc = LoadDocument(text, file);
   if (doc.second_document) {
@@ -228,7 +178,8 @@ size_t Field::Size() const {
 double Field::Number() const {
   if (!node_.IsScalar()) Fail("expected a number");
   const std::string& s = node_.Scalar();
-  if (!IsDecimal(s, false)) Fail("expected a finite number, got '" + s + "'" + NotDecimalHint(s));
+  if (!planner::IsPlainDecimal(s, false))
+    Fail("expected a finite number, got '" + s + "'" + NotDecimalHint(s));
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
@@ -241,7 +192,8 @@ double Field::Number() const {
 std::int64_t Field::Integer() const {
   if (!node_.IsScalar()) Fail("expected a whole number");
   const std::string& s = node_.Scalar();
-  if (!IsDecimal(s, true)) Fail("expected a whole number, got '" + s + "'" + NotDecimalHint(s));
+  if (!planner::IsPlainDecimal(s, true))
+    Fail("expected a whole number, got '" + s + "'" + NotDecimalHint(s));
   errno = 0;
   char* end = nullptr;
   const long long v = std::strtoll(s.c_str(), &end, 10);
@@ -267,6 +219,14 @@ std::string Field::String() const {
 }
 
 void Field::CheckKeys(std::initializer_list<std::string_view> known) const {
+  CheckKeysImpl(known, false);
+}
+
+void Field::CheckOnlyKeys(std::initializer_list<std::string_view> known) const {
+  CheckKeysImpl(known, true);
+}
+
+void Field::CheckKeysImpl(std::initializer_list<std::string_view> known, bool strict) const {
   RequireMap();
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) Fail("keys must be plain text");
@@ -278,10 +238,15 @@ void Field::CheckKeys(std::initializer_list<std::string_view> known) const {
       const int dist = EditDistance(key, k);
       if (dist < best_distance) best_distance = dist, best = k;
     }
-    // far from every known key: someone else's annotation, which the format allows
-    if (best.empty()) continue;
-    Field(kv.second, path_.empty() ? key : path_ + "." + key, file_)
-        .Fail("unknown key '" + key + "' (did you mean '" + std::string(best) + "'?)");
+    const Field field(kv.second, path_.empty() ? key : path_ + "." + key, file_);
+    if (best.empty()) {
+      // far from every known key: someone else's annotation, which a scenario allows
+      if (!strict) continue;
+      std::string list;
+      for (const std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      field.Fail("unknown key '" + key + "' (expected one of " + list + ")");
+    }
+    field.Fail("unknown key '" + key + "' (did you mean '" + std::string(best) + "'?)");
   }
 }
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <string_view>
 
+#include "planner/core/escape_control.h"
 #include "twin/io/input_error.h"
 
 namespace ddp::twin {
@@ -31,9 +32,9 @@ inline constexpr long kMaxYamlNodes = 1'000'000;
 /// Largest YAML file Field::Load (and LoadScenario) reads, in bytes.
 inline constexpr std::uintmax_t kMaxYamlBytes = 1 << 20;
 
-/// The text with every control character (and DEL) written as an escape (\n, \t, \r, \xNN),
-/// so a message built from input stays one line.
-std::string EscapeControl(std::string_view text);
+/// The text with every control character (and DEL) written as an escape: the planner's one
+/// helper (planner/core/escape_control.h), used by every message the twin builds from input.
+using planner::EscapeControl;
 
 /// Reads at most max_bytes of a file; more is an InputError "file: larger than N bytes", an
 /// unreadable file "file: cannot read the file". Works on pipes and devices (/dev/zero).
@@ -83,6 +84,9 @@ class Field final {
   /// This must be a map; each key not in known is an error if it is within edit distance 2 of
   /// a known key ("did you mean"), and ignored otherwise.
   void CheckKeys(std::initializer_list<std::string_view> known) const;
+  /// This must be a map whose every key is in known: for files whose every key has a
+  /// meaning (models/car.yaml), an unknown key is an error ("did you mean" when one is close).
+  void CheckOnlyKeys(std::initializer_list<std::string_view> known) const;
 
   /// Dotted path of this field ("" at the root).
   const std::string& path() const { return path_; }
@@ -95,6 +99,7 @@ class Field final {
   Field(const YAML::Node& node, std::string path, std::shared_ptr<const std::string> file)
       : node_(node), path_(std::move(path)), file_(std::move(file)) {}
   void RequireMap() const;
+  void CheckKeysImpl(std::initializer_list<std::string_view> known, bool strict) const;
 
   YAML::Node node_;
   std::string path_;

@@ -71,6 +71,26 @@ TEST(YamlFieldsTest, UnknownKeysCloseToKnownOnesAreErrors) {
               HasSubstr("expected a mapping"));
 }
 
+// models/car.yaml: every key has a meaning, so even one far from every known key is refused
+TEST(YamlFieldsTest, CheckOnlyKeysRefusesEveryUnknownKey) {
+  const Field r = Field::Parse("speed: 1\nnotes: hi\n", "f.yaml");
+  EXPECT_EQ(ErrorOf([&] {
+              r.CheckOnlyKeys({"speed", "goal"});
+            }),
+            "f.yaml: notes: unknown key 'notes' (expected one of speed, goal)");
+  EXPECT_EQ(ErrorOf([&] { Field::Parse("sped: 1\n", "f.yaml").CheckOnlyKeys({"speed"}); }),
+            "f.yaml: sped: unknown key 'sped' (did you mean 'speed'?)");
+  EXPECT_EQ(ErrorOf([&] { Field::Parse("speed: 1\n", "f.yaml").CheckOnlyKeys({"speed"}); }), "");
+}
+
+// Issue #18: text parsed without a file name printed ": speed: ..." (an empty name)
+TEST(YamlFieldsTest, AnEmptyFileLabelIsShownAsSuch) {
+  EXPECT_EQ(ErrorOf([] { Field::Parse("speed: x\n", "").Get("speed").Number(); }),
+            "(no name): speed: expected a finite number, got 'x'");
+  EXPECT_THAT(ErrorOf([] { Field::Parse("a: [\n", ""); }), HasSubstr("(no name): line "));
+  EXPECT_THAT(ErrorOf([] { ReadTextFile("", 10); }), HasSubstr("(no name): cannot read"));
+}
+
 TEST(YamlFieldsTest, SyntaxErrorsGiveLineAndColumn) {
   EXPECT_THAT(ErrorOf([] { Field::Parse("a: 1\nb: [2, 3\n", "f.yaml"); }),
               HasSubstr("f.yaml: line "));
