@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "planner/core/escape_control.h"
 #include "planner/core/input_limits.h"
 #include "planner/decide/speed_planner.h"
 #include "planner/io/cli_numbers.h"
@@ -25,11 +26,15 @@
 
 namespace {
 
+using ddp::planner::EscapeControl;
 using ddp::planner::kExitBadInput;
-// The integer options: far above their defaults (64, 16), bounded so no option can make the
-// planner's work unbounded.
-constexpr int kMaxBasinCapOption = 4096;
-constexpr int kMaxProblemsOption = 4096;
+using ddp::planner::ShownName;
+// The integer options: four times their defaults (64, 16), so that the worst case the README
+// measures with both at their maximum is the worst case (4096 ran past 280 s and 1.3 GB on
+// `conflict 16 1000`; the QP work grows linearly with --max-problems, the pairing search with
+// --basin-cap).
+constexpr int kMaxBasinCapOption = 256;
+constexpr int kMaxProblemsOption = 64;
 
 // At most kMaxProblemBytes + 1 bytes, so that a larger input (or /dev/zero) is refused after
 // reading that much, with bounded memory. Empty optional: the file cannot be read.
@@ -58,7 +63,7 @@ std::string JoinNames() {
 // One line on stderr and the exit status for the exception being handled (only inside a catch).
 int ReportFailure() {
   const ddp::planner::ExitReport report = ddp::planner::ReportCurrentException();
-  std::cerr << "plan: " << report.message << "\n";
+  std::cerr << "plan: " << EscapeControl(report.message) << "\n";
   return report.status;
 }
 
@@ -79,10 +84,10 @@ int Main(int argc, char** argv) {
                  "drop futures less probable than this")
       ->check(FiniteRange(0.0, 1.0));
   app.add_option("--basin-cap", options.basins.cap, "at most this many basins per future")
-      ->check(CLI::Range(1, kMaxBasinCapOption));
+      ->check(WholeRange(1, kMaxBasinCapOption));
   app.add_option("--max-problems", options.max_problems,
                  "pairings handed to the QP, best approximate cost first")
-      ->check(CLI::Range(1, kMaxProblemsOption));
+      ->check(WholeRange(1, kMaxProblemsOption));
   app.add_flag("--compact", compact, "print the plan on one line");
   try {
     app.parse(argc, argv);
@@ -90,7 +95,7 @@ int Main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // one line naming the option (CLI11's own exit() adds a second: "Run with --help ...")
-    std::cerr << "plan: " << e.what() << "\n";
+    std::cerr << "plan: " << EscapeControl(e.what()) << "\n";
     return kExitBadInput;
   }
   options.pairing = pairing == "exhaustive" ? PlannerOptions::Pairing::kExhaustive
@@ -98,14 +103,14 @@ int Main(int argc, char** argv) {
 
   const std::optional<std::string> text = ReadBounded(path);
   if (!text) {
-    std::cerr << "plan: " << path << ": cannot open file\n";
+    std::cerr << "plan: " << ShownName(path) << ": cannot open file\n";
     return kExitBadInput;
   }
   PlanningProblem problem;
   try {
     problem = ParseProblem(*text);
   } catch (const ProblemError& e) {
-    std::cerr << "plan: " << path << ": " << e.what() << "\n";
+    std::cerr << "plan: " << ShownName(path) << ": " << EscapeControl(e.what()) << "\n";
     return kExitBadInput;
   }
   try {

@@ -1,9 +1,14 @@
 #include "planner/io/problem_json.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdio>
+#include <initializer_list>
+#include <set>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "planner/core/input_limits.h"
 
@@ -17,6 +22,19 @@ std::string At(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 std::string At(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+// Every key of an object must be one the format knows: a misspelt "probabilty" would
+// otherwise be dropped silently (and the future's probability reported missing, or worse, an
+// optional "weigths" block ignored). As strict as the twin's YAML.
+void OnlyKeys(const json& obj, const std::string& path,
+              std::initializer_list<std::string_view> known) {
+  for (const auto& [key, value] : obj.items()) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string list;
+    for (const std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+    throw ProblemError(At(path, key), "unknown key (expected one of " + list + ")");
+  }
+}
 
 const json& Require(const json& obj, const std::string& path, const std::string& key) {
   if (!obj.contains(key)) throw ProblemError(At(path, key), "missing");
@@ -72,6 +90,7 @@ StObstacle ObstacleFromJson(const json& o, const std::string& path) {
     throw ProblemError(path, "is either a rectangle {t0, t1, s_lo, s_hi} or a band {samples}");
   }
   if (band) {
+    OnlyKeys(o, path, {"agent", "samples"});
     const json& samples = o.at("samples");
     const std::string sp = At(path, "samples");
     if (!samples.is_array() || samples.empty()) {
@@ -89,6 +108,7 @@ StObstacle ObstacleFromJson(const json& o, const std::string& path) {
     return out;
   }
   if (!rect) throw ProblemError(path, "needs t0, t1, s_lo, s_hi or samples");
+  OnlyKeys(o, path, {"agent", "t0", "t1", "s_lo", "s_hi"});
   const double t0 = RequireNumber(o, path, "t0");
   const double t1 = RequireNumber(o, path, "t1");
   const double s_lo = RequireNumber(o, path, "s_lo");
@@ -121,8 +141,65 @@ std::string DocumentPath(const json& doc, const std::string& field) {
   return obstacle + "." + m;
 }
 
+// The parser callback that refuses a key given twice in one object (nlohmann keeps the last
+// silently), naming its path: it follows the document as the parser reads it, one frame per
+// open object or array.
+class DuplicateKeyCheck {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, const json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        Count();
+        frames_.push_back({event == json::parse_event_t::object_start, {}, {}, 0});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!frames_.empty()) frames_.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        Frame& top = frames_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second) {
+          throw ProblemError(At(Path(frames_.size() - 1), top.key), "key given twice");
+        }
+        break;
+      }
+      case json::parse_event_t::value:
+        Count();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;  // the key being read (object)
+    size_t next = 0;  // index of the next element (array)
+  };
+
+  // an element of an array: the array's next index
+  void Count() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().next;
+  }
+
+  // the path of the value frames_[n] stands for
+  std::string Path(size_t n) const {
+    std::string path;
+    for (size_t i = 0; i < n; ++i) {
+      path = frames_[i].object ? At(path, frames_[i].key) : At(path, frames_[i].next - 1);
+    }
+    return path;
+  }
+
+  std::vector<Frame> frames_;
+};
+
 PlanningProblem Convert(const json& doc) {
   if (!doc.is_object()) throw ProblemError("(document)", "must be a JSON object");
+  OnlyKeys(doc, "", {"dt", "steps", "ego", "limits", "weights", "planner", "decision", "futures"});
   PlanningProblem p;
   p.horizon.dt = RequireNumber(doc, "", "dt");
   const json& steps = Require(doc, "", "steps");
@@ -135,11 +212,13 @@ PlanningProblem Convert(const json& doc) {
   p.horizon.steps = static_cast<int>(n);
 
   const json& ego = RequireObject(doc, "", "ego");
+  OnlyKeys(ego, "ego", {"s", "v", "a"});
   p.ego.s = RequireNumber(ego, "ego", "s");
   p.ego.v = RequireNumber(ego, "ego", "v");
   p.ego.a = RequireNumber(ego, "ego", "a");
 
   const json& lim = RequireObject(doc, "", "limits");
+  OnlyKeys(lim, "limits", {"v_max", "a_min", "a_max", "j_min", "j_max"});
   p.limits.v_max = RequireNumber(lim, "limits", "v_max");
   p.limits.a_min = RequireNumber(lim, "limits", "a_min");
   p.limits.a_max = RequireNumber(lim, "limits", "a_max");
@@ -149,6 +228,7 @@ PlanningProblem Convert(const json& doc) {
   p.weights = DefaultWeights();
   if (doc.contains("weights")) {
     const json& w = RequireObject(doc, "", "weights");
+    OnlyKeys(w, "weights", {"v_ref", "w_v", "w_a", "w_j", "w_s"});
     p.weights.v_ref = OptionalNumber(w, "weights", "v_ref", p.weights.v_ref);
     p.weights.w_v = OptionalNumber(w, "weights", "w_v", p.weights.w_v);
     p.weights.w_a = OptionalNumber(w, "weights", "w_a", p.weights.w_a);
@@ -166,9 +246,11 @@ PlanningProblem Convert(const json& doc) {
     const json& mode = Require(d, "decision", "mode");
     if (!mode.is_string()) throw ProblemError("decision.mode", "must be a string");
     if (mode == "search") {
+      OnlyKeys(d, "decision", {"mode", "reveal_time"});  // a t_d would be ignored
       p.decision.mode = DecisionConfig::Mode::kSearch;
       p.decision.reveal_time = OptionalNumber(d, "decision", "reveal_time", p.decision.reveal_time);
     } else if (mode == "fixed") {
+      OnlyKeys(d, "decision", {"mode", "t_d"});
       p.decision.mode = DecisionConfig::Mode::kFixed;
       p.decision.t_d = RequireNumber(d, "decision", "t_d");
     } else {
@@ -185,10 +267,17 @@ PlanningProblem Convert(const json& doc) {
     const std::string fp = At("futures", i);
     const json& f = futures[i];
     if (!f.is_object()) throw ProblemError(fp, "must be an object");
+    OnlyKeys(f, fp, {"name", "probability", "obstacles"});
     Future fut;
     const json& name = Require(f, fp, "name");
     if (!name.is_string()) throw ProblemError(At(fp, "name"), "must be a string");
     fut.name = name.get<std::string>();
+    // the plan's branches are named by their futures: two of one name could not be told apart
+    for (const Future& earlier : p.futures) {
+      if (earlier.name == fut.name) {
+        throw ProblemError(At(fp, "name"), "future '" + fut.name + "' is named twice");
+      }
+    }
     fut.probability = RequireNumber(f, fp, "probability");
     if (f.contains("obstacles")) {
       const json& obs = f.at("obstacles");
@@ -253,7 +342,7 @@ PlanningProblem ParseProblem(std::string_view text) {
   CheckProblemTextSize(text);
   json doc;
   try {
-    doc = json::parse(text);
+    doc = json::parse(text, DuplicateKeyCheck());
   } catch (const json::exception& e) {
     // parse_error, and out_of_range for numbers that overflow a double (1e999)
     throw ProblemError("(document)", std::string("not valid JSON: ") + e.what());

@@ -172,10 +172,64 @@ TEST(PlanCliTest, OptionsRejectNanAndInfinityNamingTheOption) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   EXPECT_EQ(RunPlan(kGood, "--probability-floor 0").status, 0);
-  EXPECT_EQ(RunPlan(kGood, "--basin-cap 4096").status, 0);
-  const CliRun cap = RunPlan(kGood, "--basin-cap 4097");
-  EXPECT_EQ(cap.status, 2);
-  EXPECT_NE(cap.err.find("--basin-cap"), std::string::npos) << cap.err;
+  EXPECT_EQ(RunPlan(kGood, "--basin-cap 256 --max-problems 64").status, 0);
+}
+
+// Issue #18: --basin-cap 4096 ran past 280 s and 1.3 GB, --max-problems 256 47 s, beyond the
+// README's worst case; both are capped at four times their defaults.
+TEST(PlanCliTest, IntegerOptionsAreCappedSoTheDocumentedWorstCaseHolds) {
+  for (const char* bad : {"--basin-cap 257", "--basin-cap 4096", "--max-problems 65",
+                          "--max-problems 256", "--basin-cap 0"}) {
+    const CliRun r = RunPlan(kGood, bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    const std::string option = std::string(bad).substr(0, std::string(bad).find(' '));
+    EXPECT_NE(r.err.find(option + ": must be a whole number in 1.."), std::string::npos) << r.err;
+  }
+}
+
+// Issue #18: numbers on the command line are plain decimal like the YAML's: "0x10" was 16,
+// " 0.5" and "0.5 " were read, "" was "not given".
+TEST(PlanCliTest, OptionNumbersArePlainDecimal) {
+  for (const char* bad : {"0x1", "' 0.5'", "'0.5 '", "1e-400", "+0x0"}) {
+    const CliRun r = RunPlan(kGood, std::string("--probability-floor ") + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--probability-floor: must be a finite number in [0, 1]"),
+              std::string::npos)
+        << r.err;
+  }
+  // an empty value is an error naming the option (CLI11's own "1 required ... missing")
+  const CliRun empty = RunPlan(kGood, "--probability-floor ''");
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_NE(empty.err.find("--probability-floor"), std::string::npos) << empty.err;
+  for (const char* bad : {"0x10", "' 8'", "''", "8.0", "1e1", "-1", "010"}) {
+    const CliRun r = RunPlan(kGood, std::string("--basin-cap ") + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--basin-cap"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(RunPlan(kGood, "--probability-floor .5e-2 --basin-cap 8").status, 0);
+}
+
+// Issue #18: a file name with control characters is shown escaped, so the message stays one
+// line and cannot write terminal escapes; so is the JSON's own text.
+TEST(PlanCliTest, NamesInMessagesAreEscaped) {
+  const std::string err = ::testing::TempDir() + "/plan_cli_escape_" + std::to_string(::getpid());
+  // the raw ESC and newline inside sh's single quotes reach `plan` as they are
+  const std::string cmd = (ddp::test::BinDir() / "plan").string() +
+                          " '/nonexistent/\033[31mred\nx.json' >/dev/null 2>" + err;
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  std::stringstream se;
+  se << std::ifstream(err).rdbuf();
+  EXPECT_EQ(se.str(), "plan: /nonexistent/\\x1b[31mred\\nx.json: cannot open file\n");
+  nlohmann::json p = Good();
+  p["futures"][0]["name"] = "a\033b";
+  p["futures"][1]["name"] = "a\033b";
+  const CliRun r = RunPlan(p.dump());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("futures[1].name: future 'a\\x1bb' is named twice"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find('\033'), std::string::npos) << r.err;
 }
 
 // The library's field paths are mapped back to the document's for both obstacle forms.
@@ -218,8 +272,11 @@ TEST(PlanCliTest, NestingDepthIsLimitedBeforeParsing) {
     p["extra"] = deep;
     return p.dump();
   };
+  // within the depth limit the document is parsed: what stops it is the key "extra", which
+  // the format does not know (issue #18), not the nesting
   const CliRun ok = RunPlan(nested(kMaxJsonDepth - 1));
-  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(ok.status, 2);
+  EXPECT_NE(ok.err.find(": extra: unknown key"), std::string::npos) << ok.err;
   const CliRun deep = RunPlan(nested(kMaxJsonDepth));
   EXPECT_EQ(deep.status, 2);
   EXPECT_NE(deep.err.find("kMaxJsonDepth"), std::string::npos) << deep.err;

@@ -3,7 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <utility>
+
+#include "tests/test_paths.h"
 
 // The parser's contract (FORMATS.md §1, README "The planner CLI"): every field read into
 // its place, the documented defaults, and each error naming the field by its JSON path. What
@@ -218,6 +224,98 @@ TEST(ProblemJsonTest, TheDepthScanSkipsStrings) {
   json p = Minimal();
   p["futures"][0]["name"] = deep;
   EXPECT_EQ(ParseProblem(p.dump()).futures[0].name, deep);
+}
+
+// The field ParseProblem rejects a document's text for.
+std::string FieldOfText(const std::string& text) {
+  std::string field = "(accepted)";
+  try {
+    ParseProblem(text);
+  } catch (const ProblemError& e) {
+    field = e.field() + ": " + e.reason();
+  }
+  return field;
+}
+
+// Issue #18: plan's JSON as strict as the twin's YAML. nlohmann keeps the last of two equal
+// keys silently ("dt": 0.1, "dt": 5 planned with 5).
+TEST(ProblemJsonTest, AKeyGivenTwiceIsRefusedWithItsPath) {
+  const std::string m = Minimal().dump();
+  EXPECT_EQ(FieldOfText(m), "(accepted)");
+  EXPECT_EQ(FieldOfText(R"({"dt": 0.1, "dt": 5})"), "dt: key given twice");
+  std::string text = m;
+  text.replace(text.find("\"ego\":{"), 7, R"("ego":{"v":1,)");
+  EXPECT_EQ(FieldOfText(text), "ego.v: key given twice");
+  text = m;
+  text.replace(text.find("\"name\":\"only\""), 13, R"("name":"only","name":"x")");
+  EXPECT_EQ(FieldOfText(text), "futures[0].name: key given twice");
+  json p = Full();
+  text = p.dump();
+  // the second future's second obstacle: a band given its samples twice
+  text.replace(text.find("{\"samples\""), 1, R"({"samples":[],)");
+  EXPECT_EQ(FieldOfText(text), "futures[1].obstacles[1].samples: key given twice");
+  // keys in different objects, and inside strings, are no repeat
+  p = Minimal();
+  p["futures"][0]["name"] = R"({"dt": 1, "dt": 2})";
+  EXPECT_EQ(FieldOfText(p.dump()), "(accepted)");
+}
+
+TEST(ProblemJsonTest, UnknownKeysAreRefusedWithTheirPath) {
+  // (the document, where the stray key goes): the error names that place
+  const std::pair<json, const char*> cases[] = {
+      {Minimal(), "/weigths"},
+      {Minimal(), "/ego/x"},
+      {Minimal(), "/limits/x"},
+      {Full(), "/weights/w_q"},
+      {Minimal(), "/futures/0/probabilty"},
+      {Full(), "/futures/1/obstacles/0/samples_"},
+      {Full(), "/futures/1/obstacles/1/t_0"},
+      // a decision key of the other mode would be ignored: refused
+      {Full(), "/decision/reveal_time"},
+  };
+  for (const auto& [doc, where] : cases) {
+    json p = doc;
+    p[json::json_pointer(where)] = 1.0;
+    std::string field = std::string(where).substr(1);
+    for (size_t at; (at = field.find('/')) != std::string::npos;) field[at] = '.';
+    // json_pointer's "/futures/0" is "futures[0]" in the messages
+    for (const char* i : {"0", "1"}) {
+      const std::string from = std::string("futures.") + i, to = std::string("futures[") + i + "]";
+      if (field.rfind(from, 0) == 0) field.replace(0, from.size(), to);
+      const std::string obs = std::string(".obstacles.") + i;
+      if (const size_t at = field.find(obs); at != std::string::npos) {
+        field.replace(at, obs.size(), std::string(".obstacles[") + i + "]");
+      }
+    }
+    EXPECT_EQ(FieldOf(p), field) << where;
+  }
+  json p = Minimal();
+  p["decision"] = {{"mode", "search"}, {"t_d", 1.0}};
+  EXPECT_EQ(FieldOf(p), "decision.t_d");
+}
+
+// The strict reading refuses nothing a shipped problem holds.
+TEST(ProblemJsonTest, EveryShippedProblemStillParses) {
+  int n = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(ddp::test::SourceDir() / "models/problems")) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream in(e.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(FieldOfText(text), "(accepted)") << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 1);
+}
+
+TEST(ProblemJsonTest, TwoFuturesOfOneNameAreRefused) {
+  json p = Full();
+  p["futures"][1]["name"] = "walks_on";
+  EXPECT_EQ(FieldOf(p), "futures[1].name");
+  // one agent may block the path more than once in a future: its name repeats legitimately
+  p = Full();
+  p["futures"][1]["obstacles"][1]["agent"] = "ped";
+  EXPECT_EQ(FieldOf(p), "(accepted)");
 }
 
 }  // namespace
