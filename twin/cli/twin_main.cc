@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -48,6 +49,7 @@
 #include "twin/render/mp4_encoder.h"
 #include "twin/report/report_command.h"
 #include "twin/scenario/scenario.h"
+#include "twin/scenario/scenario_limits.h"
 #include "twin/scenario/truth_text.h"
 #include "twin/sweep/sweep.h"
 #include "twin/sweep/sweep_media.h"
@@ -176,9 +178,10 @@ int Report(const std::string& message, int status) {
 std::optional<double> ParseMargin(const CLI::Option* given, const std::string& text) {
   if (!*given) return std::nullopt;
   const std::optional<double> v = planner::ParseFiniteDouble(text);  // no NaN, inf, units, ""
-  if (!v || *v < 0.0) {
+  if (!v || *v < 0.0 || *v > twin::scenario_limits::kMaxMargin) {
     throw twin::InputError("--margin" + (text.empty() ? "" : " " + text) +
-                           ": must be a finite number >= 0 (m)");
+                           ": must be a number in [0, " +
+                           twin::FormatGeneral(twin::scenario_limits::kMaxMargin) + "] (m)");
   }
   return v;
 }
@@ -351,7 +354,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   run->add_option("SCENARIO", a.file, "scenario YAML (models/FORMATS.md §3)")->required();
   run->add_option("--planner", a.planner_name, PlannerChoices());
   run->add_option("--truth", a.truths, "AGENT=FUTURE: which future the agent really follows");
-  a.seed_opt = run->add_option("--seed", a.seed_value, "seed of the observation noise");
+  a.seed_opt = run->add_option("--seed", a.seed_value, "seed of the observation noise")
+                   ->check(planner::WholeRange(0, INT64_MAX));  // as the YAML's seed: no -1
   run->add_option("--json", a.json_out, "write the run metrics (models/FORMATS.md §4) to FILE");
   run->add_option("--log", a.log_out, "write every cycle's plan as JSON lines to FILE");
   run->add_option("--solver", solver, "QP backend");

@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include "planner/core/plain_number.h"
+#include "twin/io/number_format.h"
 #include "twin/report/claims.h"
 #include "twin/io/model_paths.h"
 #include "twin/io/output_files.h"
@@ -20,6 +24,7 @@
 #include "twin/report/report_case.h"
 #include "twin/report/robustness.h"
 #include "twin/scenario/scenario.h"
+#include "twin/scenario/scenario_limits.h"
 #include "twin/io/shard_spec.h"
 
 namespace ddp::twin {
@@ -29,6 +34,14 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kMaxSeeds = 1000;
+// --jobs: at most this many per core. More processes than cores only share them (and each
+// holds a MuJoCo model and a planner); a few per core still hides a run's start-up.
+constexpr int kMaxJobsPerCore = 4;
+// The perturbation levels' ranges (README "The claims report"). Each perturbed scenario must
+// also stay within the scenario limits (CheckLevelsFor), which depend on the scenario.
+constexpr double kMaxNoiseFactor = 50.0;  // × the scenario's noise (or 0.02): 1 m from 0.02
+constexpr double kMaxSpeedFactor = 5.0;   // × the truth's speed
+constexpr double kMaxLatency = 1.0;       // s of VESC actuation latency
 
 [[noreturn]] void Bad(const std::string& option, const std::string& value, const std::string& why) {
   throw ReportUsageError(option + ": '" + value + "': " + why);
@@ -38,30 +51,30 @@ int WholeNumber(const std::string& option, const std::string& text, int lo, int 
   const std::string why =
       "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
   if (text.empty()) throw ReportUsageError(option + ": required; " + why);
-  if (text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) {
-    Bad(option, text, why);
-  }
-  const int v = std::stoi(text);
-  if (v < lo || v > hi) Bad(option, text, why);
-  return v;
+  const std::optional<std::int64_t> v = planner::ParsePlainInteger(text);  // plain decimal
+  if (!v || *v < lo || *v > hi) Bad(option, text, why);
+  return static_cast<int>(*v);
 }
 
-// "a,b,c" of finite numbers each passing `ok`, or "none" for no levels.
-std::vector<double> Levels(const std::string& option, const std::string& text, bool (*ok)(double),
-                           const std::string& rule) {
+// "a,b,c" of plain decimal numbers each in [lo, hi] (or (lo, hi] when open_lo), or "none" for
+// no levels.
+std::vector<double> Levels(const std::string& option, const std::string& text, double lo, double hi,
+                           bool open_lo, const std::string& unit) {
   std::vector<double> levels;
   if (text == "none") return levels;
+  const std::string rule =
+      std::string(open_lo ? "(" : "[") + FormatGeneral(lo) + ", " + FormatGeneral(hi) + "]" + unit;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v) || !ok(v)) {
-      Bad(option, text, "expected a comma-separated list of numbers " + rule + ", or none");
+    const std::optional<double> v = planner::ParsePlainNumber(item);
+    if (!v || *v < lo || *v > hi || (open_lo && *v == lo)) {
+      Bad(option, text, "expected a comma-separated list of numbers in " + rule + ", or none");
     }
-    levels.push_back(v);
+    levels.push_back(*v);
   }
-  if (levels.empty()) Bad(option, text, "expected levels, or none");
+  // "" and "1," (getline drops a trailing empty item) are no list
+  if (levels.empty() || text.back() == ',') Bad(option, text, "expected levels, or none");
   return levels;
 }
 
@@ -94,34 +107,31 @@ ReportOptions CheckRequest(const ReportRequest& req) {
   ReportOptions o;
   o.seeds = WholeNumber("--seeds", req.seeds, 1, kMaxSeeds);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  o.jobs = req.jobs.empty() ? cores : WholeNumber("--jobs", req.jobs, 1, 256);
+  o.jobs = req.jobs.empty() ? cores : WholeNumber("--jobs", req.jobs, 1, kMaxJobsPerCore * cores);
   try {
     o.shard = ParseShard(req.shard);
   } catch (const std::invalid_argument& e) {
     throw ReportUsageError(e.what());
   }
-  for (double v : Levels(
-           "--noise", req.noise, [](double x) { return x >= 0.0; }, ">= 0")) {
+  for (double v : Levels("--noise", req.noise, 0.0, kMaxNoiseFactor, false, "")) {
     o.perturbations.push_back({PerturbationKind::kNoise, v});
   }
-  for (double v : Levels(
-           "--shift", req.shift, [](double) { return true; }, "(s)")) {
+  // within any scenario's duration here; within each scenario's own in CheckLevelsFor
+  for (double v : Levels("--shift", req.shift, -scenario_limits::kMaxDuration,
+                         scenario_limits::kMaxDuration, false, " s")) {
     o.perturbations.push_back({PerturbationKind::kShift, v});
   }
-  for (double v : Levels(
-           "--speed", req.speed, [](double x) { return x > 0.0; }, "> 0")) {
+  for (double v : Levels("--speed", req.speed, 0.0, kMaxSpeedFactor, true, "")) {
     o.perturbations.push_back({PerturbationKind::kSpeed, v});
   }
-  for (double v : Levels(
-           "--latency", req.latency, [](double x) { return x >= 0.0 && x <= 1.0; },
-           "in [0, 1] s")) {
+  for (double v : Levels("--latency", req.latency, 0.0, kMaxLatency, false, " s")) {
     o.perturbations.push_back({PerturbationKind::kLatency, v});
   }
   if (!req.margin.empty()) {
-    char* end = nullptr;
-    const double v = std::strtod(req.margin.c_str(), &end);
-    if (end != req.margin.c_str() + req.margin.size() || !std::isfinite(v) || v < 0.0) {
-      Bad("--margin", req.margin, "must be a finite number >= 0 (m)");
+    const std::optional<double> v = planner::ParsePlainNumber(req.margin);
+    if (!v || *v < 0.0 || *v > scenario_limits::kMaxMargin) {
+      Bad("--margin", req.margin,
+          "must be a number in [0, " + FormatGeneral(scenario_limits::kMaxMargin) + "] (m)");
     }
     o.margin = v;
   }
@@ -182,6 +192,44 @@ ReportMethod MethodOf(const ReportRequest& req, const ReportOptions& o,
   return method;
 }
 
+// The perturbed scenario must be one the run can use, within the scenario limits
+// (scenario_limits.h) as if it had been written so: a shift within its duration, the scaled
+// noise and the truth's scaled speed within their limits (--noise 1e300 put NaN probabilities
+// into the planner; --shift 1e300 ended the run with exit 1).
+void CheckLevelsFor(const Scenario& sc, const ReportOptions& o) {
+  namespace lim = scenario_limits;
+  double fastest = 0.0;
+  for (const ScenarioAgent& a : sc.agents) {
+    for (const AgentFuture& f : a.futures) {
+      for (const planner::SpeedKnot& k : f.speed.knots()) fastest = std::max(fastest, k.v);
+    }
+  }
+  const ObservationNoise& n = sc.observation_noise;
+  const bool no_noise = n.position == 0.0 && n.heading == 0.0;  // kReferenceNoise scaled
+  for (const Perturbation& p : o.perturbations) {
+    const std::string level = FormatGeneral(p.level);
+    const std::string of = " of scenario '" + sc.name + "'";
+    if (p.kind == PerturbationKind::kShift && std::abs(p.level) > sc.duration) {
+      Bad("--shift", level,
+          "longer than the duration" + of + " (" + FormatGeneral(sc.duration) + " s)");
+    }
+    if (p.kind == PerturbationKind::kSpeed && fastest * p.level > lim::kMaxAgentSpeed) {
+      Bad("--speed", level,
+          "makes the agents" + of + " faster than the scenario limit of " +
+              FormatGeneral(lim::kMaxAgentSpeed) + " m/s (" + FormatGeneral(fastest) + " m/s × " +
+              level + ")");
+    }
+    if (p.kind == PerturbationKind::kNoise && !no_noise &&
+        (n.position * p.level > lim::kMaxPositionNoise ||
+         n.heading * p.level > lim::kMaxHeadingNoise)) {
+      Bad("--noise", level,
+          "makes the observation noise" + of + " exceed the scenario limits (" +
+              FormatGeneral(lim::kMaxPositionNoise) + " m, " +
+              FormatGeneral(lim::kMaxHeadingNoise) + " rad)");
+    }
+  }
+}
+
 }  // namespace
 
 int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
@@ -199,6 +247,7 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
   for (const std::string& f : req.scenarios) {
     scenarios.push_back(LoadScenario(f, models));
     if (o.margin) OverrideMargins(scenarios.back(), *o.margin);
+    CheckLevelsFor(scenarios.back(), o);
   }
   outputs.Begin();
 

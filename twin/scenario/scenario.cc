@@ -226,7 +226,7 @@ ScenarioAgent ParseAgent(const Field& f) {
   a.width = Positive(size.At(1));
   InRange(size.At(1), a.width, lim::kMinAgentSize, lim::kMaxAgentSize, "m");
   const std::optional<Field> margin = f.Find("margin");
-  a.margin = margin ? AtLeast(*margin, 0.0) : DefaultMargin(a.kind);
+  a.margin = margin ? NonNegativeAtMost(*margin, lim::kMaxMargin, "m") : DefaultMargin(a.kind);
 
   const Field futures = f.Get("futures");
   if (!futures.IsSequence() || futures.Size() == 0) futures.Fail("needs at least one future");
@@ -366,7 +366,9 @@ Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& a
       if (!t->IsMap()) t->Fail("expected any or a mapping agent: future");
       std::map<std::string, std::string> truth;
       for (const auto& kv : t->node()) {
-        const std::string agent = kv.first.as<std::string>();
+        // a list or mapping as the key ({[a, b]: x}) names no agent (and as<string> would throw)
+        if (!kv.first.IsScalar()) t->Fail("keys must be agent names (plain text)");
+        const std::string agent = kv.first.Scalar();
         const std::optional<Field> value = t->Find(agent);
         if (!value) t->Fail("agent '" + agent + "' needs a future");
         const std::string future = value->String();
@@ -523,8 +525,8 @@ double DefaultMargin(AgentKind kind) {
 }
 
 void OverrideMargins(Scenario& scenario, double margin) {
-  if (!(std::isfinite(margin) && margin >= 0.0)) {
-    throw std::invalid_argument("margin must be a finite number >= 0");
+  if (!(margin >= 0.0 && margin <= lim::kMaxMargin)) {  // NaN fails both
+    throw std::invalid_argument("margin must lie in [0, " + Fmt(lim::kMaxMargin) + "] m");
   }
   for (auto& a : scenario.agents) a.margin = margin;
 }

@@ -48,6 +48,11 @@ inline constexpr std::size_t kMaxJointFutures = static_cast<std::size_t>(planner
 /// planner::kMaxObstaclesTotal (five_agents: 5 × 4 = 20).
 inline constexpr std::size_t kMaxAgentJointFutures =
     static_cast<std::size_t>(planner::kMaxObstaclesTotal) / kMaxBandsPerAgentFuture;
+/// An agent's safety margin (m; the defaults are 0.15 for a pedestrian, 0.10 for a car), in
+/// the scenario or from --margin: a few metres is already a very cautious car; far beyond,
+/// the inflated footprint no longer fits the planner's coordinate range (--margin 1e13
+/// stopped the run on "futures[0].obstacles[0].samples[0].s_lo: must be within ±1e+12").
+inline constexpr double kMaxMargin = 5.0;
 /// Simulated seconds of a run (shipped: up to 22 s); 300 s is 15 000 tracking ticks.
 inline constexpr double kMaxDuration = 300.0;
 /// Points of one path (ego or agent future; shipped: up to 6).

@@ -14,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/twin/crossing_scenario.h"
@@ -253,6 +254,38 @@ TEST_F(ReportCommandTest, BadOtherOptionsExit2NamingThem) {
   ExpectBad(base + "--latency x", "--latency");
   ExpectBad(base + "--shift 0.5,,1", "--shift");
   ExpectBad(base + "--margin=-0.1", "--margin");
+}
+
+// Issue #18: every accepted level is one the run can use. --noise 1e300 put NaN probabilities
+// into the planner, --shift 1e300 exited 1, --margin 1e13 stopped on an internal planner field;
+// numbers are plain decimal (0x10 was 16) and --jobs is bounded by the cores.
+TEST_F(ReportCommandTest, LevelsMarginAndJobsAreBoundedWhereTheyAreParsed) {
+  const std::string base = "--seeds 1 --no-plots --out " + Quote(dir_ / "out") + " ";
+  const std::string none = " --noise none --shift none --speed none --latency none";
+  ExpectBad(base + "--noise 1e300 --shift none --speed none --latency none", "--noise");
+  ExpectBad(base + "--noise 51 --shift none --speed none --latency none", "--noise");
+  ExpectBad(base + "--shift 1e300 --noise none --speed none --latency none", "--shift");
+  ExpectBad(base + "--shift=-301 --noise none --speed none --latency none", "--shift");
+  // within any scenario's 300 s, but beyond this one's 3 s
+  ExpectBad(base + "--shift 3.5 --noise none --speed none --latency none",
+            "--shift: '3.5': longer than the duration of scenario 'report_crossing' (3 s)");
+  ExpectBad(base + "--speed 5.01 --noise none --shift none --latency none", "--speed");
+  ExpectBad(base + "--latency 1.01 --noise none --shift none --speed none", "--latency");
+  ExpectBad(base + "--margin 1e13" + none, "--margin: '1e13': must be a number in [0, 5] (m)");
+  ExpectBad(base + "--margin 0x1" + none, "--margin");
+  ExpectBad(base + "--noise 0x10 --shift none --speed none --latency none", "--noise");
+  ExpectBad(base + "--noise '1, 2' --shift none --speed none --latency none", "--noise");
+  ExpectBad(base + "--noise 1, --shift none --speed none --latency none", "--noise");
+  ExpectBad(base + "--seeds 0x1" + none, "--seeds");
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ExpectBad(base + "--jobs " + std::to_string(4 * cores + 1) + none,
+            "--jobs: '" + std::to_string(4 * cores + 1) + "': must be a whole number from 1 to " +
+                std::to_string(4 * cores));
+  ExpectBad(base + "--jobs 256" + none, "--jobs");
+  // the largest of each runs
+  const CliRun edge =
+      Report(base + "--jobs 1 --noise 50 --shift=-3,3 --speed 5 --latency 1 " + "--margin 5");
+  EXPECT_EQ(edge.status, 0) << edge.err;
 }
 
 TEST_F(ReportCommandTest, WithoutGnuplotItRefusesUpFrontUnlessToldNoPlots) {

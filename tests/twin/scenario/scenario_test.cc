@@ -308,6 +308,32 @@ TEST(ScenarioTest, MarginsPerAgentWithDefaultsByTypeAndAnOverride) {
               HasSubstr("did you mean 'margin'?"));
 }
 
+// Issue #18: a margin of 1e13 was accepted and stopped the run mid-way on an internal planner
+// field (futures[0].obstacles[0].samples[0].s_lo); it is bounded where it is read.
+TEST(ScenarioTest, MarginsAreBoundedWhereTheyAreRead) {
+  const std::string with_margin = "    type: pedestrian\n    margin: ";
+  EXPECT_EQ(ErrorOf(With("    type: pedestrian", with_margin + "5")), "");
+  EXPECT_THAT(ErrorOf(With("    type: pedestrian", with_margin + "1e13")),
+              HasSubstr("bad.yaml: agents[0].margin: must be at most 5 m (scenario limit)"));
+  Scenario s = Parse(kBase);
+  OverrideMargins(s, 5.0);
+  EXPECT_DOUBLE_EQ(s.agents[0].margin, 5.0);
+  EXPECT_THROW(OverrideMargins(s, 5.0001), std::invalid_argument);
+  EXPECT_THROW(OverrideMargins(s, 1e13), std::invalid_argument);
+}
+
+// Issue #18: a list as a key of an expectation's truth ended the load with exit 1 (yaml-cpp's
+// own conversion error), not an input error naming the field.
+TEST(ScenarioTest, ANonScalarKeyInAnExpectationsTruthNamesTheField) {
+  const std::string b = kBase;
+  for (const char* key : {"[ped, x]", "{ped: x}"}) {
+    EXPECT_THAT(
+        ErrorOf(b + "expectations:\n  - {truth: {" + key + ": crosses}, collided: false}\n"),
+        HasSubstr("bad.yaml: expectations[0].truth: keys must be agent names"))
+        << key;
+  }
+}
+
 TEST(ScenarioTest, ExpectationsOfStoppingBrakingAndRelativeTime) {
   const Scenario s = Parse(std::string(kBase) + R"(expectations:
   - planner: multi
