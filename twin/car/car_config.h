@@ -5,11 +5,51 @@
 /// real hardware does with ERPM and servo commands (the twin's VESC + servo emulation), and the
 /// body geometry the planner needs (vesc-protocol.md, "vesc_ackermann mapping").
 
+#include <cstdint>
 #include <filesystem>
 
 #include "bridge/ackermann_calibration.h"
 
 namespace ddp::twin {
+
+/// The ranges every field of models/car.yaml must lie in (models/README.md lists them), each
+/// wide around a 1/10-scale car (the shipped values in brackets) and tight enough that every
+/// car the file can describe is one the run can drive: a value outside is an InputError
+/// naming the file and the field ("car.yaml: hardware.wheel_radius: must be in [0.01, 0.5] m,
+/// got 2"), before the run, never a failure deep inside it.
+namespace car_limits {
+inline constexpr double kMinErpmGain = 100.0;  ///< |speed_to_erpm_gain| (4614 ERPM per m/s)
+inline constexpr double kMaxErpmGain = 1e5;
+inline constexpr double kMaxErpmOffset = 5000.0;  ///< |speed_to_erpm_offset| (0 ERPM)
+/// |steering_angle_to_servo_gain| (0.8355 servo units per rad); |hardware.servo_rad_per_unit|
+/// (1.197) lies in the inverse range.
+inline constexpr double kMinServoGain = 0.1;
+inline constexpr double kMaxServoGain = 10.0;
+inline constexpr double kMinErpmLimit = 1000.0;  ///< both erpm_limit fields (23250 ERPM)
+inline constexpr double kMaxErpmLimit = 1e5;
+inline constexpr double kMinWheelbase = 0.05;  ///< m (0.3302)
+inline constexpr double kMaxWheelbase = 2.0;
+inline constexpr double kMinSteeringAngle = 0.01;   ///< rad, both max_steering_angle (0.4189)
+inline constexpr double kMaxSteeringAngle = 1.2;    ///< about 69°, past any Ackermann linkage
+inline constexpr std::int64_t kMaxPolePairs = 100;  ///< motor_pole_pairs 1.. (2)
+inline constexpr double kMinGearRatio = 1.0;        ///< motor turns per wheel turn (12.0794)
+inline constexpr double kMaxGearRatio = 100.0;
+inline constexpr double kMinWheelRadius = 0.01;  ///< m (0.05)
+inline constexpr double kMaxWheelRadius = 0.5;
+inline constexpr double kMinMotorKv = 100.0;  ///< rpm per volt (3500)
+inline constexpr double kMaxMotorKv = 10000.0;
+inline constexpr double kMinMotorCurrent = 1.0;  ///< A (35)
+inline constexpr double kMaxMotorCurrent = 300.0;
+inline constexpr double kMinSteeringRate = 0.1;  ///< rad/s (3.2)
+inline constexpr double kMaxSteeringRate = 50.0;
+/// m: footprint length and width, track (0.58, 0.31, 0.24); kMaxFootprint also bounds
+/// |rear_axle_to_centre| (0.1651).
+inline constexpr double kMinFootprint = 0.05;
+inline constexpr double kMaxFootprint = 2.0;
+/// The hardware's top speed (m/s; 5.04): erpm_limit through the motor, gear and wheel. The
+/// planner's own v_max range ends at 30 m/s (planner/core/problem_validation.h).
+inline constexpr double kMaxTopSpeed = 30.0;
+}  // namespace car_limits
 
 /// vesc_ackermann calibration, as the bridge takes it (the file's `erpm_limit` L becomes
 /// erpm_min = −L, erpm_max = L).
@@ -44,7 +84,10 @@ struct CarConfig {
   CarGeometry geometry;
 };
 
-/// Parses and validates a car YAML; InputError names the file and field.
+/// Parses and validates a car YAML (every key known, every value within car_limits, and the
+/// cross-field checks: servo_min < servo_max with the straight-ahead offset between them, the
+/// calibration's erpm_limit <= the hardware's, the top speed, the rear axle inside the
+/// footprint, the track within its width); InputError names the file as given and the field.
 CarConfig LoadCarConfig(const std::filesystem::path& file);
 
 /// VESC speed loop set point: the wheel surface speed (m/s) a SET_RPM command asks for, with

@@ -96,24 +96,32 @@ TEST_F(CarConfigTest, MatchesTheMujocoModel) {
   EXPECT_NEAR(mj_getTotalmass(&m) - 0.0, 3.6 + 0.0, 0.5);  // the car dominates; agents none
 }
 
-TEST_F(CarConfigTest, ErrorsNameFileAndField) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "ddplan_car_config";
-  fs::create_directories(dir);
+// The shipped car.yaml's text.
+std::string ShippedText() {
   std::ifstream in(ModelsDir() / "car.yaml");
-  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The InputError of loading `text` as `file` ("" if it loads).
+std::string LoadError(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  try {
+    LoadCarConfig(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(CarConfigTest, ErrorsNameFileAndField) {
+  const std::string good = ShippedText();
   auto error_with = [&](const std::string& from, const std::string& to) {
     std::string text = good;
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
-    const fs::path file = dir / "car.yaml";
-    std::ofstream(file) << text;
-    try {
-      LoadCarConfig(file);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return LoadError(fs::path(::testing::TempDir()) / "ddplan_car_config" / "car.yaml", text);
   };
   EXPECT_THAT(error_with("  wheelbase: 0.3302", ""),
               HasSubstr("car.yaml: calibration.wheelbase: missing"));
@@ -126,7 +134,89 @@ TEST_F(CarConfigTest, ErrorsNameFileAndField) {
   EXPECT_THAT(error_with("track: 0.24", "trak: 0.24"),
               HasSubstr("geometry.trak: unknown key 'trak' (did you mean 'track'?)"));
   EXPECT_THAT(error_with("speed_to_erpm_gain: 4614.0", "speed_to_erpm_gain: 0"),
-              HasSubstr("calibration.speed_to_erpm_gain: must not be 0"));
+              HasSubstr("calibration.speed_to_erpm_gain: must have a magnitude in [100, 100000]"));
+}
+
+// Issue #18: car.yaml was barely bounded (errors surfaced from deep in the run, naming neither
+// the file nor the field; one message was a 300-digit number). Every field has a range, the
+// message names the file as given and the field, and values print short.
+TEST_F(CarConfigTest, EveryFieldIsBoundedAndTheMessageNamesFileAndField) {
+  const std::string good = ShippedText();
+  const fs::path file = fs::path(::testing::TempDir()) / "ddplan_car_config_ranges" / "my car.yaml";
+  // car.yaml with `key: value` set to `key: to`; "block.key" looks for the key in that block,
+  // a bare key for its first occurrence
+  auto error_with = [&](const std::string& path, const std::string& to) {
+    std::string text = good;
+    const size_t dot = path.find('.');
+    const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
+    const size_t from = dot == std::string::npos ? 0 : text.find("\n" + path.substr(0, dot) + ":");
+    const size_t at = text.find("  " + key + ":", from);
+    EXPECT_NE(at, std::string::npos) << key;
+    text.replace(at, text.find('\n', at) - at, "  " + key + ": " + to);
+    return LoadError(file, text);
+  };
+  const std::string name = file.string() + ": ";
+  struct Case {
+    const char* block;
+    const char* key;
+    const char* bad;
+    const char* why;
+  };
+  const Case cases[] = {
+      {"calibration", "speed_to_erpm_gain", "1e300", "must have a magnitude in [100, 100000]"},
+      {"calibration", "speed_to_erpm_offset", "-1e6", "must be in [-5000, 5000] ERPM"},
+      {"calibration", "steering_angle_to_servo_gain", "0.01", "must have a magnitude in [0.1, 10]"},
+      {"calibration", "steering_angle_to_servo_offset", "1.5", "must be in [0, 1]"},
+      {"calibration", "servo_min", "-0.1", "must be in [0, 1]"},
+      {"calibration", "erpm_limit", "1e7", "must be in [1000, 100000] ERPM"},
+      {"calibration", "wheelbase", "30", "must be in [0.05, 2] m"},
+      {"calibration", "max_steering_angle", "2", "must be in [0.01, 1.2] rad"},
+      {"hardware", "motor_pole_pairs", "0", "must be a whole number in 1..100"},
+      {"hardware", "gear_ratio", "1e-300", "must be in [1, 100]"},
+      {"hardware", "wheel_radius", "2", "must be in [0.01, 0.5] m, got 2"},
+      {"hardware", "erpm_limit", "500", "must be in [1000, 100000] ERPM"},
+      {"hardware", "motor_kv", "1e9", "must be in [100, 10000] rpm per volt"},
+      {"hardware", "motor_current_max", "0", "must be in [1, 300] A"},
+      {"hardware", "servo_center", "7", "must be in [0, 1]"},
+      {"hardware", "servo_rad_per_unit", "0", "must have a magnitude in [0.1, 10]"},
+      {"hardware", "max_steering_angle", "-0.4", "must be in [0.01, 1.2] rad"},
+      {"hardware", "steering_rate", "1e4", "must be in [0.1, 50] rad/s"},
+      {"geometry", "footprint_length", "0", "must be in [0.05, 2] m"},
+      {"geometry", "footprint_width", "9", "must be in [0.05, 2] m"},
+      {"geometry", "rear_axle_to_centre", "-3", "must be in [-2, 2] m"},
+      {"geometry", "track", "0.01", "must be in [0.05, 2] m"},
+  };
+  for (const Case& c : cases) {
+    const std::string err = error_with(std::string(c.block) + "." + c.key, c.bad);
+    EXPECT_THAT(err, HasSubstr(name + c.block + "." + c.key + ": " + c.why)) << c.key;
+    EXPECT_LT(err.size(), 200U) << err;
+  }
+  // a number of 300 digits prints as 1e+300, not as its digits
+  EXPECT_THAT(error_with("wheel_radius", "1" + std::string(300, '0')),
+              HasSubstr("hardware.wheel_radius: must be in [0.01, 0.5] m, got 1e+300"));
+  // the cross-field checks the model needs
+  EXPECT_THAT(error_with("servo_min", "0.9"),
+              HasSubstr("calibration.servo_max: need 0 <= servo_min < servo_max <= 1"));
+  EXPECT_THAT(error_with("steering_angle_to_servo_offset", "0.9"),
+              HasSubstr("calibration.steering_angle_to_servo_offset: must lie in [servo_min, "
+                        "servo_max]"));
+  EXPECT_THAT(error_with("erpm_limit", "30000"),  // the calibration's, found first
+              HasSubstr("calibration.erpm_limit: must be <= hardware.erpm_limit (23250)"));
+  EXPECT_THAT(error_with("wheel_radius", "0.4"),
+              HasSubstr("hardware.erpm_limit: gives a top speed of 40.31"));
+  EXPECT_THAT(error_with("rear_axle_to_centre", "0.5"),
+              HasSubstr("geometry.rear_axle_to_centre: puts the rear axle outside the footprint"));
+  EXPECT_THAT(error_with("track", "0.4"),
+              HasSubstr("geometry.track: must be <= footprint_width (0.31 m), got 0.4"));
+  // unknown keys are refused, even far from every known one; duplicates as in scenarios
+  EXPECT_THAT(error_with("track", "0.24\n  colour: red"),
+              HasSubstr(name + "geometry.colour: unknown key 'colour' (expected one of"));
+  EXPECT_THAT(error_with("track", "0.24\n  track: 0.25"),
+              HasSubstr(name + "geometry.track: key 'track' given twice"));
+  EXPECT_THAT(error_with("track", "0.24\nnotes: x"),
+              HasSubstr(name + "notes: unknown key 'notes'"));
+  // and the shipped file passes
+  EXPECT_EQ(error_with("track", "0.24"), "");
 }
 
 }  // namespace
