@@ -71,3 +71,12 @@ ddplan_add_fuzz_target(scenario_parser_fuzz SOURCES scenario_parser_fuzz.cc
   ${PROJECT_SOURCE_DIR}/twin/world/agent_body.cc
   LIBS ddplan_planner_fuzz yaml-cpp)
 target_compile_definitions(scenario_parser_fuzz PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bytes (a scenario, then a car file) → twin::ParseScenario → twin::RunEpisode: the whole `twin
+# run` path, MuJoCo and the planner included. Only in the sanitizer build (scripts/test.sh's),
+# whose twin library already carries the fuzzer's coverage; compiling the twin a second time
+# here would double the fuzz build.
+if(DDPLAN_SANITIZE AND TARGET ddplan_twin)
+  ddplan_add_fuzz_target(twin_run_fuzz SOURCES twin_run_fuzz.cc LIBS ddplan_twin)
+  target_compile_definitions(twin_run_fuzz PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
