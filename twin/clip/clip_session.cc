@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "planner/core/escape_control.h"
+#include "planner/core/plain_number.h"
 #include "twin/render/frame_clock.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
@@ -33,11 +35,10 @@ auto Named(const char* option, const std::string& value, F parse) {
 }
 
 double ParseFps(const std::string& text) {
-  char* end = nullptr;
-  const double fps = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(fps) ||
-      fps < render::kMinClipFps || fps > render::kMaxClipFps) {
-    throw InputError("--fps '" + text + "': expected a number in [1, 240]");
+  const std::optional<double> v = planner::ParsePlainNumber(text);  // as every option's number
+  const double fps = v.value_or(0.0);
+  if (!(fps >= render::kMinClipFps && fps <= render::kMaxClipFps)) {
+    throw InputError("--fps '" + planner::EscapeControl(text) + "': expected a number in [1, 240]");
   }
   return fps;
 }
