@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "bridge/drive_command.h"
 #include "bridge/vesc_link.h"
@@ -113,8 +114,10 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   // the world: agents on their true scripts from t = 0 (the first observation sees them
   // there), the ego at the start of its path
   planner::StackConfig config = MakeStackConfig(sc, car, opt);
+  std::vector<planner::AgentMotion> truths;  // what the metrics read the agents' velocities from
   for (int i = 0; i < static_cast<int>(sc.agents.size()); ++i) {
-    world.SetAgentMotion(i, DeviateMotion(sc.agents[i].Truth().Motion(), opt.truth_deviation));
+    truths.push_back(DeviateMotion(sc.agents[i].Truth().Motion(), opt.truth_deviation));
+    world.SetAgentMotion(i, truths.back());
   }
   world.Reset(config.start.pose, sc.ego.speed);
   // before the link: rates that do not divide fail here, not after a handshake
@@ -183,10 +186,11 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
     ego->Mirror(world, stack.watch(), cmd->steering);
     // the emulated car steps with the physics (the world's controller)
     for (int k = 0; k < steps_per_track; ++k) {
-      metrics.OnStep(world.Step(1));
+      const StepReport step = world.Step(1);
+      metrics.OnStep(step, TrafficNow(world, truths));
       if (opt.on_step) opt.on_step(world, world.time());
     }
-    metrics.OnTick(world.Ego().speed);
+    metrics.OnTick(world.Ego().speed, TrafficNow(world, truths));
     if (opt.on_tick) opt.on_tick(world, world.time());
     if (realtime) {
       std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(

@@ -32,7 +32,9 @@ void MetricsRecorder::OnPlan(const planner::Plan& plan, double t, double true_sp
   plan_times_.push_back(t);
 }
 
-void MetricsRecorder::OnStep(const StepReport& rep) {
+void MetricsRecorder::OnStep(const StepReport& rep, const Traffic& traffic) {
+  touching_.resize(rep.first_contact.size(), false);
+  hit_at_fault_.resize(rep.first_contact.size(), false);
   for (size_t i = 0; i < rep.min_clearance.size(); ++i) {
     m_.min_clearance_m = std::min(m_.min_clearance_m, rep.min_clearance[i]);
     if (rep.first_contact[i]) {
@@ -40,12 +42,31 @@ void MetricsRecorder::OnStep(const StepReport& rep) {
       if (!m_.first_collision_s || *rep.first_contact[i] < *m_.first_collision_s) {
         m_.first_collision_s = *rep.first_contact[i];
       }
+      // whose fault: judged where the contact begins, before its impulse changes the speeds
+      if (!touching_[i] &&
+          ClassifyContact(traffic.ego, traffic.agents.at(i)) == ContactKind::kAtFault) {
+        m_.at_fault_collided = true;
+        m_.at_fault_collisions += !hit_at_fault_[i];
+        hit_at_fault_[i] = true;
+        if (!m_.first_at_fault_collision_s ||
+            *rep.first_contact[i] < *m_.first_at_fault_collision_s) {
+          m_.first_at_fault_collision_s = *rep.first_contact[i];
+        }
+      }
     }
+    touching_[i] = rep.first_contact[i].has_value();
   }
 }
 
-void MetricsRecorder::OnTick(double true_speed) {
+void MetricsRecorder::OnTick(double true_speed, const Traffic& traffic) {
   m_.min_speed_mps = std::min(m_.min_speed_mps, true_speed);
+  for (const MovingBox& agent : traffic.agents) {
+    const std::optional<double> ttc =
+        TimeToCollision(traffic.ego, agent, kTimeToCollisionHorizonS);
+    if (ttc && (!m_.min_time_to_collision_s || *ttc < *m_.min_time_to_collision_s)) {
+      m_.min_time_to_collision_s = ttc;
+    }
+  }
 }
 
 void MetricsRecorder::OnGoal(double t) {

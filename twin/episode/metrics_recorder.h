@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/core/plan.h"
+#include "twin/episode/collision_geometry.h"
 #include "twin/episode/run_metrics.h"
 #include "twin/world/world.h"
 
@@ -21,10 +22,13 @@ class MetricsRecorder final {
 
   /// After the planning cycle at sim time t: its plan and the true speed then.
   void OnPlan(const planner::Plan& plan, double t, double true_speed);
-  /// After each physics step.
-  void OnStep(const StepReport& report);
-  /// After each tracking tick, with the true ego speed.
-  void OnTick(double true_speed);
+  /// After each physics step, with the traffic then: a contact that begins in the step (an
+  /// agent touching that did not in the previous report) is classified on it, so each report
+  /// should be one step's.
+  void OnStep(const StepReport& report, const Traffic& traffic);
+  /// After each tracking tick, with the true ego speed and the traffic then (its
+  /// time-to-collision).
+  void OnTick(double true_speed, const Traffic& traffic);
   /// The goal was reached at sim time t.
   void OnGoal(double t);
   /// The link to the car was lost (the run ends).
@@ -41,6 +45,8 @@ class MetricsRecorder final {
   std::vector<double> plan_ms_;
   std::vector<double> speeds_at_plans_;
   std::vector<double> plan_times_;
+  std::vector<bool> touching_;        // per agent: in contact in the last report
+  std::vector<bool> hit_at_fault_;    // per agent: touched at fault at least once
 };
 
 }  // namespace ddp::twin

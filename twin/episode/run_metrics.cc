@@ -58,6 +58,10 @@ nlohmann::json ToJson(const RunMetrics& m) {
   j["link_lost"] = OrNull(m.link_lost);
   j["max_brake_decel_mps2"] = m.max_brake_decel_mps2;
   j["margins_m"] = m.margins_m;
+  j["at_fault_collided"] = m.at_fault_collided;
+  j["first_at_fault_collision_s"] = OrNull(m.first_at_fault_collision_s);
+  j["at_fault_collisions"] = m.at_fault_collisions;
+  j["min_time_to_collision_s"] = OrNull(m.min_time_to_collision_s);
   return j;
 }
 

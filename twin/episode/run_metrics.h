@@ -53,6 +53,15 @@ struct RunMetrics {
   double max_brake_decel_mps2 = 0.0;
   /// The safety margin (m) the planner kept around each agent (scenario, default or --margin).
   std::map<std::string, double> margins_m;
+  /// Whether a contact was the ego's fault: one while the ego moved that no agent made by
+  /// running into it from behind (twin/episode/collision_geometry.h, ClassifyContact).
+  bool at_fault_collided = false;
+  std::optional<double> first_at_fault_collision_s;  ///< when the first such contact began
+  int at_fault_collisions = 0;  ///< agents the ego touched at fault, each counted once
+  /// Smallest time-to-collision (s) over the tracking ticks: the ego and each agent held at
+  /// their velocities, the earliest overlap within kTimeToCollisionHorizonS (0 while they
+  /// touch); nothing when no tick's extrapolation overlapped.
+  std::optional<double> min_time_to_collision_s;
 };
 
 /// The JSON object of FORMATS.md §4 (null for absent optionals), plus additive fields.

@@ -67,6 +67,10 @@ RunMetrics RunMetricsFromJson(const nlohmann::json& j) {
   m.link_lost = Optional<std::string>(j, "link_lost");
   m.max_brake_decel_mps2 = Number(j, "max_brake_decel_mps2");
   m.margins_m = Field(j, "margins_m").get<std::map<std::string, double>>();
+  m.at_fault_collided = Field(j, "at_fault_collided").get<bool>();
+  m.first_at_fault_collision_s = Optional<double>(j, "first_at_fault_collision_s");
+  m.at_fault_collisions = Field(j, "at_fault_collisions").get<int>();
+  m.min_time_to_collision_s = Optional<double>(j, "min_time_to_collision_s");
   return m;
 }
 

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 namespace ddp::twin {
 namespace {
 
@@ -18,6 +22,32 @@ planner::Plan PlanWith(planner::PlanStatus status, int decision_step, int planne
   p.branches.resize(planned + 1);
   p.branches.back().dropped = true;
   return p;
+}
+
+// a 0.5 × 0.3 m box at (x, y) heading `heading`, moving at (vx, vy)
+MovingBox Box(double x, double y, double heading, double vx, double vy, double length = 0.5,
+              double width = 0.3) {
+  return {{{x, y}, heading, length, width}, {vx, vy}};
+}
+
+// the ego at the origin driving +x at `speed`, with `agents`
+Traffic Around(double speed, std::vector<MovingBox> agents) {
+  return {Box(0.0, 0.0, 0.0, speed, 0.0), std::move(agents)};
+}
+
+// n agents far away, standing: no contact could be judged on them, no time-to-collision
+Traffic FarAway(size_t n) {
+  return Around(1.0, std::vector<MovingBox>(n, Box(0.0, 50.0, 0.0, 0.0, 0.0)));
+}
+
+// one contact of agent 0 beginning at t, judged on `traffic`
+RunMetrics AfterContact(const Traffic& traffic, double t = 1.0) {
+  MetricsRecorder rec({}, 10.0);
+  StepReport r;
+  r.first_contact = {t};
+  r.min_clearance = {0.0};
+  rec.OnStep(r, traffic);
+  return rec.Finish(0, 0, 5, "x", 0);
 }
 
 TEST(MetricsRecorder, CountsPlansAndTheShortestLockedTrunk) {
@@ -60,12 +90,12 @@ TEST(MetricsRecorder, SafetyFromContactsAndClearance) {
   StepReport c;
   c.first_contact = {2.4, std::nullopt};  // an earlier contact reported later still counts
   c.min_clearance = {0.0, 0.2};
-  rec.OnStep(a);
+  rec.OnStep(a, FarAway(2));
   RunMetrics m = rec.Finish(0, 0, 5, "x", 0);
   EXPECT_FALSE(m.collided);
   EXPECT_DOUBLE_EQ(m.min_clearance_m, 0.4);
-  rec.OnStep(b);
-  rec.OnStep(c);
+  rec.OnStep(b, FarAway(2));
+  rec.OnStep(c, FarAway(2));
   m = rec.Finish(0, 0, 5, "x", 0);
   EXPECT_TRUE(m.collided);
   EXPECT_DOUBLE_EQ(*m.first_collision_s, 2.4);
@@ -78,7 +108,7 @@ TEST(MetricsRecorder, ComfortFromTheSpeedsAtPlanningCycles) {
   double t = 0.0;
   for (double v : {2.0, 1.8, 1.4, 1.4}) {
     rec.OnPlan(PlanWith(planner::PlanStatus::kOk, 50, 1), t, v);
-    rec.OnTick(v);
+    rec.OnTick(v, FarAway(1));
     t += 0.1;
   }
   rec.OnGoal(7.5);
@@ -100,12 +130,84 @@ TEST(MetricsRecorder, BrakingEndsAtTheFirstContact) {
   hit.min_clearance = {0.0};
   for (int k = 0; k < 5; ++k) {
     rec.OnPlan(PlanWith(planner::PlanStatus::kOk, 50, 1), 0.1 * k, speeds[k]);
-    if (k == 2) rec.OnStep(hit);
+    if (k == 2) rec.OnStep(hit, FarAway(1));
   }
   const RunMetrics m = rec.Finish(1.0, 0.5, 5, "x", 0);
   EXPECT_TRUE(m.collided);
   EXPECT_NEAR(m.max_decel_mps2, 12.0, 1e-9);       // the impact
   EXPECT_NEAR(m.max_brake_decel_mps2, 2.0, 1e-9);  // the braking before it
+}
+
+TEST(MetricsRecorder, AContactWhileTheEgoIsStoppedIsNotItsFault) {
+  // a car drives into the stopped ego's front
+  const RunMetrics m = AfterContact(Around(0.04, {Box(0.5, 0.0, M_PI, -1.0, 0.0)}));
+  EXPECT_TRUE(m.collided);
+  EXPECT_FALSE(m.at_fault_collided);
+  EXPECT_EQ(m.at_fault_collisions, 0);
+  EXPECT_FALSE(m.first_at_fault_collision_s);
+}
+
+TEST(MetricsRecorder, BeingRearEndedIsNotTheEgosFault) {
+  // the ego rolls at 1 m/s; a car behind it at 2 m/s runs into its rear
+  const RunMetrics m = AfterContact(Around(1.0, {Box(-0.49, 0.02, 0.0, 2.0, 0.0)}));
+  EXPECT_TRUE(m.collided);
+  EXPECT_FALSE(m.at_fault_collided);
+}
+
+TEST(MetricsRecorder, DrivingIntoACrossingAgentIsTheEgosFault) {
+  // a pedestrian crossing in front of the moving ego, its front touching the pedestrian
+  const RunMetrics m = AfterContact(Around(1.5, {Box(0.39, 0.05, M_PI / 2, 0.0, 1.0, 0.3, 0.3)}),
+                                    2.5);
+  EXPECT_TRUE(m.at_fault_collided);
+  EXPECT_EQ(m.at_fault_collisions, 1);
+  EXPECT_DOUBLE_EQ(*m.first_at_fault_collision_s, 2.5);
+}
+
+TEST(MetricsRecorder, ASideSwipeWhileMovingIsTheEgosFault) {
+  // an agent alongside (centre level with the ego's), both moving: no lanes say whose it was
+  const RunMetrics m = AfterContact(Around(1.0, {Box(0.1, 0.29, 0.0, 1.2, 0.0)}));
+  EXPECT_TRUE(m.at_fault_collided);
+}
+
+TEST(MetricsRecorder, AContactIsJudgedWhereItBeginsAndEachAgentCountsOnce) {
+  MetricsRecorder rec({}, 10.0);
+  StepReport both;
+  both.first_contact = {1.0, 1.0};
+  both.min_clearance = {0.0, 0.0};
+  StepReport none;
+  none.first_contact = {std::nullopt, std::nullopt};
+  none.min_clearance = {0.1, 0.1};
+  const MovingBox ahead = Box(0.5, 0.0, M_PI, 0.0, 0.0);  // standing in front of the ego
+  // agent 0 is first touched while the ego is stopped: the contact going on while the ego is
+  // pushed is the same contact, still not its fault
+  rec.OnStep(both, Around(0.0, {ahead, Box(0.0, 50.0, 0.0, 0.0, 0.0)}));
+  rec.OnStep(both, Around(1.0, {ahead, Box(0.0, 50.0, 0.0, 0.0, 0.0)}));
+  RunMetrics m = rec.Finish(0, 0, 5, "x", 0);
+  EXPECT_FALSE(m.at_fault_collided);
+  // apart, then the moving ego hits agent 0 again, and agent 1: two agents at fault
+  rec.OnStep(none, FarAway(2));
+  StepReport again = both;
+  again.first_contact = {2.0, 2.0};
+  rec.OnStep(again, Around(1.0, {ahead, ahead}));
+  rec.OnStep(none, FarAway(2));
+  again.first_contact = {3.0, std::nullopt};
+  rec.OnStep(again, Around(1.0, {ahead, ahead}));  // agent 0 a third time: still one agent
+  m = rec.Finish(0, 0, 5, "x", 0);
+  EXPECT_TRUE(m.at_fault_collided);
+  EXPECT_EQ(m.at_fault_collisions, 2);
+  EXPECT_DOUBLE_EQ(*m.first_at_fault_collision_s, 2.0);
+  EXPECT_DOUBLE_EQ(*m.first_collision_s, 1.0);
+}
+
+TEST(MetricsRecorder, TheSmallestTimeToCollisionOverTheTicks) {
+  MetricsRecorder rec({}, 10.0);
+  rec.OnTick(1.0, FarAway(1));
+  EXPECT_FALSE(rec.Finish(0, 0, 5, "x", 0).min_time_to_collision_s);  // never within 3 s
+  // a standing agent 2.5 m ahead of the ego's front at 1 m/s: 2.5 s; then 1.5 m: 1.5 s
+  rec.OnTick(1.0, Around(1.0, {Box(3.0, 0.0, 0.0, 0.0, 0.0)}));
+  rec.OnTick(1.0, Around(1.0, {Box(2.0, 0.0, 0.0, 0.0, 0.0)}));
+  rec.OnTick(1.0, Around(1.0, {Box(3.0, 0.0, 0.0, 0.0, 0.0)}));
+  EXPECT_NEAR(*rec.Finish(0, 0, 5, "x", 0).min_time_to_collision_s, 1.5, 1e-12);
 }
 
 }  // namespace
