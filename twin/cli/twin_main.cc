@@ -36,6 +36,7 @@
 #include "planner/io/exit_status.h"
 #include "planner/qp/qp_registry.h"
 #include "twin/clip/clip_session.h"
+#include "twin/episode/collision_geometry.h"
 #include "twin/episode/episode.h"
 #include "twin/episode/stop_signals.h"
 #include "twin/io/input_error.h"
@@ -116,7 +117,18 @@ void PrintSummary(const twin::RunMetrics& m) {
             << "collided      "
             << (m.collided ? "YES at " + twin::FormatFixed(*m.first_collision_s) + " s" : "no")
             << "\n"
+            << "at fault      "
+            << (m.at_fault_collided ? "YES at " + twin::FormatFixed(*m.first_at_fault_collision_s) +
+                                          " s (" + std::to_string(m.at_fault_collisions) +
+                                          " agents)"
+                                    : "no")
+            << "\n"
             << "min clearance " << twin::FormatFixed(m.min_clearance_m) << " m\n"
+            << "min TTC       "
+            << (m.min_time_to_collision_s ? twin::FormatFixed(*m.min_time_to_collision_s) + " s"
+                                          : std::string("none"))
+            << " (constant velocities, " << twin::FormatFixed(twin::kTimeToCollisionHorizonS, 1)
+            << " s ahead)\n"
             << "goal          "
             << (m.reached_goal ? "reached at " + twin::FormatFixed(*m.time_to_goal_s) + " s"
                                : "not reached")
@@ -286,54 +298,77 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
   const std::filesystem::path models = twin::ModelsDir();
   std::vector<twin::Scenario> scenarios;
   for (const std::string& f : args.files) scenarios.push_back(Load(f, models, margin));
+  // the scenarios as written, then the perturbed runs of robustness expectations
+  std::vector<twin::SweepCase> all_cases = twin::EnumerateSweep(scenarios);
+  for (twin::SweepCase& c : twin::EnumerateRobustness(scenarios)) all_cases.push_back(std::move(c));
   const std::vector<twin::SweepCase> cases =
-      twin::Shard(twin::EnumerateSweep(scenarios), shard.index, shard.count);
+      twin::Shard(std::move(all_cases), shard.index, shard.count);
   std::unique_ptr<twin::SweepMedia> media;
   if (!media_dir.empty()) media = MakeSweepMedia(media_dir);
   outputs.Begin();
   // every run first: a relative expectation (time_to_goal_vs) compares with another run
   std::vector<twin::RunMetrics> runs;
   for (const twin::SweepCase& c : cases) {
+    twin::Scenario sc = c.scenario;
     twin::EpisodeOptions opt;
     opt.planner = c.planner;
     opt.solver = solver;
+    twin::ApplyPerturbation(c.perturbation, &sc, &opt);
+    // media for the scenarios as written: a perturbed run would take its clip's name
+    const bool record = media && !c.perturbation.Any();
     std::unique_ptr<twin::ClipSession> clip;
-    if (media) (clip = media->Begin(c))->Attach(&opt);
-    runs.push_back(twin::RunEpisode(c.scenario, models, opt));
-    if (media) media->End(c, *clip);
+    if (record) (clip = media->Begin(c))->Attach(&opt);
+    runs.push_back(twin::RunEpisode(sc, models, opt));
+    if (record) media->End(c, *clip);
   }
   nlohmann::json all = nlohmann::json::array();
   int failed = 0, unchecked = 0;
+  // a run's truth, and the perturbation it was made under
+  const auto truth_text = [](const twin::SweepCase& c) {
+    return twin::TruthText(c.scenario.TruthMap()) +
+           (c.perturbation.Any() ? " @ " + c.perturbation.Describe() : "");
+  };
   // the truth column is as wide as the widest truth of this sweep
   size_t truth_w = 6;
-  for (const twin::SweepCase& c : cases) {
-    truth_w = std::max(truth_w, twin::TruthText(c.scenario.TruthMap()).size() + 2);
-  }
+  for (const twin::SweepCase& c : cases) truth_w = std::max(truth_w, truth_text(c).size() + 2);
   const int tw = static_cast<int>(truth_w);
   std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
-            << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(8) << "goal"
-            << std::setw(10) << "clear_m" << std::setw(9) << "t_goal" << std::setw(8) << "v_min"
-            << std::setw(8) << "brake"
+            << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(9)
+            << "at_fault" << std::setw(8) << "goal" << std::setw(10) << "clear_m" << std::setw(8)
+            << "ttc_s" << std::setw(9) << "t_goal" << std::setw(8) << "v_min" << std::setw(8)
+            << "brake"
             << "result\n";
   for (size_t i = 0; i < cases.size(); ++i) {
     const twin::RunMetrics& m = runs[i];
-    const twin::ExpectationReport check = twin::CheckExpectations(cases[i].scenario, m, runs);
+    const twin::RunPerturbation& p = cases[i].perturbation;
+    // a relative expectation compares with runs made under the same perturbation
+    std::vector<twin::RunMetrics> peers;
+    for (size_t k = 0; k < cases.size(); ++k) {
+      if (cases[k].perturbation == p) peers.push_back(runs[k]);
+    }
+    const twin::ExpectationReport check = twin::CheckExpectations(cases[i].scenario, m, peers, p);
     const std::vector<std::string>& why = check.failed;
     failed += !why.empty();
     unchecked += !check.unchecked.empty();
     nlohmann::json j = twin::ToJson(m);
+    if (p.Any()) j["perturbation"] = p.Describe();
     j["expectations_failed"] = why;
     j["expectations_unchecked"] = check.unchecked;
     all.push_back(j);
     std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
-              << std::setw(tw) << twin::TruthText(m.truth) << std::setw(9)
-              << (m.collided ? "YES" : "no") << std::setw(8) << (m.reached_goal ? "yes" : "no")
-              << std::setw(10) << twin::FormatFixed(m.min_clearance_m) << std::setw(9)
+              << std::setw(tw) << truth_text(cases[i]) << std::setw(9)
+              << (m.collided ? "YES" : "no") << std::setw(9)
+              << (m.at_fault_collided ? "YES" : "no") << std::setw(8)
+              << (m.reached_goal ? "yes" : "no") << std::setw(10)
+              << twin::FormatFixed(m.min_clearance_m) << std::setw(8)
+              << (m.min_time_to_collision_s ? twin::FormatFixed(*m.min_time_to_collision_s)
+                                            : std::string("-"))
+              << std::setw(9)
               << (m.time_to_goal_s ? twin::FormatFixed(*m.time_to_goal_s) : std::string("-"))
               << std::setw(8) << twin::FormatFixed(m.min_speed_mps) << std::setw(8)
               << twin::FormatFixed(m.max_brake_decel_mps2)
               << (why.empty() ? "ok" : "FAIL: " + why.front()) << "\n";
-    for (size_t k = 1; k < why.size(); ++k) std::cout << std::setw(tw + 90) << "" << why[k] << "\n";
+    for (size_t k = 1; k < why.size(); ++k) std::cout << std::setw(tw + 107) << "" << why[k] << "\n";
   }
   std::cout << cases.size() - failed << " passed, " << failed << " failed";
   if (unchecked > 0) {

@@ -14,9 +14,6 @@ namespace ddp::twin {
 
 namespace {
 
-// the shipped pedestrian scenario's noise: what "× level" scales where a scenario has none
-constexpr double kReferenceNoise = 0.02;
-
 // The truth's joint prior, and whether no joint future is more probable.
 std::pair<double, bool> TruthProbability(const Scenario& sc) {
   double p = 1.0, best = 1.0;
@@ -31,10 +28,7 @@ std::pair<double, bool> TruthProbability(const Scenario& sc) {
 
 Scenario Perturbed(Scenario sc, const Perturbation& p) {
   if (p.kind == PerturbationKind::kNoise) {
-    ObservationNoise& n = sc.observation_noise;
-    if (n.position == 0.0 && n.heading == 0.0) n = {kReferenceNoise, kReferenceNoise};
-    n.position *= p.level;
-    n.heading *= p.level;
+    sc.observation_noise = ScaleObservationNoise(sc.observation_noise, p.level);
   }
   return sc;
 }

@@ -125,15 +125,17 @@ void WriteRobustness(std::ostream& md, const std::vector<RobustnessRow>& robustn
         "hypothesis (every agent plays its true script later or sooner, or faster or slower "
         "along the same route: `twin/scenario/truth_deviation.h`; the planner still predicts the "
         "script as written), and actuation latency in the emulated VESC.\n\n"
-        "| perturbation | planner | runs | collisions | emergency stops | fallbacks | goal "
-        "reached | min clearance (m) |\n|---|---|---|---|---|---|---|---|\n";
+        "| perturbation | planner | runs | collisions | at-fault collisions | emergency stops | "
+        "fallbacks | goal reached | min clearance (m) |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const RobustnessRow& r : robustness) {
     md << "| " << DescribePerturbation(r.perturbation) << " | " << planner::ToString(r.planner)
-       << " | " << r.collisions.n << " | " << Rate(r.collisions) << " | " << Rate(r.emergencies)
+       << " | " << r.collisions.n << " | " << Rate(r.collisions) << " | " << Rate(r.at_fault)
+       << " | " << Rate(r.emergencies)
        << " | " << Rate(r.fallbacks) << " | " << Rate(r.goal) << " | " << Mean(r.min_clearance_m)
        << " |\n";
   }
-  md << "\n(emergency stops, fallbacks: runs with at least one such plan.)\n";
+  md << "\n(at-fault: a contact while the ego moved that no agent made by running into it from "
+        "behind, nuPlan's rule; emergency stops, fallbacks: runs with at least one such plan.)\n";
 }
 
 // the plots of seed 0, when there are any

@@ -10,7 +10,7 @@ namespace ddp::twin {
 std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs) {
   std::vector<Perturbation> order;
   struct Counts {
-    size_t n = 0, collided = 0, emergency = 0, fallback = 0, goal = 0;
+    size_t n = 0, collided = 0, at_fault = 0, emergency = 0, fallback = 0, goal = 0;
     std::vector<double> clearance;
   };
   std::map<std::tuple<PerturbationKind, double, std::string>, Counts> counts;
@@ -20,6 +20,7 @@ std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs)
     Counts& c = counts[{p.kind, p.level, r.metrics.planner}];
     ++c.n;
     c.collided += r.metrics.collided;
+    c.at_fault += r.metrics.at_fault_collided;
     c.emergency += r.metrics.emergencies > 0;
     c.fallback += r.metrics.fallbacks > 0;
     c.goal += r.metrics.reached_goal;
@@ -31,7 +32,8 @@ std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs)
       const auto it = counts.find({p.kind, p.level, planner::ToString(planner)});
       if (it == counts.end()) continue;
       const Counts& c = it->second;
-      rows.push_back({p, planner, RateWithCi(c.collided, c.n), RateWithCi(c.emergency, c.n),
+      rows.push_back({p, planner, RateWithCi(c.collided, c.n), RateWithCi(c.at_fault, c.n),
+                      RateWithCi(c.emergency, c.n),
                       RateWithCi(c.fallback, c.n), RateWithCi(c.goal, c.n),
                       MeanWithCi(c.clearance)});
     }

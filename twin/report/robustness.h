@@ -2,7 +2,7 @@
 
 /// @file
 /// The report's "robustness beyond the paper" table: per perturbation, level and planner, how
-/// often the runs collided, needed an emergency stop, and reached the goal (a pure function
+/// often the runs collided (at all, and at fault), needed an emergency stop, and reached the goal (a pure function
 /// of the run metrics, like the claims).
 
 #include <vector>
@@ -18,6 +18,8 @@ struct RobustnessRow {
   Perturbation perturbation;
   planner::PlannerKind planner = planner::PlannerKind::kMulti;
   RateEstimate collisions;
+  /// Runs with a contact that was the ego's fault (RunMetrics::at_fault_collided).
+  RateEstimate at_fault;
   RateEstimate emergencies;  ///< runs with at least one emergency stop
   RateEstimate fallbacks;    ///< runs with at least one fallback plan
   RateEstimate goal;         ///< runs that reached the goal

@@ -307,9 +307,28 @@ TimeToGoalVs ParseTimeToGoalVs(const Field& f) {
   return vs;
 }
 
+// perturbation: {latency: S, speed: K, shift: S, noise: K}, at least one; the ranges of
+// `twin report`'s levels
+RunPerturbation ParsePerturbation(const Field& f) {
+  if (!f.IsMap()) f.Fail("expected a mapping of latency, speed, shift and noise");
+  f.CheckKeys({"latency", "speed", "shift", "noise"});
+  RunPerturbation p;
+  if (auto v = f.Find("latency")) {
+    p.latency_s = v->Number();
+    InRange(*v, *p.latency_s, 0.0, 1.0, "s");
+  }
+  if (auto v = f.Find("speed")) p.speed_scale = Positive(*v);
+  if (auto v = f.Find("shift")) p.shift_s = v->Number();
+  if (auto v = f.Find("noise")) p.noise_scale = AtLeast(*v, 0.0);
+  if (!p.Any()) f.Fail("perturbs nothing: give latency, speed, shift or noise");
+  return p;
+}
+
 // The checks of an expectation (everything but which runs it applies to); true if any.
 bool ParseChecks(const Field& f, Expectation* e) {
   if (auto v = f.Find("collided")) e->collided = v->Bool();
+  if (auto v = f.Find("at_fault_collided")) e->at_fault_collided = v->Bool();
+  if (auto v = f.Find("min_time_to_collision_s")) e->min_time_to_collision_s = AtLeast(*v, 0.0);
   if (auto v = f.Find("reached_goal")) e->reached_goal = v->Bool();
   if (auto v = f.Find("min_clearance_m")) e->min_clearance_m = AtLeast(*v, 0.0);
   if (auto v = f.Find("max_time_to_goal_s")) e->max_time_to_goal_s = Positive(*v);
@@ -330,10 +349,11 @@ bool ParseChecks(const Field& f, Expectation* e) {
     for (size_t i = 0; i < list->Size(); ++i) {
       const Field item = list->At(i);
       if (!item.IsMap()) item.Fail("expected a mapping of checks");
-      item.CheckKeys({"collided", "reached_goal", "min_clearance_m", "max_time_to_goal_s",
-                      "min_speed_at_least_mps", "stopped", "max_brake_decel_at_most_mps2",
-                      "max_brake_decel_at_least_mps2", "time_to_goal_vs", "any_of"});
-      for (const char* scope : {"planner", "truth"}) {
+      item.CheckKeys({"collided", "at_fault_collided", "min_time_to_collision_s", "reached_goal",
+                      "min_clearance_m", "max_time_to_goal_s", "min_speed_at_least_mps", "stopped",
+                      "max_brake_decel_at_most_mps2", "max_brake_decel_at_least_mps2",
+                      "time_to_goal_vs", "any_of"});
+      for (const char* scope : {"planner", "truth", "perturbation"}) {
         if (item.Find(scope)) item.Get(scope).Fail("belongs to the expectation, not to any_of");
       }
       Expectation sub;
@@ -341,16 +361,16 @@ bool ParseChecks(const Field& f, Expectation* e) {
       e->any_of.push_back(std::move(sub));
     }
   }
-  return e->collided || e->reached_goal || e->min_clearance_m || e->max_time_to_goal_s ||
+  return e->collided || e->at_fault_collided || e->min_time_to_collision_s || e->reached_goal || e->min_clearance_m || e->max_time_to_goal_s ||
          e->min_speed_at_least_mps || e->stopped || e->max_brake_decel_at_most_mps2 ||
          e->max_brake_decel_at_least_mps2 || e->time_to_goal_vs || !e->any_of.empty();
 }
 
 Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& agents) {
-  f.CheckKeys({"planner", "truth", "collided", "reached_goal", "min_clearance_m",
-               "max_time_to_goal_s", "min_speed_at_least_mps", "stopped",
-               "max_brake_decel_at_most_mps2", "max_brake_decel_at_least_mps2", "time_to_goal_vs",
-               "any_of"});
+  f.CheckKeys({"planner", "truth", "perturbation", "collided", "at_fault_collided",
+               "min_time_to_collision_s", "reached_goal", "min_clearance_m", "max_time_to_goal_s",
+               "min_speed_at_least_mps", "stopped", "max_brake_decel_at_most_mps2",
+               "max_brake_decel_at_least_mps2", "time_to_goal_vs", "any_of"});
   Expectation e;
   if (auto p = f.Find("planner")) {
     const std::string name = p->String();
@@ -383,11 +403,12 @@ Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& a
       e.truth = std::move(truth);
     }
   }
+  if (auto p = f.Find("perturbation")) e.perturbation = ParsePerturbation(*p);
   if (!ParseChecks(f, &e)) {
     f.Fail(
-        "checks nothing: give collided, reached_goal, min_clearance_m, max_time_to_goal_s, "
-        "min_speed_at_least_mps, stopped, max_brake_decel_at_most_mps2, "
-        "max_brake_decel_at_least_mps2, time_to_goal_vs or any_of");
+        "checks nothing: give collided, at_fault_collided, min_time_to_collision_s, "
+        "reached_goal, min_clearance_m, max_time_to_goal_s, min_speed_at_least_mps, stopped, "
+        "max_brake_decel_at_most_mps2, max_brake_decel_at_least_mps2, time_to_goal_vs or any_of");
   }
   if (e.time_to_goal_vs && e.planner && *e.planner == e.time_to_goal_vs->planner) {
     f.Get("time_to_goal_vs").Get("planner").Fail("compares the planner with itself");
@@ -421,6 +442,16 @@ int ScenarioAgent::FutureIndex(const std::string& future) const {
     if (futures[j].name == future) return static_cast<int>(j);
   }
   return -1;
+}
+
+std::string RunPerturbation::Describe() const {
+  std::string d;
+  const auto add = [&d](const std::string& part) { d += (d.empty() ? "" : ", ") + part; };
+  if (latency_s) add("latency " + Fmt(*latency_s) + " s");
+  if (speed_scale) add("speed x" + Fmt(*speed_scale));
+  if (shift_s) add("shift " + Fmt(*shift_s) + " s");
+  if (noise_scale) add("noise x" + Fmt(*noise_scale));
+  return d.empty() ? "none" : d;
 }
 
 bool Expectation::AppliesTo(const std::string& run_planner,

@@ -76,13 +76,34 @@ struct TimeToGoalVs {
   double at_most_ratio = 1.0;  ///< > 0
 };
 
+/// The deviations a robustness expectation's runs are made under (models/scenarios/README.md,
+/// "Robustness expectations"); each optional, none given: the scenario as written. The
+/// perturbations of `twin report`, combined.
+struct RunPerturbation {
+  std::optional<double> latency_s;    ///< the emulated VESC's actuation latency (s, [0, 1])
+  std::optional<double> speed_scale;  ///< every agent's true script this many times as fast
+  std::optional<double> shift_s;      ///< every agent's true script this much later (< 0: sooner)
+  std::optional<double> noise_scale;  ///< observation noise × this (≥ 0)
+  /// Whether any deviation is given.
+  bool Any() const { return latency_s || speed_scale || shift_s || noise_scale; }
+  /// "latency 0.1 s, speed x1.3, shift -0.5 s, noise x2" (the given ones), "none".
+  std::string Describe() const;
+  bool operator==(const RunPerturbation&) const = default;
+};
+
 /// What a run of this scenario should produce, for `twin sweep`.
 struct Expectation {
   /// The planner it applies to (multi, most_likely, conservative); nullopt: any planner.
   std::optional<std::string> planner;
   /// The truth it applies to (agent → future; agents not named match anything); nullopt: any.
   std::optional<std::map<std::string, std::string>> truth;
+  /// The runs it applies to are made under this (none: the scenario as written); `twin
+  /// sweep` runs them beside the unperturbed ones.
+  RunPerturbation perturbation;
   std::optional<bool> collided;              ///< the run's `collided` must equal this
+  std::optional<bool> at_fault_collided;     ///< the run's `at_fault_collided` must equal this
+  /// The run's min_time_to_collision_s must be ≥ this (none within the horizon holds).
+  std::optional<double> min_time_to_collision_s;
   std::optional<bool> reached_goal;          ///< the run's `reached_goal` must equal this
   std::optional<double> min_clearance_m;     ///< the run's min_clearance_m must be ≥ this
   std::optional<double> max_time_to_goal_s;  ///< the run must reach the goal within this

@@ -1,29 +1,106 @@
 #include "twin/sweep/sweep.h"
 
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
 #include <utility>
 
 #include "twin/io/number_format.h"
 
 namespace ddp::twin {
 
+namespace {
+
+// The scenario under each of its truths (combinations of the agents' futures, last agent
+// fastest).
+std::vector<Scenario> Truths(const Scenario& sc) {
+  std::vector<Scenario> truths;
+  // odometer over the agents' futures
+  std::vector<int> pick(sc.agents.size(), 0);
+  while (true) {
+    Scenario s = sc;
+    for (size_t i = 0; i < s.agents.size(); ++i) s.agents[i].truth = pick[i];
+    truths.push_back(std::move(s));
+    int i = static_cast<int>(pick.size()) - 1;
+    while (i >= 0 && ++pick[i] == static_cast<int>(sc.agents[i].futures.size())) {
+      pick[i] = 0;
+      --i;
+    }
+    if (i < 0) break;
+  }
+  return truths;
+}
+
+// The planners whose runs e's relative checks compare with (time_to_goal_vs, any_of's too).
+void AddPeers(const Expectation& e, std::set<std::string>* planners) {
+  if (e.time_to_goal_vs) planners->insert(e.time_to_goal_vs->planner);
+  for (const Expectation& alt : e.any_of) AddPeers(alt, planners);
+}
+
+}  // namespace
+
 std::vector<SweepCase> EnumerateSweep(const std::vector<Scenario>& scenarios) {
   std::vector<SweepCase> cases;
   for (const Scenario& sc : scenarios) {
-    // odometer over the agents' futures
-    std::vector<int> pick(sc.agents.size(), 0);
-    while (true) {
-      Scenario s = sc;
-      for (size_t i = 0; i < s.agents.size(); ++i) s.agents[i].truth = pick[i];
-      for (planner::PlannerKind k : planner::kAllPlanners) cases.push_back({s, k});
-      int i = static_cast<int>(pick.size()) - 1;
-      while (i >= 0 && ++pick[i] == static_cast<int>(sc.agents[i].futures.size())) {
-        pick[i] = 0;
-        --i;
-      }
-      if (i < 0) break;
+    for (const Scenario& s : Truths(sc)) {
+      for (planner::PlannerKind k : planner::kAllPlanners) cases.emplace_back(s, k);
     }
   }
   return cases;
+}
+
+std::vector<SweepCase> EnumerateRobustness(const std::vector<Scenario>& scenarios) {
+  std::vector<SweepCase> cases;
+  for (const Scenario& sc : scenarios) {
+    std::vector<RunPerturbation> perturbations;
+    for (const Expectation& e : sc.expectations) {
+      if (e.perturbation.Any() && std::find(perturbations.begin(), perturbations.end(),
+                                            e.perturbation) == perturbations.end()) {
+        perturbations.push_back(e.perturbation);
+      }
+    }
+    if (perturbations.empty()) continue;
+    const std::vector<Scenario> truths = Truths(sc);
+    for (const RunPerturbation& p : perturbations) {
+      for (const Scenario& s : truths) {
+        std::set<std::string> planners;  // the runs this truth needs under p
+        const std::map<std::string, std::string> truth = s.TruthMap();
+        for (const Expectation& e : sc.expectations) {
+          if (e.perturbation != p) continue;
+          bool applies = false;
+          for (planner::PlannerKind k : planner::kAllPlanners) {
+            if (e.AppliesTo(planner::ToString(k), truth)) {
+              planners.insert(planner::ToString(k));
+              applies = true;
+            }
+          }
+          if (applies) AddPeers(e, &planners);
+        }
+        for (planner::PlannerKind k : planner::kAllPlanners) {
+          if (planners.count(planner::ToString(k)) > 0) cases.emplace_back(s, k, p);
+        }
+      }
+    }
+  }
+  return cases;
+}
+
+ObservationNoise ScaleObservationNoise(ObservationNoise n, double k) {
+  if (n.position == 0.0 && n.heading == 0.0) {
+    n = {kReferenceObservationNoise, kReferenceObservationNoise};
+  }
+  n.position *= k;
+  n.heading *= k;
+  return n;
+}
+
+void ApplyPerturbation(const RunPerturbation& p, Scenario* sc, EpisodeOptions* opt) {
+  if (p.noise_scale)
+    sc->observation_noise = ScaleObservationNoise(sc->observation_noise, *p.noise_scale);
+  if (p.shift_s) opt->truth_deviation.time_shift_s = *p.shift_s;
+  if (p.speed_scale) opt->truth_deviation.speed_scale = *p.speed_scale;
+  if (p.latency_s) opt->vesc.actuation_latency = *p.latency_s;
 }
 
 std::vector<SweepCase> Shard(std::vector<SweepCase> cases, int shard, int n) {
@@ -42,7 +119,8 @@ std::string Bool(bool b) { return b ? "true" : "false"; }
 const RunMetrics* Peer(const std::vector<RunMetrics>& sweep, const RunMetrics& m,
                        const std::string& planner) {
   for (const RunMetrics& r : sweep) {
-    if (r.planner == planner && r.scenario == m.scenario && r.truth == m.truth && r.seed == m.seed) {
+    if (r.planner == planner && r.scenario == m.scenario && r.truth == m.truth &&
+        r.seed == m.seed) {
       return &r;
     }
   }
@@ -57,8 +135,18 @@ std::vector<std::string> Violations(const Expectation& e, const RunMetrics& m,
   if (e.collided && *e.collided != m.collided) {
     why.push_back("collided is " + Bool(m.collided) + ", expected " + Bool(*e.collided));
   }
+  if (e.at_fault_collided && *e.at_fault_collided != m.at_fault_collided) {
+    why.push_back("at_fault_collided is " + Bool(m.at_fault_collided) + ", expected " +
+                  Bool(*e.at_fault_collided));
+  }
+  if (e.min_time_to_collision_s && m.min_time_to_collision_s &&
+      !(*m.min_time_to_collision_s >= *e.min_time_to_collision_s)) {
+    why.push_back("min_time_to_collision_s " + FormatGeneral(*m.min_time_to_collision_s) + " < " +
+                  FormatGeneral(*e.min_time_to_collision_s));
+  }
   if (e.reached_goal && *e.reached_goal != m.reached_goal) {
-    why.push_back("reached_goal is " + Bool(m.reached_goal) + ", expected " + Bool(*e.reached_goal));
+    why.push_back("reached_goal is " + Bool(m.reached_goal) + ", expected " +
+                  Bool(*e.reached_goal));
   }
   if (e.min_clearance_m && !(m.min_clearance_m >= *e.min_clearance_m)) {
     why.push_back("min_clearance_m " + FormatGeneral(m.min_clearance_m) + " < " +
@@ -130,10 +218,11 @@ std::vector<std::string> Violations(const Expectation& e, const RunMetrics& m,
 }  // namespace
 
 ExpectationReport CheckExpectations(const Scenario& sc, const RunMetrics& m,
-                                    const std::vector<RunMetrics>& sweep) {
+                                    const std::vector<RunMetrics>& sweep,
+                                    const RunPerturbation& perturbation) {
   ExpectationReport report;
   for (const Expectation& e : sc.expectations) {
-    if (!e.AppliesTo(m.planner, m.truth)) continue;
+    if (e.perturbation != perturbation || !e.AppliesTo(m.planner, m.truth)) continue;
     std::string unchecked;
     const std::vector<std::string> why = Violations(e, m, sweep, &unchecked);
     if (!why.empty()) {

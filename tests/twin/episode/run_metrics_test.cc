@@ -33,16 +33,24 @@ TEST(RunMetrics, JsonCarriesEveryContractField) {
   for (const char* key : {"scenario", "planner", "truth", "collided", "first_collision_s",
                           "min_clearance_m", "reached_goal", "time_to_goal_s", "progress_m",
                           "min_speed_mps", "max_decel_mps2", "rms_jerk_mps3", "plan_ms", "cycles",
-                          "fallbacks", "emergencies", "sim_time_s", "wall_time_s"}) {
+                          "fallbacks", "emergencies", "sim_time_s", "wall_time_s",
+                          "at_fault_collided", "first_at_fault_collision_s", "at_fault_collisions",
+                          "min_time_to_collision_s"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_TRUE(j["first_collision_s"].is_null());
   EXPECT_TRUE(j["time_to_goal_s"].is_null());
+  EXPECT_TRUE(j["first_at_fault_collision_s"].is_null());
+  EXPECT_TRUE(j["min_time_to_collision_s"].is_null());  // no overlap within the horizon
+  EXPECT_EQ(j["at_fault_collided"], false);
+  EXPECT_EQ(j["at_fault_collisions"], 0);
   EXPECT_EQ(j["truth"]["ped"], "crosses");
   EXPECT_DOUBLE_EQ(j["plan_ms"]["p95"].get<double>(), 2.0);
   EXPECT_EQ(j["cycles"], 140);
   m.first_collision_s = 3.25;
   m.time_to_goal_s = 9.0;
+  m.min_time_to_collision_s = 1.5;
+  EXPECT_DOUBLE_EQ(ToJson(m)["min_time_to_collision_s"].get<double>(), 1.5);
   EXPECT_DOUBLE_EQ(ToJson(m)["first_collision_s"].get<double>(), 3.25);
   EXPECT_DOUBLE_EQ(ToJson(m)["time_to_goal_s"].get<double>(), 9.0);
 }

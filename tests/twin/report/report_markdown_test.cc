@@ -77,6 +77,7 @@ std::vector<RobustnessRow> Robustness() {
   return {{{PerturbationKind::kShift, -0.5},
            planner::PlannerKind::kMostLikely,
            RateWithCi(1, 2),
+           RateWithCi(1, 2),
            RateWithCi(0, 2),
            RateWithCi(2, 2),
            RateWithCi(1, 2),
@@ -136,8 +137,9 @@ TEST(ReportMarkdown, RobustnessRowsDescribeTheirPerturbation) {
   const std::string md = ReportMarkdown(Method(), Claims(), Robustness(), {});
   EXPECT_TRUE(Has(md,
                   "| truth 0.5 s sooner | most_likely | 2 | 1/2 = 50.0 % [9.5, 90.5 %] | "
-                  "0/2 = 0.0 % [0.0, 65.8 %] | 2/2 = 100.0 % [34.2, 100.0 %] | 1/2 = 50.0 % "
+                  "1/2 = 50.0 % [9.5, 90.5 %] | 0/2 = 0.0 % [0.0, 65.8 %] | 2/2 = 100.0 % [34.2, 100.0 %] | 1/2 = 50.0 % "
                   "[9.5, 90.5 %] | 0.35 [-0.92, 1.62] |\n"));
+  EXPECT_TRUE(Has(md, "| collisions | at-fault collisions | emergency stops |"));
 }
 
 TEST(ReportMarkdown, PlotsOnlyWhenDrawn) {

@@ -41,6 +41,10 @@ ReportRun Full() {
   m.link_lost = "no answer";
   m.max_brake_decel_mps2 = 2.9;
   m.margins_m = {{"car", 0.1}, {"ped", 0.15}};
+  m.at_fault_collided = true;
+  m.first_at_fault_collision_s = 4.5;
+  m.at_fault_collisions = 2;
+  m.min_time_to_collision_s = 0.0;
   r.seed_index = 3;
   r.seed = 45;
   r.perturbation = {PerturbationKind::kShift, -0.5};
@@ -72,12 +76,16 @@ TEST(ReportRun, ReadsBackFieldForField) {
   EXPECT_EQ(back.metrics.seed, Full().metrics.seed);
   EXPECT_EQ(back.perturbation, Full().perturbation);
   EXPECT_EQ(back.metrics.link_lost, "no answer");
+  EXPECT_EQ(back.metrics.at_fault_collisions, 2);
+  EXPECT_EQ(back.metrics.min_time_to_collision_s, 0.0);
   EXPECT_DOUBLE_EQ(back.metrics.min_speed_mps, -1.9e-6);
 }
 
 TEST(ReportRun, AbsentValuesAndNonFiniteNumbersReadBack) {
   ReportRun r = Full();
   r.metrics.first_collision_s.reset();
+  r.metrics.first_at_fault_collision_s.reset();
+  r.metrics.min_time_to_collision_s.reset();
   r.metrics.seed.reset();
   r.metrics.link_lost.reset();
   r.metrics.min_clearance_m = std::numeric_limits<double>::infinity();  // no agent
@@ -90,6 +98,8 @@ TEST(ReportRun, AbsentValuesAndNonFiniteNumbersReadBack) {
   EXPECT_TRUE(std::isinf(back.metrics.min_clearance_m));
   EXPECT_TRUE(std::isnan(back.metrics.rms_jerk_mps3));
   EXPECT_FALSE(back.metrics.first_collision_s);
+  EXPECT_FALSE(back.metrics.first_at_fault_collision_s);
+  EXPECT_FALSE(back.metrics.min_time_to_collision_s);
   EXPECT_FALSE(back.metrics.seed);
   EXPECT_FALSE(back.metrics.link_lost);
   EXPECT_FALSE(back.reveal_s);

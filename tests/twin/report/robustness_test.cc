@@ -24,6 +24,7 @@ struct Spec {
   int fallbacks = 0;
   bool goal = true;
   double clearance = 0.5;
+  bool at_fault = false;
 };
 
 ReportRun Make(const Spec& s) {
@@ -33,6 +34,7 @@ ReportRun Make(const Spec& s) {
   r.metrics.truth = {{"ped", "crosses"}};
   r.perturbation = s.perturbation;
   r.metrics.collided = s.collided;
+  r.metrics.at_fault_collided = s.at_fault;
   r.metrics.emergencies = s.emergencies;
   r.metrics.fallbacks = s.fallbacks;
   r.metrics.reached_goal = s.goal;
@@ -50,9 +52,9 @@ std::vector<ReportRun> Runs() {
       Make({PlannerKind::kConservative, kNoise3, false, 0, 0, true, 0.6}),
       Make({PlannerKind::kConservative, kNone, false, 0, 0, true, kNoAgent}),
       Make({PlannerKind::kMulti, kNone, false, 0, 0, false, 0.4}),
-      Make({PlannerKind::kMostLikely, kNone, true, 2, 0, false, 0.0}),
+      Make({PlannerKind::kMostLikely, kNone, true, 2, 0, false, 0.0, true}),
       Make({PlannerKind::kConservative, kNone, false, 0, 0, true, kNoAgent}),
-      Make({PlannerKind::kMulti, kNoise3, false, 1, 3, true, 0.1}),
+      Make({PlannerKind::kMulti, kNoise3, true, 1, 3, true, 0.0, false}),  // not its fault
       Make({PlannerKind::kMulti, kNoise2, false, 0, 0, true, 0.3}),
   };
 }
@@ -77,6 +79,7 @@ TEST(Robustness, CountsAndClearanceOfEachRow) {
   const RobustnessRow& multi = rows[0];  // none: runs 0 and 3
   EXPECT_EQ(multi.collisions.n, 2U);
   EXPECT_EQ(multi.collisions.count, 0U);
+  EXPECT_EQ(multi.at_fault.count, 0U);
   EXPECT_EQ(multi.emergencies.count, 0U);
   EXPECT_EQ(multi.fallbacks.count, 1U);  // runs with at least one fallback
   EXPECT_EQ(multi.goal.count, 1U);
@@ -87,6 +90,8 @@ TEST(Robustness, CountsAndClearanceOfEachRow) {
   const RobustnessRow& most_likely = rows[1];
   EXPECT_EQ(most_likely.collisions.count, 1U);
   EXPECT_EQ(most_likely.collisions.n, 1U);
+  EXPECT_EQ(most_likely.at_fault.count, 1U);
+  EXPECT_EQ(most_likely.at_fault.n, 1U);
   EXPECT_EQ(most_likely.emergencies.count, 1U);  // two stops in one run: one run
   EXPECT_EQ(most_likely.goal.count, 0U);
 
@@ -96,9 +101,11 @@ TEST(Robustness, CountsAndClearanceOfEachRow) {
 
   const RobustnessRow& noisy = rows[3];  // noise × 3, multi: run 6 only
   EXPECT_EQ(noisy.collisions.n, 1U);
+  EXPECT_EQ(noisy.collisions.count, 1U);
+  EXPECT_EQ(noisy.at_fault.count, 0U);  // rear-ended or while stopped
   EXPECT_EQ(noisy.emergencies.count, 1U);
   EXPECT_EQ(noisy.fallbacks.count, 1U);
-  EXPECT_DOUBLE_EQ(noisy.min_clearance_m.mean, 0.1);
+  EXPECT_DOUBLE_EQ(noisy.min_clearance_m.mean, 0.0);
   EXPECT_EQ(rows[5].collisions.n, 1U);  // noise × 2 is a row of its own
   EXPECT_DOUBLE_EQ(rows[5].min_clearance_m.mean, 0.3);
 }

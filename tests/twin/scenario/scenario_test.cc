@@ -349,6 +349,55 @@ TEST(ScenarioTest, ExpectationsOfStoppingBrakingAndRelativeTime) {
   EXPECT_THAT(ErrorOf(e + "{any_of: [{}]}\n"), HasSubstr("expectations[0].any_of[0]: checks nothing"));
 }
 
+TEST(ScenarioTest, RobustnessExpectationsNameTheirPerturbation) {
+  const Scenario s = Parse(std::string(kBase) + R"(expectations:
+  - planner: multi
+    perturbation: {latency: 0.1, speed: 1.3}
+    at_fault_collided: false
+    min_time_to_collision_s: 0.5
+  - {perturbation: {shift: -0.5, noise: 2}, any_of: [{at_fault_collided: false}]}
+  - {collided: false}
+)");
+  ASSERT_EQ(s.expectations.size(), 3u);
+  const RunPerturbation& p = s.expectations[0].perturbation;
+  EXPECT_EQ(p.latency_s, 0.1);
+  EXPECT_EQ(p.speed_scale, 1.3);
+  EXPECT_FALSE(p.shift_s || p.noise_scale);
+  EXPECT_EQ(p.Describe(), "latency 0.1 s, speed x1.3");
+  EXPECT_EQ(s.expectations[0].at_fault_collided, false);
+  EXPECT_EQ(s.expectations[0].min_time_to_collision_s, 0.5);
+  EXPECT_EQ(s.expectations[1].perturbation.Describe(), "shift -0.5 s, noise x2");
+  EXPECT_EQ(s.expectations[1].any_of[0].at_fault_collided, false);
+  EXPECT_FALSE(s.expectations[2].perturbation.Any());  // the scenario as written
+  EXPECT_EQ(s.expectations[2].perturbation.Describe(), "none");
+
+  const std::string e = std::string(kBase) + "expectations:\n  - ";
+  EXPECT_THAT(ErrorOf(e + "{perturbation: {latency: 2}, collided: false}\n"),
+              HasSubstr("expectations[0].perturbation.latency: must lie in [0, 1] s"));
+  EXPECT_THAT(ErrorOf(e + "{perturbation: {latency: -0.1}, collided: false}\n"),
+              HasSubstr("expectations[0].perturbation.latency: must lie in [0, 1] s"));
+  EXPECT_THAT(ErrorOf(e + "{perturbation: {speed: 0}, collided: false}\n"),
+              HasSubstr("expectations[0].perturbation.speed: must be > 0"));
+  EXPECT_THAT(ErrorOf(e + "{perturbation: {shift: .nan}, collided: false}\n"),
+              HasSubstr("expectations[0].perturbation.shift: expected a finite number"));
+  EXPECT_THAT(ErrorOf(e + "{perturbation: {noise: -1}, collided: false}\n"),
+              HasSubstr("expectations[0].perturbation.noise: must be >= 0"));
+  EXPECT_THAT(ErrorOf(e + "{perturbation: {}, collided: false}\n"),
+              HasSubstr("expectations[0].perturbation: perturbs nothing"));
+  EXPECT_THAT(ErrorOf(e + "{perturbation: 0.1, collided: false}\n"),
+              HasSubstr("expectations[0].perturbation: expected a mapping"));
+  EXPECT_THAT(ErrorOf(e + "{perturbation: {latnecy: 0.1}, collided: false}\n"),
+              HasSubstr("did you mean 'latency'?"));
+  EXPECT_THAT(ErrorOf(e + "{perturbation: {latency: 0.1}}\n"),
+              HasSubstr("expectations[0]: checks nothing"));
+  EXPECT_THAT(ErrorOf(e + "{any_of: [{perturbation: {speed: 2}, collided: false}]}\n"),
+              HasSubstr("expectations[0].any_of[0].perturbation: belongs to the expectation"));
+  EXPECT_THAT(ErrorOf(e + "{at_fault_collided: 0}\n"),
+              HasSubstr("expectations[0].at_fault_collided: expected true or false"));
+  EXPECT_THAT(ErrorOf(e + "{min_time_to_collision_s: -1}\n"),
+              HasSubstr("expectations[0].min_time_to_collision_s: must be >= 0"));
+}
+
 TEST(ScenarioTest, TruthCanBeOverridden) {
   Scenario s = Parse(kBase);
   OverrideTruth(s, "ped", "walks_on");

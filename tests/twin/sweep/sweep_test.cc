@@ -6,6 +6,8 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/mujoco_test_fixture.h"
@@ -175,6 +177,113 @@ TEST(Sweep, AnyOfHoldsWhenOneOfItsChecksDoes) {
   m.collided = false;
   m.max_brake_decel_mps2 = 2.8;
   EXPECT_TRUE(FailedExpectations(sc, m).empty());
+}
+
+// the crossing scenario with these expectations
+Scenario CrossingExpecting(std::vector<Expectation> expectations) {
+  Scenario sc = Crossing();
+  sc.expectations = std::move(expectations);
+  return sc;
+}
+
+TEST(Sweep, RobustnessCasesAreTheRunsItsExpectationsNeed) {
+  RunPerturbation late;
+  late.latency_s = 0.1;
+  RunPerturbation fast;
+  fast.speed_scale = 1.3;
+  Expectation multi_late;  // multi under latency, every truth; compared with conservative
+  multi_late.planner = "multi";
+  multi_late.perturbation = late;
+  multi_late.time_to_goal_vs = TimeToGoalVs{"conservative", 1.0};
+  Expectation crosses_fast;  // any planner, one truth, faster agents
+  crosses_fast.truth = std::map<std::string, std::string>{{"ped", "crosses"}};
+  crosses_fast.perturbation = fast;
+  crosses_fast.at_fault_collided = false;
+  Expectation again = multi_late;  // the same perturbation: no runs of its own
+  again.time_to_goal_vs.reset();
+  again.at_fault_collided = false;
+  Expectation plain;
+  plain.collided = false;
+  const Scenario sc = CrossingExpecting({multi_late, crosses_fast, again, plain});
+  const std::vector<SweepCase> cases = EnumerateRobustness({sc, Crossing()});
+  // latency: 2 truths x (multi, conservative); speed: crosses x 3 planners
+  ASSERT_EQ(cases.size(), 7u);
+  const std::pair<const char*, planner::PlannerKind> want[] = {
+      {"walks_on", planner::PlannerKind::kMulti},
+      {"walks_on", planner::PlannerKind::kConservative},
+      {"crosses", planner::PlannerKind::kMulti},
+      {"crosses", planner::PlannerKind::kConservative},
+      {"crosses", planner::PlannerKind::kMulti},
+      {"crosses", planner::PlannerKind::kMostLikely},
+      {"crosses", planner::PlannerKind::kConservative}};
+  for (size_t i = 0; i < cases.size(); ++i) {
+    EXPECT_EQ(cases[i].scenario.TruthMap().at("ped"), want[i].first) << i;
+    EXPECT_EQ(cases[i].planner, want[i].second) << i;
+    EXPECT_EQ(cases[i].perturbation, i < 4 ? late : fast) << i;
+  }
+  // the unperturbed sweep stays what it was
+  EXPECT_EQ(EnumerateSweep({sc}).size(), 6u);
+  for (const SweepCase& c : EnumerateSweep({sc})) EXPECT_FALSE(c.perturbation.Any());
+}
+
+TEST(Sweep, AnExpectationAppliesOnlyToRunsUnderItsPerturbation) {
+  RunPerturbation late;
+  late.latency_s = 0.1;
+  Expectation robust;
+  robust.planner = "multi";
+  robust.perturbation = late;
+  robust.at_fault_collided = false;
+  robust.min_time_to_collision_s = 0.5;
+  Expectation plain;
+  plain.planner = "multi";
+  plain.collided = false;
+  const Scenario sc = CrossingExpecting({robust, plain});
+  RunMetrics hit = RunOf("multi", 9.0);
+  hit.collided = true;
+  hit.at_fault_collided = true;
+  hit.min_time_to_collision_s = 0.0;
+  // unperturbed: only `plain` applies
+  ExpectationReport r = CheckExpectations(sc, hit, {});
+  ASSERT_EQ(r.failed.size(), 1u);
+  EXPECT_THAT(r.failed[0], HasSubstr("collided is true, expected false"));
+  // under the latency: only `robust`, both of its checks failing
+  r = CheckExpectations(sc, hit, {}, late);
+  ASSERT_EQ(r.failed.size(), 1u);
+  EXPECT_THAT(r.failed[0], HasSubstr("at_fault_collided is true, expected false; "
+                                     "min_time_to_collision_s 0 < 0.5"));
+  // another perturbation: none applies
+  RunPerturbation other = late;
+  other.latency_s = 0.2;
+  EXPECT_TRUE(CheckExpectations(sc, hit, {}, other).failed.empty());
+  // rear-ended: collided, not at fault; no time-to-collision within the horizon holds
+  RunMetrics rear_ended = hit;
+  rear_ended.at_fault_collided = false;
+  rear_ended.min_time_to_collision_s.reset();
+  EXPECT_TRUE(CheckExpectations(sc, rear_ended, {}, late).failed.empty());
+}
+
+TEST(Sweep, APerturbationIsAppliedToTheRunsScenarioAndOptions) {
+  Scenario sc = Crossing();
+  EpisodeOptions opt;
+  ApplyPerturbation({}, &sc, &opt);  // none: nothing changes
+  EXPECT_EQ(sc.observation_noise.position, 0.0);
+  EXPECT_TRUE(opt.truth_deviation.IsIdentity());
+  EXPECT_EQ(opt.vesc.actuation_latency, EpisodeOptions{}.vesc.actuation_latency);
+  RunPerturbation p;
+  p.latency_s = 0.15;
+  p.speed_scale = 0.7;
+  p.shift_s = 0.5;
+  p.noise_scale = 3.0;
+  ApplyPerturbation(p, &sc, &opt);
+  EXPECT_DOUBLE_EQ(opt.vesc.actuation_latency, 0.15);
+  EXPECT_DOUBLE_EQ(opt.truth_deviation.speed_scale, 0.7);
+  EXPECT_DOUBLE_EQ(opt.truth_deviation.time_shift_s, 0.5);
+  // a noise-free scenario scales the reference noise
+  EXPECT_DOUBLE_EQ(sc.observation_noise.position, 3.0 * kReferenceObservationNoise);
+  EXPECT_DOUBLE_EQ(sc.observation_noise.heading, 3.0 * kReferenceObservationNoise);
+  const ObservationNoise n = ScaleObservationNoise({0.01, 0.04}, 2.0);
+  EXPECT_DOUBLE_EQ(n.position, 0.02);
+  EXPECT_DOUBLE_EQ(n.heading, 0.08);
 }
 
 }  // namespace
