@@ -34,7 +34,11 @@ void MetricsRecorder::OnPlan(const planner::Plan& plan, double t, double true_sp
 
 void MetricsRecorder::OnStep(const StepReport& rep, const Traffic& traffic) {
   touching_.resize(rep.first_contact.size(), false);
+  innocent_.resize(rep.first_contact.size(), false);
   hit_at_fault_.resize(rep.first_contact.size(), false);
+  // a contact that begins while one not of the ego's fault lasts is that one's doing: the ego
+  // shoved into the car ahead by the one behind
+  const bool shoved = std::any_of(innocent_.begin(), innocent_.end(), [](bool b) { return b; });
   for (size_t i = 0; i < rep.min_clearance.size(); ++i) {
     m_.min_clearance_m = std::min(m_.min_clearance_m, rep.min_clearance[i]);
     if (rep.first_contact[i]) {
@@ -43,8 +47,11 @@ void MetricsRecorder::OnStep(const StepReport& rep, const Traffic& traffic) {
         m_.first_collision_s = *rep.first_contact[i];
       }
       // whose fault: judged where the contact begins, before its impulse changes the speeds
-      if (!touching_[i] &&
-          ClassifyContact(traffic.ego, traffic.agents.at(i)) == ContactKind::kAtFault) {
+      if (!touching_[i]) {
+        innocent_[i] =
+            shoved || ClassifyContact(traffic.ego, traffic.agents.at(i)) != ContactKind::kAtFault;
+      }
+      if (!touching_[i] && !innocent_[i]) {
         m_.at_fault_collided = true;
         m_.at_fault_collisions += !hit_at_fault_[i];
         hit_at_fault_[i] = true;
@@ -55,6 +62,7 @@ void MetricsRecorder::OnStep(const StepReport& rep, const Traffic& traffic) {
       }
     }
     touching_[i] = rep.first_contact[i].has_value();
+    innocent_[i] = innocent_[i] && touching_[i];
   }
 }
 

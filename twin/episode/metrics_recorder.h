@@ -23,8 +23,9 @@ class MetricsRecorder final {
   /// After the planning cycle at sim time t: its plan and the true speed then.
   void OnPlan(const planner::Plan& plan, double t, double true_speed);
   /// After each physics step, with the traffic then: a contact that begins in the step (an
-  /// agent touching that did not in the previous report) is classified on it, so each report
-  /// should be one step's.
+  /// agent touching that did not in the previous report) is classified on it (ClassifyContact),
+  /// so each report should be one step's. One that begins while a contact not of the ego's
+  /// fault lasts is not its fault either (a shove into the agent ahead).
   void OnStep(const StepReport& report, const Traffic& traffic);
   /// After each tracking tick, with the true ego speed and the traffic then (its
   /// time-to-collision).
@@ -46,6 +47,7 @@ class MetricsRecorder final {
   std::vector<double> speeds_at_plans_;
   std::vector<double> plan_times_;
   std::vector<bool> touching_;        // per agent: in contact in the last report
+  std::vector<bool> innocent_;        // per agent: in a contact that is not the ego's fault
   std::vector<bool> hit_at_fault_;    // per agent: touched at fault at least once
 };
 

@@ -440,6 +440,33 @@ TEST_F(TwinCliTest, AGoodRunLeavesTheUsersTmpFileAlone) {
   EXPECT_EQ(Listing(dir_), (std::set<std::string>{"s.yaml", "out.json", "out.json.tmp"}));
 }
 
+// Robustness expectations (tests/twin/scenarios/): the sweep runs their perturbed cases after
+// the scenarios as written, marks them in the truth column and in --json, and a failed one
+// fails the sweep (exit 1) as any other expectation does.
+TEST_F(TwinCliTest, SweepChecksRobustnessExpectationsUnderTheirPerturbation) {
+  const fs::path dir = ddp::test::SourceDir() / "tests/twin/scenarios";
+  const fs::path out = dir_ / "sweep.json";
+  CliRun r = Twin("sweep " + Quote(dir / "rear_ended_stopped.yaml") + " --json " + Quote(out));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("collided at_fault goal    clear_m   ttc_s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("@ latency 0.1 s, speed x1.2  YES      no "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("6 passed, 0 failed"), std::string::npos) << r.out;
+  const json runs = json::parse(ReadAll(out));
+  ASSERT_EQ(runs.size(), 6U);  // 3 planners as written, 3 perturbed
+  EXPECT_FALSE(runs[2].contains("perturbation"));
+  EXPECT_EQ(runs[3].at("perturbation"), "latency 0.1 s, speed x1.2");
+  EXPECT_EQ(runs[3].at("at_fault_collided"), false);
+  EXPECT_EQ(runs[3].at("collided"), true);
+
+  r = Twin("sweep " + Quote(dir / "crosser_hit_at_fault.yaml"));
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  // 2 truths x 3 planners, then most_likely under the latency (its one truth)
+  EXPECT_NE(r.out.find("6 passed, 1 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("most_likely   ped=crosses @ latency 0.1 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAIL: at_fault_collided is true, expected false"), std::string::npos)
+      << r.out;
+}
+
 TEST_F(TwinCliTest, SweepChecksItsOutputsBeforeRunning) {
   const fs::path scenario = Scenario("s.yaml");
   fs::create_directories(dir_ / "existing_dir");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/test_paths.h"
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/mujoco_test_fixture.h"
 #include "twin/scenario/scenario.h"
@@ -105,6 +106,13 @@ TEST_F(EpisodeTest, MultiSlowsForAPossibleCrosserThatMostLikelyHits) {
   EXPECT_TRUE(likely.collided) << "min clearance " << likely.min_clearance_m;
   ASSERT_TRUE(likely.first_collision_s.has_value());
   EXPECT_GT(*likely.first_collision_s, 2.0);  // after the turn
+  // it drove into the crossing pedestrian: its fault, with no time to collision left then
+  EXPECT_TRUE(likely.at_fault_collided);
+  EXPECT_EQ(likely.first_at_fault_collision_s, likely.first_collision_s);
+  EXPECT_EQ(likely.min_time_to_collision_s, 0.0);
+  EXPECT_FALSE(multi.at_fault_collided);
+  ASSERT_TRUE(multi.min_time_to_collision_s.has_value());  // it came within 3 s of it
+  EXPECT_GT(*multi.min_time_to_collision_s, 0.0);
 
   // before the pedestrian turns, multi keeps both futures open with a shared trunk
   int delayed = 0;
@@ -115,6 +123,25 @@ TEST_F(EpisodeTest, MultiSlowsForAPossibleCrosserThatMostLikelyHits) {
     }
   }
   EXPECT_GE(delayed, 5);
+}
+
+// tests/twin/scenarios/rear_ended_stopped.yaml: the ego stands behind a parked car and a
+// scripted car runs into its rear (and shoves it into the parked one): it collided, and not
+// at fault, whichever planner drives.
+TEST_F(EpisodeTest, AStoppedEgoRearEndedCollidesNotAtFault) {
+  const Scenario sc = LoadScenario(
+      ddp::test::SourceDir() / "tests/twin/scenarios/rear_ended_stopped.yaml", Models());
+  for (const planner::PlannerKind k : planner::kAllPlanners) {
+    const RunMetrics m = Run(sc, k);
+    EXPECT_TRUE(m.collided) << planner::ToString(k);
+    // the follower's rear face reaches the ego's rear (x ≈ -0.1) from -3.5 + 0.29 at 1.5 m/s
+    ASSERT_TRUE(m.first_collision_s.has_value());
+    EXPECT_NEAR(*m.first_collision_s, 2.07, 0.1) << planner::ToString(k);
+    EXPECT_FALSE(m.at_fault_collided) << planner::ToString(k);
+    EXPECT_EQ(m.at_fault_collisions, 0);
+    EXPECT_FALSE(m.first_at_fault_collision_s);
+    EXPECT_EQ(m.min_time_to_collision_s, 0.0);
+  }
 }
 
 TEST_F(EpisodeTest, DelayingTheDecisionBeatsConservativeWhenNobodyCrosses) {

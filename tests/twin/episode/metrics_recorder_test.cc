@@ -199,6 +199,33 @@ TEST(MetricsRecorder, AContactIsJudgedWhereItBeginsAndEachAgentCountsOnce) {
   EXPECT_DOUBLE_EQ(*m.first_collision_s, 1.0);
 }
 
+TEST(MetricsRecorder, AShoveIntoTheAgentAheadIsTheRearEndersDoing) {
+  MetricsRecorder rec({}, 10.0);
+  const MovingBox behind = Box(-0.49, 0.0, 0.0, 1.5, 0.0);  // running into the ego's rear
+  const MovingBox ahead = Box(0.5, 0.0, 0.0, 0.0, 0.0);     // parked in front
+  StepReport rear;
+  rear.first_contact = {2.0, std::nullopt};
+  rear.min_clearance = {0.0, 0.2};
+  StepReport both = rear;
+  both.first_contact = {2.0, 2.1};
+  both.min_clearance = {0.0, 0.0};
+  rec.OnStep(rear, Around(0.0, {behind, ahead}));
+  rec.OnStep(both, Around(0.8, {behind, ahead}));  // pushed at 0.8 m/s into the parked car
+  RunMetrics m = rec.Finish(0, 0, 5, "x", 0);
+  EXPECT_TRUE(m.collided);
+  EXPECT_FALSE(m.at_fault_collided);
+  // once the rear-ender is off it, driving into the parked car again is the ego's own doing
+  StepReport ahead_only;
+  ahead_only.first_contact = {std::nullopt, std::nullopt};
+  ahead_only.min_clearance = {0.3, 0.1};
+  rec.OnStep(ahead_only, Around(0.8, {behind, ahead}));
+  ahead_only.first_contact = {std::nullopt, 3.0};
+  rec.OnStep(ahead_only, Around(0.8, {behind, ahead}));
+  m = rec.Finish(0, 0, 5, "x", 0);
+  EXPECT_TRUE(m.at_fault_collided);
+  EXPECT_DOUBLE_EQ(*m.first_at_fault_collision_s, 3.0);
+}
+
 TEST(MetricsRecorder, TheSmallestTimeToCollisionOverTheTicks) {
   MetricsRecorder rec({}, 10.0);
   rec.OnTick(1.0, FarAway(1));
