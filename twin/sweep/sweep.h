@@ -20,7 +20,7 @@ namespace ddp::twin {
 /// run under (none but for a robustness expectation's runs).
 struct SweepCase {
   SweepCase(Scenario s, planner::PlannerKind p, RunPerturbation d = {})
-      : scenario(std::move(s)), planner(p), perturbation(std::move(d)) {}
+      : scenario(std::move(s)), planner(p), perturbation(d) {}
   Scenario scenario;
   planner::PlannerKind planner = planner::PlannerKind::kMulti;
   RunPerturbation perturbation;
