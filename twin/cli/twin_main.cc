@@ -118,10 +118,10 @@ void PrintSummary(const twin::RunMetrics& m) {
             << (m.collided ? "YES at " + twin::FormatFixed(*m.first_collision_s) + " s" : "no")
             << "\n"
             << "at fault      "
-            << (m.at_fault_collided ? "YES at " + twin::FormatFixed(*m.first_at_fault_collision_s) +
-                                          " s (" + std::to_string(m.at_fault_collisions) +
-                                          " agents)"
-                                    : "no")
+            << (m.at_fault_collided
+                    ? "YES at " + twin::FormatFixed(*m.first_at_fault_collision_s) + " s (" +
+                          std::to_string(m.at_fault_collisions) + " agents)"
+                    : "no")
             << "\n"
             << "min clearance " << twin::FormatFixed(m.min_clearance_m) << " m\n"
             << "min TTC       "
@@ -333,10 +333,9 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
   for (const twin::SweepCase& c : cases) truth_w = std::max(truth_w, truth_text(c).size() + 2);
   const int tw = static_cast<int>(truth_w);
   std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
-            << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(9)
-            << "at_fault" << std::setw(8) << "goal" << std::setw(10) << "clear_m" << std::setw(8)
-            << "ttc_s" << std::setw(9) << "t_goal" << std::setw(8) << "v_min" << std::setw(8)
-            << "brake"
+            << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(9) << "at_fault"
+            << std::setw(8) << "goal" << std::setw(10) << "clear_m" << std::setw(8) << "ttc_s"
+            << std::setw(9) << "t_goal" << std::setw(8) << "v_min" << std::setw(8) << "brake"
             << "result\n";
   for (size_t i = 0; i < cases.size(); ++i) {
     const twin::RunMetrics& m = runs[i];
@@ -357,9 +356,8 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
     all.push_back(j);
     std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
               << std::setw(tw) << truth_text(cases[i]) << std::setw(9)
-              << (m.collided ? "YES" : "no") << std::setw(9)
-              << (m.at_fault_collided ? "YES" : "no") << std::setw(8)
-              << (m.reached_goal ? "yes" : "no") << std::setw(10)
+              << (m.collided ? "YES" : "no") << std::setw(9) << (m.at_fault_collided ? "YES" : "no")
+              << std::setw(8) << (m.reached_goal ? "yes" : "no") << std::setw(10)
               << twin::FormatFixed(m.min_clearance_m) << std::setw(8)
               << (m.min_time_to_collision_s ? twin::FormatFixed(*m.min_time_to_collision_s)
                                             : std::string("-"))
@@ -368,7 +366,8 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
               << std::setw(8) << twin::FormatFixed(m.min_speed_mps) << std::setw(8)
               << twin::FormatFixed(m.max_brake_decel_mps2)
               << (why.empty() ? "ok" : "FAIL: " + why.front()) << "\n";
-    for (size_t k = 1; k < why.size(); ++k) std::cout << std::setw(tw + 107) << "" << why[k] << "\n";
+    for (size_t k = 1; k < why.size(); ++k)
+      std::cout << std::setw(tw + 107) << "" << why[k] << "\n";
   }
   std::cout << cases.size() - failed << " passed, " << failed << " failed";
   if (unchecked > 0) {

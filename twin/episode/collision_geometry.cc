@@ -60,18 +60,6 @@ std::optional<double> TimeToCollision(const MovingBox& a, const MovingBox& b, do
   return t_lo;
 }
 
-const char* ToString(ContactKind kind) {
-  switch (kind) {
-    case ContactKind::kAtFault:
-      return "at_fault";
-    case ContactKind::kEgoStopped:
-      return "ego_stopped";
-    case ContactKind::kRearEnded:
-      return "rear_ended";
-  }
-  return "?";
-}
-
 ContactKind ClassifyContact(const MovingBox& ego, const MovingBox& agent) {
   if (ego.velocity.norm() <= kStoppedSpeedMps) return ContactKind::kEgoStopped;
   const Vector2d to_agent = agent.box.centre - ego.box.centre;

@@ -51,9 +51,6 @@ enum class ContactKind {
   kRearEnded,   ///< the agent ran into the ego from behind
 };
 
-/// "at_fault", "ego_stopped", "rear_ended".
-const char* ToString(ContactKind kind);
-
 /// Classifies the contact from the state at its first instant. Rear-ended: the agent's centre
 /// lies behind the ego's rear face (in the ego footprint's frame, along its heading: x ≤ −L/2)
 /// and the agent moves (faster than kStoppedSpeedMps) towards the ego's centre. A side

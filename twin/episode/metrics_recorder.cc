@@ -69,8 +69,7 @@ void MetricsRecorder::OnStep(const StepReport& rep, const Traffic& traffic) {
 void MetricsRecorder::OnTick(double true_speed, const Traffic& traffic) {
   m_.min_speed_mps = std::min(m_.min_speed_mps, true_speed);
   for (const MovingBox& agent : traffic.agents) {
-    const std::optional<double> ttc =
-        TimeToCollision(traffic.ego, agent, kTimeToCollisionHorizonS);
+    const std::optional<double> ttc = TimeToCollision(traffic.ego, agent, kTimeToCollisionHorizonS);
     if (ttc && (!m_.min_time_to_collision_s || *ttc < *m_.min_time_to_collision_s)) {
       m_.min_time_to_collision_s = ttc;
     }

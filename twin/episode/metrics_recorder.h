@@ -46,9 +46,9 @@ class MetricsRecorder final {
   std::vector<double> plan_ms_;
   std::vector<double> speeds_at_plans_;
   std::vector<double> plan_times_;
-  std::vector<bool> touching_;        // per agent: in contact in the last report
-  std::vector<bool> innocent_;        // per agent: in a contact that is not the ego's fault
-  std::vector<bool> hit_at_fault_;    // per agent: touched at fault at least once
+  std::vector<bool> touching_;      // per agent: in contact in the last report
+  std::vector<bool> innocent_;      // per agent: in a contact that is not the ego's fault
+  std::vector<bool> hit_at_fault_;  // per agent: touched at fault at least once
 };
 
 }  // namespace ddp::twin

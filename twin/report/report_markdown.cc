@@ -130,9 +130,8 @@ void WriteRobustness(std::ostream& md, const std::vector<RobustnessRow>& robustn
   for (const RobustnessRow& r : robustness) {
     md << "| " << DescribePerturbation(r.perturbation) << " | " << planner::ToString(r.planner)
        << " | " << r.collisions.n << " | " << Rate(r.collisions) << " | " << Rate(r.at_fault)
-       << " | " << Rate(r.emergencies)
-       << " | " << Rate(r.fallbacks) << " | " << Rate(r.goal) << " | " << Mean(r.min_clearance_m)
-       << " |\n";
+       << " | " << Rate(r.emergencies) << " | " << Rate(r.fallbacks) << " | " << Rate(r.goal)
+       << " | " << Mean(r.min_clearance_m) << " |\n";
   }
   md << "\n(at-fault: a contact while the ego moved that no agent made by running into it from "
         "behind, nuPlan's rule; emergency stops, fallbacks: runs with at least one such plan.)\n";

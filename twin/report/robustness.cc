@@ -33,9 +33,8 @@ std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs)
       if (it == counts.end()) continue;
       const Counts& c = it->second;
       rows.push_back({p, planner, RateWithCi(c.collided, c.n), RateWithCi(c.at_fault, c.n),
-                      RateWithCi(c.emergency, c.n),
-                      RateWithCi(c.fallback, c.n), RateWithCi(c.goal, c.n),
-                      MeanWithCi(c.clearance)});
+                      RateWithCi(c.emergency, c.n), RateWithCi(c.fallback, c.n),
+                      RateWithCi(c.goal, c.n), MeanWithCi(c.clearance)});
     }
   }
   return rows;

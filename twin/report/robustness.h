@@ -2,8 +2,8 @@
 
 /// @file
 /// The report's "robustness beyond the paper" table: per perturbation, level and planner, how
-/// often the runs collided (at all, and at fault), needed an emergency stop, and reached the goal (a pure function
-/// of the run metrics, like the claims).
+/// often the runs collided (at all, and at fault), needed an emergency stop, and reached the goal
+/// (a pure function of the run metrics, like the claims).
 
 #include <vector>
 

@@ -361,9 +361,10 @@ bool ParseChecks(const Field& f, Expectation* e) {
       e->any_of.push_back(std::move(sub));
     }
   }
-  return e->collided || e->at_fault_collided || e->min_time_to_collision_s || e->reached_goal || e->min_clearance_m || e->max_time_to_goal_s ||
-         e->min_speed_at_least_mps || e->stopped || e->max_brake_decel_at_most_mps2 ||
-         e->max_brake_decel_at_least_mps2 || e->time_to_goal_vs || !e->any_of.empty();
+  return e->collided || e->at_fault_collided || e->min_time_to_collision_s || e->reached_goal ||
+         e->min_clearance_m || e->max_time_to_goal_s || e->min_speed_at_least_mps || e->stopped ||
+         e->max_brake_decel_at_most_mps2 || e->max_brake_decel_at_least_mps2 ||
+         e->time_to_goal_vs || !e->any_of.empty();
 }
 
 Expectation ParseExpectation(const Field& f, const std::vector<ScenarioAgent>& agents) {

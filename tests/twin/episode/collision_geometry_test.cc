@@ -89,9 +89,6 @@ TEST(ClassifyContact, StoppedRearEndedOrAtFault) {
   // behind but moving away (the ego backed into it): its fault too
   EXPECT_EQ(ClassifyContact(Box(1.0, 1.0, M_PI / 2, 0.0, -0.5), Box(1.0, 0.52, M_PI / 2, 0, -0.2)),
             ContactKind::kAtFault);
-  EXPECT_STREQ(ToString(ContactKind::kRearEnded), "rear_ended");
-  EXPECT_STREQ(ToString(ContactKind::kEgoStopped), "ego_stopped");
-  EXPECT_STREQ(ToString(ContactKind::kAtFault), "at_fault");
 }
 
 }  // namespace

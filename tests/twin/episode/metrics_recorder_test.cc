@@ -156,8 +156,8 @@ TEST(MetricsRecorder, BeingRearEndedIsNotTheEgosFault) {
 
 TEST(MetricsRecorder, DrivingIntoACrossingAgentIsTheEgosFault) {
   // a pedestrian crossing in front of the moving ego, its front touching the pedestrian
-  const RunMetrics m = AfterContact(Around(1.5, {Box(0.39, 0.05, M_PI / 2, 0.0, 1.0, 0.3, 0.3)}),
-                                    2.5);
+  const RunMetrics m =
+      AfterContact(Around(1.5, {Box(0.39, 0.05, M_PI / 2, 0.0, 1.0, 0.3, 0.3)}), 2.5);
   EXPECT_TRUE(m.at_fault_collided);
   EXPECT_EQ(m.at_fault_collisions, 1);
   EXPECT_DOUBLE_EQ(*m.first_at_fault_collision_s, 2.5);

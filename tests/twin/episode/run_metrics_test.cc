@@ -33,8 +33,10 @@ TEST(RunMetrics, JsonCarriesEveryContractField) {
   for (const char* key : {"scenario", "planner", "truth", "collided", "first_collision_s",
                           "min_clearance_m", "reached_goal", "time_to_goal_s", "progress_m",
                           "min_speed_mps", "max_decel_mps2", "rms_jerk_mps3", "plan_ms", "cycles",
-                          "fallbacks", "emergencies", "sim_time_s", "wall_time_s",
-                          "at_fault_collided", "first_at_fault_collision_s", "at_fault_collisions",
+                          "fallbacks", "emergencies", "sim_time_s", "wall_time_s"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"at_fault_collided", "first_at_fault_collision_s", "at_fault_collisions",
                           "min_time_to_collision_s"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }

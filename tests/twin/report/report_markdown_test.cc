@@ -137,7 +137,8 @@ TEST(ReportMarkdown, RobustnessRowsDescribeTheirPerturbation) {
   const std::string md = ReportMarkdown(Method(), Claims(), Robustness(), {});
   EXPECT_TRUE(Has(md,
                   "| truth 0.5 s sooner | most_likely | 2 | 1/2 = 50.0 % [9.5, 90.5 %] | "
-                  "1/2 = 50.0 % [9.5, 90.5 %] | 0/2 = 0.0 % [0.0, 65.8 %] | 2/2 = 100.0 % [34.2, 100.0 %] | 1/2 = 50.0 % "
+                  "1/2 = 50.0 % [9.5, 90.5 %] | 0/2 = 0.0 % [0.0, 65.8 %] | 2/2 = 100.0 % [34.2, "
+                  "100.0 %] | 1/2 = 50.0 % "
                   "[9.5, 90.5 %] | 0.35 [-0.92, 1.62] |\n"));
   EXPECT_TRUE(Has(md, "| collisions | at-fault collisions | emergency stops |"));
 }

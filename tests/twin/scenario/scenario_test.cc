@@ -371,31 +371,32 @@ TEST(ScenarioTest, RobustnessExpectationsNameTheirPerturbation) {
   EXPECT_FALSE(s.expectations[2].perturbation.Any());  // the scenario as written
   EXPECT_EQ(s.expectations[2].perturbation.Describe(), "none");
 
-  const std::string e = std::string(kBase) + "expectations:\n  - ";
-  EXPECT_THAT(ErrorOf(e + "{perturbation: {latency: 2}, collided: false}\n"),
-              HasSubstr("expectations[0].perturbation.latency: must lie in [0, 1] s"));
-  EXPECT_THAT(ErrorOf(e + "{perturbation: {latency: -0.1}, collided: false}\n"),
-              HasSubstr("expectations[0].perturbation.latency: must lie in [0, 1] s"));
-  EXPECT_THAT(ErrorOf(e + "{perturbation: {speed: 0}, collided: false}\n"),
-              HasSubstr("expectations[0].perturbation.speed: must be > 0"));
-  EXPECT_THAT(ErrorOf(e + "{perturbation: {shift: .nan}, collided: false}\n"),
-              HasSubstr("expectations[0].perturbation.shift: expected a finite number"));
-  EXPECT_THAT(ErrorOf(e + "{perturbation: {noise: -1}, collided: false}\n"),
-              HasSubstr("expectations[0].perturbation.noise: must be >= 0"));
-  EXPECT_THAT(ErrorOf(e + "{perturbation: {}, collided: false}\n"),
-              HasSubstr("expectations[0].perturbation: perturbs nothing"));
-  EXPECT_THAT(ErrorOf(e + "{perturbation: 0.1, collided: false}\n"),
-              HasSubstr("expectations[0].perturbation: expected a mapping"));
-  EXPECT_THAT(ErrorOf(e + "{perturbation: {latnecy: 0.1}, collided: false}\n"),
-              HasSubstr("did you mean 'latency'?"));
-  EXPECT_THAT(ErrorOf(e + "{perturbation: {latency: 0.1}}\n"),
-              HasSubstr("expectations[0]: checks nothing"));
-  EXPECT_THAT(ErrorOf(e + "{any_of: [{perturbation: {speed: 2}, collided: false}]}\n"),
-              HasSubstr("expectations[0].any_of[0].perturbation: belongs to the expectation"));
-  EXPECT_THAT(ErrorOf(e + "{at_fault_collided: 0}\n"),
-              HasSubstr("expectations[0].at_fault_collided: expected true or false"));
-  EXPECT_THAT(ErrorOf(e + "{min_time_to_collision_s: -1}\n"),
-              HasSubstr("expectations[0].min_time_to_collision_s: must be >= 0"));
+  // each bad entry and what its error names
+  const std::pair<const char*, const char*> bad[] = {
+      {"{perturbation: {latency: 2}, collided: false}",
+       "expectations[0].perturbation.latency: must lie in [0, 1] s"},
+      {"{perturbation: {latency: -0.1}, collided: false}",
+       "expectations[0].perturbation.latency: must lie in [0, 1] s"},
+      {"{perturbation: {speed: 0}, collided: false}",
+       "expectations[0].perturbation.speed: must be > 0"},
+      {"{perturbation: {shift: .nan}, collided: false}",
+       "expectations[0].perturbation.shift: expected a finite number"},
+      {"{perturbation: {noise: -1}, collided: false}",
+       "expectations[0].perturbation.noise: must be >= 0"},
+      {"{perturbation: {}, collided: false}", "expectations[0].perturbation: perturbs nothing"},
+      {"{perturbation: 0.1, collided: false}", "expectations[0].perturbation: expected a mapping"},
+      {"{perturbation: {latnecy: 0.1}, collided: false}", "did you mean 'latency'?"},
+      {"{perturbation: {latency: 0.1}}", "expectations[0]: checks nothing"},
+      {"{any_of: [{perturbation: {speed: 2}, collided: false}]}",
+       "expectations[0].any_of[0].perturbation: belongs to the expectation"},
+      {"{at_fault_collided: 0}", "expectations[0].at_fault_collided: expected true or false"},
+      {"{min_time_to_collision_s: -1}", "expectations[0].min_time_to_collision_s: must be >= 0"},
+  };
+  for (const auto& [entry, message] : bad) {
+    EXPECT_THAT(ErrorOf(std::string(kBase) + "expectations:\n  - " + entry + "\n"),
+                HasSubstr(message))
+        << entry;
+  }
 }
 
 TEST(ScenarioTest, TruthCanBeOverridden) {
