@@ -375,6 +375,56 @@ TEST(ScenarioTest, ExpectationsOfStoppingBrakingAndRelativeTime) {
   EXPECT_THAT(ErrorOf(e + "{any_of: [{}]}\n"), HasSubstr("expectations[0].any_of[0]: checks nothing"));
 }
 
+TEST(ScenarioTest, RobustnessExpectationsNameTheirPerturbation) {
+  const Scenario s = Parse(std::string(kBase) + R"(expectations:
+  - planner: multi
+    perturbation: {latency: 0.1, speed: 1.3}
+    at_fault_collided: false
+    min_time_to_collision_s: 0.5
+  - {perturbation: {shift: -0.5, noise: 2}, any_of: [{at_fault_collided: false}]}
+  - {collided: false}
+)");
+  ASSERT_EQ(s.expectations.size(), 3u);
+  const RunPerturbation& p = s.expectations[0].perturbation;
+  EXPECT_EQ(p.latency_s, 0.1);
+  EXPECT_EQ(p.speed_scale, 1.3);
+  EXPECT_FALSE(p.shift_s || p.noise_scale);
+  EXPECT_EQ(p.Describe(), "latency 0.1 s, speed x1.3");
+  EXPECT_EQ(s.expectations[0].at_fault_collided, false);
+  EXPECT_EQ(s.expectations[0].min_time_to_collision_s, 0.5);
+  EXPECT_EQ(s.expectations[1].perturbation.Describe(), "shift -0.5 s, noise x2");
+  EXPECT_EQ(s.expectations[1].any_of[0].at_fault_collided, false);
+  EXPECT_FALSE(s.expectations[2].perturbation.Any());  // the scenario as written
+  EXPECT_EQ(s.expectations[2].perturbation.Describe(), "none");
+
+  // each bad entry and what its error names
+  const std::pair<const char*, const char*> bad[] = {
+      {"{perturbation: {latency: 2}, collided: false}",
+       "expectations[0].perturbation.latency: must lie in [0, 1] s"},
+      {"{perturbation: {latency: -0.1}, collided: false}",
+       "expectations[0].perturbation.latency: must lie in [0, 1] s"},
+      {"{perturbation: {speed: 0}, collided: false}",
+       "expectations[0].perturbation.speed: must be > 0"},
+      {"{perturbation: {shift: .nan}, collided: false}",
+       "expectations[0].perturbation.shift: expected a finite number"},
+      {"{perturbation: {noise: -1}, collided: false}",
+       "expectations[0].perturbation.noise: must be >= 0"},
+      {"{perturbation: {}, collided: false}", "expectations[0].perturbation: perturbs nothing"},
+      {"{perturbation: 0.1, collided: false}", "expectations[0].perturbation: expected a mapping"},
+      {"{perturbation: {latnecy: 0.1}, collided: false}", "did you mean 'latency'?"},
+      {"{perturbation: {latency: 0.1}}", "expectations[0]: checks nothing"},
+      {"{any_of: [{perturbation: {speed: 2}, collided: false}]}",
+       "expectations[0].any_of[0].perturbation: belongs to the expectation"},
+      {"{at_fault_collided: 0}", "expectations[0].at_fault_collided: expected true or false"},
+      {"{min_time_to_collision_s: -1}", "expectations[0].min_time_to_collision_s: must be >= 0"},
+  };
+  for (const auto& [entry, message] : bad) {
+    EXPECT_THAT(ErrorOf(std::string(kBase) + "expectations:\n  - " + entry + "\n"),
+                HasSubstr(message))
+        << entry;
+  }
+}
+
 TEST(ScenarioTest, TruthCanBeOverridden) {
   Scenario s = Parse(kBase);
   OverrideTruth(s, "ped", "walks_on");
