@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <tuple>
 
 #include "tests/twin/mujoco_test_fixture.h"
 #include "twin/world/world.h"
@@ -106,22 +107,29 @@ std::string ShippedText() {
 std::string LoadError(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());
   std::ofstream(file) << text;
+  std::string what;
   try {
     LoadCarConfig(file);
   } catch (const InputError& e) {
-    return e.what();
+    what = e.what();
   }
-  return "";
+  return what;
+}
+
+// The InputError of the shipped car.yaml with its first `from` (after `start`) replaced by `to`,
+// loaded as `file`.
+std::string EditedError(const fs::path& file, const std::string& from, const std::string& to,
+                        size_t start = 0) {
+  std::string text = ShippedText();
+  const size_t at = text.find(from, start);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return LoadError(file, text);
 }
 
 TEST_F(CarConfigTest, ErrorsNameFileAndField) {
-  const std::string good = ShippedText();
-  auto error_with = [&](const std::string& from, const std::string& to) {
-    std::string text = good;
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    return LoadError(fs::path(::testing::TempDir()) / "ddplan_car_config" / "car.yaml", text);
+  auto error_with = [](const std::string& from, const std::string& to) {
+    return EditedError(fs::path(::testing::TempDir()) / "ddplan_car_config" / "car.yaml", from, to);
   };
   EXPECT_THAT(error_with("  wheelbase: 0.3302", ""),
               HasSubstr("car.yaml: calibration.wheelbase: missing"));
@@ -141,19 +149,16 @@ TEST_F(CarConfigTest, ErrorsNameFileAndField) {
 // the file nor the field; one message was a 300-digit number). Every field has a range, the
 // message names the file as given and the field, and values print short.
 TEST_F(CarConfigTest, EveryFieldIsBoundedAndTheMessageNamesFileAndField) {
-  const std::string good = ShippedText();
   const fs::path file = fs::path(::testing::TempDir()) / "ddplan_car_config_ranges" / "my car.yaml";
-  // car.yaml with `key: value` set to `key: to`; "block.key" looks for the key in that block,
-  // a bare key for its first occurrence
+  const std::string good = ShippedText();
+  // `key: value` set to `key: to`; "block.key" is the key in that block, a bare key its first
   auto error_with = [&](const std::string& path, const std::string& to) {
-    std::string text = good;
     const size_t dot = path.find('.');
     const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
-    const size_t from = dot == std::string::npos ? 0 : text.find("\n" + path.substr(0, dot) + ":");
-    const size_t at = text.find("  " + key + ":", from);
-    EXPECT_NE(at, std::string::npos) << key;
-    text.replace(at, text.find('\n', at) - at, "  " + key + ": " + to);
-    return LoadError(file, text);
+    const size_t block = dot == std::string::npos ? 0 : good.find("\n" + path.substr(0, dot) + ":");
+    const size_t line = good.find("  " + key + ":", block);
+    const std::string old = good.substr(line, good.find('\n', line) - line);
+    return EditedError(file, old, "  " + key + ": " + to, block);
   };
   const std::string name = file.string() + ": ";
   struct Case {
@@ -194,27 +199,24 @@ TEST_F(CarConfigTest, EveryFieldIsBoundedAndTheMessageNamesFileAndField) {
   // a number of 300 digits prints as 1e+300, not as its digits
   EXPECT_THAT(error_with("wheel_radius", "1" + std::string(300, '0')),
               HasSubstr("hardware.wheel_radius: must be in [0.01, 0.5] m, got 1e+300"));
-  // the cross-field checks the model needs
-  EXPECT_THAT(error_with("servo_min", "0.9"),
-              HasSubstr("calibration.servo_max: need 0 <= servo_min < servo_max <= 1"));
-  EXPECT_THAT(error_with("steering_angle_to_servo_offset", "0.9"),
-              HasSubstr("calibration.steering_angle_to_servo_offset: must lie in [servo_min, "
-                        "servo_max]"));
-  EXPECT_THAT(error_with("erpm_limit", "30000"),  // the calibration's, found first
-              HasSubstr("calibration.erpm_limit: must be <= hardware.erpm_limit (23250)"));
-  EXPECT_THAT(error_with("wheel_radius", "0.4"),
-              HasSubstr("hardware.erpm_limit: gives a top speed of 40.31"));
-  EXPECT_THAT(error_with("rear_axle_to_centre", "0.5"),
-              HasSubstr("geometry.rear_axle_to_centre: puts the rear axle outside the footprint"));
-  EXPECT_THAT(error_with("track", "0.4"),
-              HasSubstr("geometry.track: must be <= footprint_width (0.31 m), got 0.4"));
-  // unknown keys are refused, even far from every known one; duplicates as in scenarios
-  EXPECT_THAT(error_with("track", "0.24\n  colour: red"),
-              HasSubstr(name + "geometry.colour: unknown key 'colour' (expected one of"));
-  EXPECT_THAT(error_with("track", "0.24\n  track: 0.25"),
-              HasSubstr(name + "geometry.track: key 'track' given twice"));
-  EXPECT_THAT(error_with("track", "0.24\nnotes: x"),
-              HasSubstr(name + "notes: unknown key 'notes'"));
+  // the cross-field checks the model needs; unknown keys are refused, even far from every
+  // known one; duplicates as in scenarios. (key, new value, the message names)
+  const std::tuple<const char*, const char*, std::string> more[] = {
+      {"servo_min", "0.9", "calibration.servo_max: need 0 <= servo_min < servo_max <= 1"},
+      {"steering_angle_to_servo_offset", "0.9",
+       "calibration.steering_angle_to_servo_offset: must lie in [servo_min, servo_max]"},
+      // the calibration's erpm_limit, found first
+      {"erpm_limit", "30000", "calibration.erpm_limit: must be <= hardware.erpm_limit (23250)"},
+      {"wheel_radius", "0.4", "hardware.erpm_limit: gives a top speed of 40.31"},
+      {"rear_axle_to_centre", "0.5",
+       "geometry.rear_axle_to_centre: puts the rear axle outside the footprint"},
+      {"track", "0.4", "geometry.track: must be <= footprint_width (0.31 m), got 0.4"},
+      {"track", "0.24\n  colour: red",
+       name + "geometry.colour: unknown key 'colour' (expected one of"},
+      {"track", "0.24\n  track: 0.25", name + "geometry.track: key 'track' given twice"},
+      {"track", "0.24\nnotes: x", name + "notes: unknown key 'notes'"},
+  };
+  for (const auto& [key, to, why] : more) EXPECT_THAT(error_with(key, to), HasSubstr(why)) << key;
   // and the shipped file passes
   EXPECT_EQ(error_with("track", "0.24"), "");
 }

@@ -117,6 +117,11 @@ TEST_P(TwinCliBadInputTest, ExitsWithStatus2AndOneLineAndWritesNothing) {
 
 constexpr char kRun[] = "run {S} --json {J}";
 
+// A bad command line on the unedited scenario.
+BadInputCase OptionCase(std::string name, std::string args, std::vector<std::string> mentions) {
+  return BadInputCase{std::move(name), "", "", std::move(args), std::move(mentions)};
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Classes, TwinCliBadInputTest,
     ::testing::Values(
@@ -306,28 +311,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{
             "SweepMarginNaN", "", "", "sweep {S} --json {J} --margin NaN", {"--margin NaN"}},
         // issue #18: every accepted number is plain decimal and one the run can use
-        BadInputCase{"MarginHuge",
-                     "",
-                     "",
-                     "run {S} --json {J} --margin 1e13",
-                     {"--margin 1e13: must be a number in [0, 5] (m)"}},
-        BadInputCase{"MarginHex", "", "", "run {S} --json {J} --margin 0x10", {"--margin 0x10"}},
-        BadInputCase{"MarginEmpty", "", "", "run {S} --json {J} --margin ''", {"--margin"}},
-        BadInputCase{"SweepMarginHuge", "", "", "sweep {S} --json {J} --margin 6", {"--margin 6"}},
-        BadInputCase{"SeedNegative",
-                     "",
-                     "",
-                     "run {S} --json {J} --seed=-1",
-                     {"--seed: must be a whole number in 0..", "got '-1'"}},
-        BadInputCase{"SeedHex", "", "", "run {S} --json {J} --seed 0x10", {"--seed", "0x10"}},
-        BadInputCase{"SeedSpace", "", "", "run {S} --json {J} --seed ' 1'", {"--seed", "' 1'"}},
-        BadInputCase{"SeedEmpty", "", "", "run {S} --json {J} --seed ''", {"--seed"}},
-        BadInputCase{"VescLatencyHex",
-                     "",
-                     "",
-                     "run {S} --json {J} --vesc-latency 0x0",
-                     {"--vesc-latency", "0x0"}},
-        BadInputCase{"FpsHex", "", "", "run {S} --json {J} --fps 0x10", {"--fps", "0x10"}},
+        OptionCase("MarginHuge", "run {S} --json {J} --margin 1e13",
+                   {"--margin 1e13: must be a number in [0, 5] (m)"}),
+        OptionCase("MarginHex", "run {S} --json {J} --margin 0x10", {"--margin 0x10"}),
+        OptionCase("MarginEmpty", "run {S} --json {J} --margin ''", {"--margin"}),
+        OptionCase("SweepMarginHuge", "sweep {S} --json {J} --margin 6", {"--margin 6"}),
+        OptionCase("SeedNegative", "run {S} --json {J} --seed=-1",
+                   {"--seed: must be a whole number in 0..", "got '-1'"}),
+        OptionCase("SeedHex", "run {S} --json {J} --seed 0x10", {"--seed", "0x10"}),
+        OptionCase("SeedSpace", "run {S} --json {J} --seed ' 1'", {"--seed", "' 1'"}),
+        OptionCase("SeedEmpty", "run {S} --json {J} --seed ''", {"--seed"}),
+        OptionCase("VescLatencyHex", "run {S} --json {J} --vesc-latency 0x0",
+                   {"--vesc-latency", "0x0"}),
+        OptionCase("FpsHex", "run {S} --json {J} --fps 0x10", {"--fps", "0x10"}),
         BadInputCase{"AgentMarginHuge",
                      "    type: pedestrian",
                      "    type: pedestrian\n    margin: 1e13",
