@@ -327,9 +327,10 @@ TEST_F(ClipCliTest, MetricsFailingAfterTheRunLeaveNoClip) {
                            "rm -rf " + Quote(dir_ / "gone") + "\n";
   fs::permissions(ffmpeg, fs::perms::owner_all);
   std::ofstream(Out("c.mp4")) << "old clip";
+  const char* path = std::getenv("PATH");  // no shell to expand $PATH: ours, given whole
   const Cli r = Twin("run " + Quote(scenario_) + " --json " + Quote(dir_ / "gone" / "m.json") +
                          " --clip " + Quote(Out("c.mp4")) + " --gl osmesa --size 32x24 --fps 5",
-                     "PATH=" + Quote(dir_ / "bin") + ":\"$PATH\"");
+                     "PATH=" + Quote(dir_ / "bin") + ":" + Quote(path ? path : "/usr/bin:/bin"));
   // not probed in this process: after an EGL context, an OSMesa probe here can fail
   if (r.status == 2 && r.err.rfind("twin: --gl", 0) == 0)
     DDPLAN_SKIP_OR_FAIL() << "no OSMesa: " << r.err;
