@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
 #include "tests/spawn_program.h"
 #include "tests/test_paths.h"
 

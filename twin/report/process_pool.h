@@ -39,11 +39,12 @@ using JobFailureReport = std::function<planner::ExitReport()>;
 /// jobs ≤ 1 everything runs in the calling process; otherwise each i runs in a forked child
 /// that sends its string back through a pipe. A job that throws (or a child that dies) ends
 /// the pool: the other children are waited for and ChildJobError is thrown with the message
-/// and status of the lowest failing job (the one a serial run stops at). `done(i)` (optional) is called in the parent as each job
-/// finishes. `check` (optional) is called before each job and, with children, at least every
-/// 100 ms while they run (a stop signal's StopSignals::ThrowIfReceived): whatever it — or
-/// anything else in the parent — throws first kills every running child (SIGKILL: a job only
-/// computes, it writes no file) and reaps it, so no worker outlives the pool.
+/// and status of the lowest failing job (the one a serial run stops at). `done(i)` (optional) is
+/// called in the parent as each job finishes. `check` (optional) is called before each job and,
+/// with children, at least every 100 ms while they run (a stop signal's
+/// StopSignals::ThrowIfReceived): whatever it — or anything else in the parent — throws first kills
+/// every running child (SIGKILL: a job only computes, it writes no file) and reaps it, so no worker
+/// outlives the pool.
 std::vector<std::string> RunJobs(size_t n, int jobs, const std::function<std::string(size_t)>& work,
                                  const std::function<void(size_t)>& done = {},
                                  const JobFailureReport& report_failure = {},

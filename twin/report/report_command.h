@@ -45,8 +45,9 @@ struct ReportRequest {
 /// Validates the request (ReportUsageError), finds gnuplot unless no_plots (a missing one is
 /// a ReportUsageError, found before any run), loads the scenarios (InputError), runs and
 /// writes the report. A job failing in a child process throws ChildJobError with the status
-/// it would have had here (twin/report/command_exit.h); a stop signal, StopRequested. Progress goes to `log`, the verdicts and the files written to `out`.
-/// Returns 0 once the report is written: a claim that fails is a finding, not an error.
+/// it would have had here (twin/report/command_exit.h); a stop signal, StopRequested. Progress goes
+/// to `log`, the verdicts and the files written to `out`. Returns 0 once the report is written: a
+/// claim that fails is a finding, not an error.
 int RunReport(const ReportRequest& request, std::ostream& out, std::ostream& log);
 
 }  // namespace ddp::twin

@@ -5,8 +5,8 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/stat.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -472,10 +472,10 @@ TEST_F(TwinCliTest, APhysicsBlowUpExits4NamingTheSimulatedTime) {
   text.replace(text.find("scene: street"), 13, "scene: stiff_wall");
   std::ofstream(dir_ / "s.yaml") << text;
   const fs::path json_file = dir_ / "m.json";
-  const int status = ddp::test::RunProgram(
-      {(root / "build" / "bin" / "twin").string(), "run", (dir_ / "s.yaml").string(), "--json",
-       json_file.string()},
-      {dir_ / "o.txt", dir_ / "e.txt", {}, false});
+  const int status =
+      ddp::test::RunProgram({(root / "build" / "bin" / "twin").string(), "run",
+                             (dir_ / "s.yaml").string(), "--json", json_file.string()},
+                            {dir_ / "o.txt", dir_ / "e.txt", {}, false});
   EXPECT_EQ(status, 4);
   const std::string err = ReadAll(dir_ / "e.txt");
   EXPECT_EQ(err.rfind("twin: physics went unstable at simulated t = ", 0), 0u) << err;

@@ -51,12 +51,12 @@ void Set(ClipRequest* r, const BadOption& b) {
   if (b.option == "--gl") r->gl = b.value;
 }
 
+// --fps below 1: a frame's physics step overflows (1e-20 ran forever in FirstFrameAtOrAfter)
 const std::vector<BadOption> kBadOptions = {
     {"--size", "641x480"}, {"--size", "640"},  {"--size", "8x8"},    {"--fps", "0"},
     {"--fps", "abc"},      {"--fps", "500"},   {"--camera", "fish"}, {"--overlay", "hud,foo"},
-    {"--quality", "ugly"}, {"--gl", "vulkan"},
-    // below 1 fps a frame's physics step overflows (1e-20 ran forever in FirstFrameAtOrAfter)
-    {"--fps", "1e-20"},    {"--fps", "0.5"},   {"--fps", "240.5"},
+    {"--quality", "ugly"}, {"--gl", "vulkan"}, {"--fps", "1e-20"},   {"--fps", "0.5"},
+    {"--fps", "240.5"},
 };
 
 TEST(ParseClipRequest, DefaultsAreTheDocumentedOnes) {
@@ -137,8 +137,8 @@ TEST(PreflightClip, AMissingDirectoryNamesTheOption) {
 
 // --frames wrote over an earlier run's frames (issue 18): a folder with anything in it is refused
 TEST(PreflightClip, FramesRefuseAFolderThatIsNotEmpty) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                    ("frames_full_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / ("frames_full_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "frame_000000.png") << "an earlier run's";
   ClipRequest r;
@@ -265,12 +265,12 @@ TEST_F(ClipCliTest, ClipHasSimTimeTimesFpsFramesAndTheRunIsUnchanged) {
   const double sim = m1.at("sim_time_s").get<double>();
   const auto frames = static_cast<long>(std::ceil(sim * 25.0 - 1e-9));
   const fs::path probe = Out("probe.json");
-  ASSERT_EQ(ddp::test::RunProgram({"ffprobe", "-v", "error", "-count_frames", "-select_streams",
-                                    "v:0", "-show_entries",
-                                    "stream=nb_read_frames,width,height:format=duration", "-of",
-                                    "json", Out("c.mp4").string()},
-                                   {probe, {}, {}, false}),
-            0)
+  ASSERT_EQ(
+      ddp::test::RunProgram({"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                             "-show_entries", "stream=nb_read_frames,width,height:format=duration",
+                             "-of", "json", Out("c.mp4").string()},
+                            {probe, {}, {}, false}),
+      0)
       << "ffprobe (scripts/install-deps.sh installs ffmpeg)";
   const json info = json::parse(ReadAll(probe));
   const json& stream = info.at("streams").at(0);

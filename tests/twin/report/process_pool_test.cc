@@ -123,7 +123,8 @@ TEST(ProcessPool, ACheckThatThrowsStopsAndReapsEveryChild) {
   // serially the check comes before each job
   calls = 0;
   size_t ran = 0;
-  EXPECT_THROW(RunJobs(9, 1, [&ran](size_t) { return std::to_string(++ran); }, {}, {}, check),
+  EXPECT_THROW(RunJobs(
+                   9, 1, [&ran](size_t) { return std::to_string(++ran); }, {}, {}, check),
                std::runtime_error);
   EXPECT_EQ(ran, 3u);
 }

@@ -275,14 +275,14 @@ TEST_F(ReportCommandTest, WithoutGnuplotItRefusesUpFrontUnlessToldNoPlots) {
 TEST_F(ReportCommandTest, BadInputsLeaveNoOutFolder) {
   const fs::path out = dir_ / "out";
   std::ofstream(dir_ / "bad.yaml") << "name: [unclosed\n";
-  const CliRun bad = RunTwin("report " + Quote(short_) + " " + Quote(dir_ / "bad.yaml") +
-                                 " --seeds 1 --out " + Quote(out),
-                             dir_);
+  const CliRun bad = RunTwin(
+      "report " + Quote(short_) + " " + Quote(dir_ / "bad.yaml") + " --seeds 1 --out " + Quote(out),
+      dir_);
   EXPECT_EQ(bad.status, 2) << bad.err;
   EXPECT_FALSE(fs::exists(out));
-  const CliRun twice = RunTwin("report " + Quote(short_) + " " + Quote(scenario_) +
-                                   " --seeds 1 --out " + Quote(out),
-                               dir_);  // both are named report_crossing
+  const CliRun twice =
+      RunTwin("report " + Quote(short_) + " " + Quote(scenario_) + " --seeds 1 --out " + Quote(out),
+              dir_);  // both are named report_crossing
   EXPECT_EQ(twice.status, 2) << twice.err;
   EXPECT_NE(twice.err.find(short_.string()), std::string::npos) << twice.err;
   EXPECT_NE(twice.err.find(scenario_.string()), std::string::npos) << twice.err;
