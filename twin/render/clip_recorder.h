@@ -49,7 +49,7 @@ struct ClipOptions {
   std::filesystem::path mp4;         ///< H.264 MP4 to write; empty: none
   std::filesystem::path frames_dir;  ///< directory of numbered PNGs; empty: none
   std::filesystem::path sheet;       ///< contact-sheet PNG of the kept frames; empty: none
-  double fps = 30.0;                 ///< frames per simulated second, in [1, 240] (kMinClipFps..)
+  double fps = 30.0;                 ///< frames per simulated second, [kMinClipFps, kMaxClipFps]
   int crf = 23;                      ///< x264 quality (lower: larger, better)
   GlBackend gl = GlBackend::kEgl;
   RenderOptions render;
