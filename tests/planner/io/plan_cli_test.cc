@@ -2,10 +2,12 @@
 // one line on stderr naming the field, and nothing on stdout.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -285,6 +287,20 @@ TEST(PlanCliTest, SamplesPerBandAreLimited) {
   };
   ExpectLimit(with(kMaxSamplesPerBand), with(kMaxSamplesPerBand + 1),
               "futures[1].obstacles[1].samples", "kMaxSamplesPerBand");
+}
+
+// a FIFO as the problem hung in open (issue 18); a directory is no problem file either
+TEST(PlanCliTest, AProblemThatIsNotARegularFileExits2NamingIt) {
+  const std::string dir = ::testing::TempDir() + "/plan_kinds_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string fifo = dir + "/pipe.json", err = dir + "/err.txt";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string plan = (ddp::test::BinDir() / "plan").string();
+  EXPECT_EQ(ddp::test::RunProgram({plan, fifo}, {{}, err, {}, false}), 2);
+  EXPECT_EQ(ddp::test::FileText(err), "plan: " + fifo + ": not a regular file (a FIFO)\n");
+  EXPECT_EQ(ddp::test::RunProgram({plan, dir}, {{}, err, {}, false}), 2);
+  EXPECT_EQ(ddp::test::FileText(err), "plan: " + dir + ": not a regular file (a directory)\n");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(PlanCliTest, MissingFileAndBadOptions) {
