@@ -18,8 +18,8 @@
 namespace ddp::twin {
 
 /// How far ahead (s) time-to-collision extrapolates: a 1/10-scale car at 2.5 m/s covers 7.5 m,
-/// more than it needs to stop from there (about 1 m at 3 m/s²); a longer look makes every
-/// oncoming agent a "collision" of a future nobody plans.
+/// several times what it needs to stop (about 1 m at 3 m/s²); further out, holding every
+/// velocity says little (agents turn, stop, yield).
 inline constexpr double kTimeToCollisionHorizonS = 3.0;
 
 /// A footprint moving at a constant velocity (m/s, world frame).
