@@ -1,5 +1,6 @@
-# bridge/: the actuator link to the car. POSIX only, never MuJoCo.
-file(GLOB DDPLAN_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+# bridge/: the actuator link to the car. POSIX only, never MuJoCo. One folder per stage, an
+# include only running down them: core → transport → vesc → link (tests/planner/layering_test.cc).
+file(GLOB_RECURSE DDPLAN_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER DDPLAN_BRIDGE_SOURCES EXCLUDE REGEX "_main\\.cc$")
 
 add_library(ddplan_bridge STATIC ${DDPLAN_BRIDGE_SOURCES})

@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "bridge/drive_command.h"
+#include "bridge/core/drive_command.h"
 #include "planner/control/tracking_controller.h"
 #include "planner/core/plan.h"
 #include "planner/core/planning_problem.h"

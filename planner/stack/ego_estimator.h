@@ -11,7 +11,7 @@
 #include <deque>
 #include <optional>
 
-#include "bridge/drive_command.h"
+#include "bridge/core/drive_command.h"
 #include "planner/geometry/pose2.h"
 
 namespace ddp::planner {

@@ -9,13 +9,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "bridge/memory_pipe.h"
-#include "bridge/vesc_commands.h"
-#include "bridge/vesc_decoder.h"
-#include "bridge/vesc_firmware_model.h"
-#include "bridge/vesc_frame.h"
-#include "bridge/vesc_link.h"
-#include "bridge/vesc_values.h"
+#include "bridge/link/vesc_link.h"
+#include "bridge/transport/memory_pipe.h"
+#include "bridge/vesc/vesc_commands.h"
+#include "bridge/vesc/vesc_decoder.h"
+#include "bridge/vesc/vesc_firmware_model.h"
+#include "bridge/vesc/vesc_frame.h"
+#include "bridge/vesc/vesc_values.h"
 
 namespace {
 

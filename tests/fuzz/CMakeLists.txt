@@ -23,12 +23,12 @@ endfunction()
 
 # the codec sources are compiled in here, so they carry the fuzzer's coverage instrumentation
 ddplan_add_fuzz_target(vesc_decoder_fuzz SOURCES vesc_decoder_fuzz.cc
-  ${PROJECT_SOURCE_DIR}/bridge/vesc_crc.cc
-  ${PROJECT_SOURCE_DIR}/bridge/vesc_frame.cc
-  ${PROJECT_SOURCE_DIR}/bridge/vesc_decoder.cc
-  ${PROJECT_SOURCE_DIR}/bridge/vesc_commands.cc
-  ${PROJECT_SOURCE_DIR}/bridge/vesc_fw_version.cc
-  ${PROJECT_SOURCE_DIR}/bridge/vesc_values.cc)
+  ${PROJECT_SOURCE_DIR}/bridge/vesc/vesc_crc.cc
+  ${PROJECT_SOURCE_DIR}/bridge/vesc/vesc_frame.cc
+  ${PROJECT_SOURCE_DIR}/bridge/vesc/vesc_decoder.cc
+  ${PROJECT_SOURCE_DIR}/bridge/vesc/vesc_commands.cc
+  ${PROJECT_SOURCE_DIR}/bridge/vesc/vesc_fw_version.cc
+  ${PROJECT_SOURCE_DIR}/bridge/vesc/vesc_values.cc)
 
 # The planner with the fuzzer's instrumentation (coverage, ASan, UBSan), for the problem and
 # scenario targets: in a sanitizer build (-DDDPLAN_SANITIZE=ON, scripts/test.sh) the build's own

@@ -13,12 +13,12 @@
 #include <span>
 #include <vector>
 
-#include "bridge/vesc_commands.h"
-#include "bridge/vesc_decoder.h"
-#include "bridge/vesc_errors.h"
-#include "bridge/vesc_frame.h"
-#include "bridge/vesc_fw_version.h"
-#include "bridge/vesc_values.h"
+#include "bridge/vesc/vesc_commands.h"
+#include "bridge/vesc/vesc_decoder.h"
+#include "bridge/vesc/vesc_errors.h"
+#include "bridge/vesc/vesc_frame.h"
+#include "bridge/vesc/vesc_fw_version.h"
+#include "bridge/vesc/vesc_values.h"
 
 namespace {
 

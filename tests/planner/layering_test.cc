@@ -2,8 +2,9 @@
 // MuJoCo (or anything of the twin), bridge/ never includes the planner, and inside planner/ an
 // include only runs down the stages, core → geometry → predict → cells → qp → decide →
 // control → io → stack; inside twin/ likewise, io → world → scenario → car → sense → episode →
-// render → clip → sweep → report → cli; a *_internal.h header is included only by .cc files
-// (and its own test). Reads the source tree, so a new file is checked without listing it.
+// render → clip → sweep → report → cli; inside bridge/, core → transport → vesc → link; a
+// *_internal.h header is included only by .cc files (and its own test). Reads the source tree,
+// so a new file is checked without listing it.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include <map>
 #include <string>
 #include <vector>
+
 #include "tests/test_paths.h"
 
 namespace {
@@ -30,6 +32,10 @@ const std::map<std::string, int> kStage = {{"core", 0},    {"geometry", 1}, {"pr
 const std::map<std::string, int> kTwinStage = {
     {"io", 0},      {"world", 1}, {"scenario", 2}, {"car", 3},     {"sense", 4}, {"episode", 5},
     {"render", 6},  {"clip", 7},  {"sweep", 8},    {"report", 9},  {"cli", 10}};
+
+// stage order inside bridge/ (README "Layout")
+const std::map<std::string, int> kBridgeStage = {
+    {"core", 0}, {"transport", 1}, {"vesc", 2}, {"link", 3}};
 
 struct Include {
   fs::path file;
@@ -122,12 +128,28 @@ TEST(Layering, TwinIncludesRunDownTheStages) {
   EXPECT_GT(checked, 50);
 }
 
+TEST(Layering, BridgeIncludesRunDownTheStages) {
+  int checked = 0;
+  for (const Include& inc : IncludesUnder("bridge")) {
+    const int from = StageOf(fs::relative(inc.file, kRoot / "bridge"), kBridgeStage);
+    ASSERT_GE(from, 0) << fs::relative(inc.file, kRoot) << " lies outside a stage folder";
+    if (inc.target.rfind("bridge/", 0) != 0) continue;
+    const int to = StageOf(fs::path(inc.target.substr(7)), kBridgeStage);
+    ASSERT_GE(to, 0) << Where(inc) << ": not a stage folder";
+    EXPECT_LE(to, from) << Where(inc) << ": runs back up a stage";
+    ++checked;
+  }
+  EXPECT_GT(checked, 30);
+}
+
 TEST(Layering, StageOfKnowsFoldersFromFiles) {
   EXPECT_EQ(StageOf("episode/episode.h", kTwinStage), 5);
   EXPECT_EQ(StageOf("cli/twin_main.cc", kTwinStage), 10);
   EXPECT_EQ(StageOf("episode.h", kTwinStage), -1);  // a file at the layer's top is in no stage
   EXPECT_EQ(StageOf("misc/x.h", kTwinStage), -1);
   EXPECT_EQ(StageOf("qp/qp_solver.h"), 4);
+  EXPECT_EQ(StageOf("vesc/vesc_values.h", kBridgeStage), 2);
+  EXPECT_EQ(StageOf("vesc_values.h", kBridgeStage), -1);
 }
 
 // Drake's convention (STYLE.md): a *_internal.h header holds helpers of its layer's .cc files;
@@ -158,17 +180,18 @@ TEST(Layering, InternalHeadersAreIncludedOnlyByCcFiles) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, 0);  // the rule has something to check (bridge/vesc_bytes_internal.h)
+  EXPECT_GT(checked, 0);  // the rule has something to check (bridge/vesc/vesc_bytes_internal.h)
 }
 
 TEST(Layering, MayIncludeInternalKnowsTheOwnTest) {
-  const std::string target = "bridge/posix_tty_internal.h";
-  EXPECT_TRUE(MayIncludeInternal(kRoot / "bridge/posix_tty.cc", target));
-  EXPECT_FALSE(MayIncludeInternal(kRoot / "bridge/pty_transport.h", target));
-  EXPECT_TRUE(MayIncludeInternal(kRoot / "tests/bridge/posix_tty_internal_test.cc", target));
-  EXPECT_TRUE(MayIncludeInternal(kRoot / "tests/bridge/posix_tty_test.cc", target));
-  EXPECT_FALSE(MayIncludeInternal(kRoot / "tests/bridge/vesc_link_test.cc", target));
-  EXPECT_FALSE(MayIncludeInternal(kRoot / "tests/bridge/transport_test_util.h", target));
+  const std::string target = "bridge/transport/posix_tty_internal.h";
+  EXPECT_TRUE(MayIncludeInternal(kRoot / "bridge/transport/posix_tty.cc", target));
+  EXPECT_FALSE(MayIncludeInternal(kRoot / "bridge/transport/pty_transport.h", target));
+  EXPECT_TRUE(
+      MayIncludeInternal(kRoot / "tests/bridge/transport/posix_tty_internal_test.cc", target));
+  EXPECT_TRUE(MayIncludeInternal(kRoot / "tests/bridge/transport/posix_tty_test.cc", target));
+  EXPECT_FALSE(MayIncludeInternal(kRoot / "tests/bridge/link/vesc_link_test.cc", target));
+  EXPECT_FALSE(MayIncludeInternal(kRoot / "tests/bridge/transport/transport_test_util.h", target));
 }
 
 TEST(Layering, OnlyTheIpoptBackendIncludesIpopt) {

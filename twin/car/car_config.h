@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "bridge/ackermann_calibration.h"
+#include "bridge/core/ackermann_calibration.h"
 
 namespace ddp::twin {
 

@@ -37,7 +37,7 @@ CarLink::CarLink(const BridgeSpec& spec, const CarConfig& car, World& world,
     : spec_(spec), world_(world), clock_(std::move(clock)) {
   bridge::VescLinkOptions lo;
   lo.erpm_at_rest = car.calibration.speed_to_erpm_offset;
-  // odometry replies beyond what this car can do are rejected (bridge/vesc_link.h)
+  // odometry replies beyond what this car can do are rejected (bridge/link/vesc_link.h)
   bridge::BoundRepliesFor(car.calibration, lo);
   bridge::Transport* car_end = nullptr;
   try {

@@ -16,12 +16,12 @@
 #include <optional>
 #include <string>
 
-#include "bridge/actuator_bridge.h"
-#include "bridge/drive_command.h"
-#include "bridge/memory_pipe.h"
-#include "bridge/pty_transport.h"
-#include "bridge/serial_transport.h"
-#include "bridge/vesc_link.h"
+#include "bridge/core/drive_command.h"
+#include "bridge/link/actuator_bridge.h"
+#include "bridge/link/vesc_link.h"
+#include "bridge/transport/memory_pipe.h"
+#include "bridge/transport/pty_transport.h"
+#include "bridge/transport/serial_transport.h"
 #include "twin/car/car_config.h"
 #include "twin/car/vesc_emulator.h"
 #include "twin/io/input_error.h"

@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <deque>
 
-#include "bridge/transport.h"
-#include "bridge/vesc_firmware_model.h"
+#include "bridge/transport/transport.h"
+#include "bridge/vesc/vesc_firmware_model.h"
 #include "twin/car/car_config.h"
 #include "twin/world/world.h"
 

@@ -10,8 +10,8 @@
 #include <thread>
 #include <utility>
 
-#include "bridge/drive_command.h"
-#include "bridge/vesc_link.h"
+#include "bridge/core/drive_command.h"
+#include "bridge/link/vesc_link.h"
 #include "planner/io/plan_json.h"
 #include "planner/stack/autonomy_stack.h"
 #include "planner/stack/stack_rates.h"

@@ -9,10 +9,10 @@
 #include <optional>
 #include <thread>
 
-#include "bridge/drive_command.h"
-#include "bridge/vesc_commands.h"
-#include "bridge/vesc_decoder.h"
-#include "bridge/vesc_firmware_model.h"
+#include "bridge/core/drive_command.h"
+#include "bridge/vesc/vesc_commands.h"
+#include "bridge/vesc/vesc_decoder.h"
+#include "bridge/vesc/vesc_firmware_model.h"
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/mujoco_test_fixture.h"
 #include "twin/episode/episode.h"

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <vector>
 
-#include "bridge/memory_pipe.h"
-#include "bridge/vesc_commands.h"
-#include "bridge/vesc_decoder.h"
-#include "bridge/vesc_values.h"
+#include "bridge/transport/memory_pipe.h"
+#include "bridge/vesc/vesc_commands.h"
+#include "bridge/vesc/vesc_decoder.h"
+#include "bridge/vesc/vesc_values.h"
 #include "tests/twin/mujoco_test_fixture.h"
 
 namespace ddp::twin {

@@ -24,8 +24,8 @@
 #include <utility>
 #include <vector>
 
-#include "bridge/pty_transport.h"
-#include "bridge/vesc_firmware_model.h"
+#include "bridge/transport/pty_transport.h"
+#include "bridge/vesc/vesc_firmware_model.h"
 #include "tests/test_paths.h"
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/twin_cli_runner.h"
