@@ -28,6 +28,7 @@ hardware:
   servo_rad_per_unit: -1.196888  # steering angle per servo unit (linkage) = 1 / -0.8355
   max_steering_angle: 0.4189   # rad, where the linkage saturates
   steering_rate: 3.2           # rad/s, no-load servo slew rate
+  firmware: "6.05"             # VESC firmware release the emulator speaks (3.60 to 7.00)
 
 geometry:
   footprint_length: 0.58       # m, bumper to bumper

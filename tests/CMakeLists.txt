@@ -72,5 +72,8 @@ if(TARGET twin)
     add_test(NAME twin_sweep COMMAND twin sweep ${DDPLAN_SCENARIOS}
              --json ${CMAKE_BINARY_DIR}/twin_sweep.json)
     set_tests_properties(twin_sweep PROPERTIES TIMEOUT 1800)
+    # the same expectations against an old VESC release (the sweep above: car.yaml's 6.05)
+    add_test(NAME twin_sweep_fw502 COMMAND twin sweep ${DDPLAN_SCENARIOS} --vesc-firmware 5.02)
+    set_tests_properties(twin_sweep_fw502 PROPERTIES TIMEOUT 1800)
   endif()
 endif()

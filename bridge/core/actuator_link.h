@@ -42,10 +42,18 @@ enum class LinkState {
   kLost,           ///< was ready, then lost (silence, a transport error); a stop was written
 };
 
+/// A stop the controller itself reported (a VESC's GET_VALUES status byte, FW 5.03+).
+enum class ControllerStop {
+  kNone,            ///< the link went down for a link's reasons (or is up)
+  kCommandTimeout,  ///< its command timeout fired: the drive commands stopped reaching it
+  kKillSwitch,      ///< its kill switch is active: it will not drive the motor
+};
+
 /// A link's state and, when it is down, why (naming the device).
 struct LinkStatus {
   LinkState state = LinkState::kReady;
   std::string reason;
+  ControllerStop controller_stop = ControllerStop::kNone;  ///< kLost because the controller said
 };
 
 /// A connection to a motor controller that takes actuator targets and yields telemetry.

@@ -80,7 +80,7 @@ bool VescLink::Down() const {
 
 void VescLink::GoDown(LinkState state, std::string reason, bool writable) {
   const bool was_ready = status_.state == LinkState::kReady;
-  status_ = {state, std::move(reason)};
+  status_ = {state, std::move(reason), ControllerStop::kNone};
   telemetry_.clear();
   lost_at_ = now_;
   // after a read fault or silence the stop is still tried: the device may well hear it
@@ -151,6 +151,7 @@ const LinkStatus& VescLink::Service() {
       GoDown(LinkState::kLost, transport_.status().error, false);
       return status_;
     }
+    if (!driving_since_) driving_since_ = now_;  // a brake resets the firmware's timeout too
   }
   if (poll_due) {
     ++polls_sent_;
@@ -167,7 +168,7 @@ void VescLink::HandleReply(std::span<const std::uint8_t> payload) {
     VescFwVersion version;
     try {
       version = DecodeFwVersionReply(payload);
-      layout_ = ValuesLayoutFor(version.major, version.minor);
+      (void)ValuesLayoutFor(version.major, version.minor);  // throws for an unknown release
     } catch (const VescUnsupportedFirmware& e) {
       GoDown(LinkState::kFailedToStart, transport_.name() + ": " + e.what());
       return;
@@ -176,7 +177,7 @@ void VescLink::HandleReply(std::span<const std::uint8_t> payload) {
       return;
     }
     firmware_ = version;
-    status_ = {LinkState::kReady, {}};
+    status_ = {LinkState::kReady, {}, ControllerStop::kNone};
     last_reply_ = now_;
     next_poll_ = now_;  // the first GET_VALUES goes out with this service
     return;
@@ -185,13 +186,23 @@ void VescLink::HandleReply(std::span<const std::uint8_t> payload) {
       status_.state == LinkState::kReady) {
     VescValues values;
     try {
-      values = DecodeValuesReply(payload, layout_);
+      values = DecodeValuesReply(payload);
     } catch (const VescProtocolError&) {
       ++ignored_replies_;
       return;
     }
     // an impossible reply still shows the controller is alive; its content is not trusted
     last_reply_ = now_;
+    if (values.fault_code != 0) ++fault_replies_[values.fault_code];
+    if (const ControllerStop stop = StopReported(values); stop != ControllerStop::kNone) {
+      GoDown(LinkState::kLost,
+             transport_.name() + ": the controller reports " +
+                 (stop == ControllerStop::kKillSwitch
+                      ? "its kill switch active"
+                      : "its command timeout fired (the drive commands do not reach it)"));
+      status_.controller_stop = stop;
+      return;
+    }
     if (!Believable(values.erpm)) {
       ++rejected_replies_;
       if (++rejected_in_a_row_ >= options_.max_rejected_in_a_row) {
@@ -224,6 +235,16 @@ void VescLink::HandleReply(std::span<const std::uint8_t> payload) {
   ++ignored_replies_;
 }
 
+ControllerStop VescLink::StopReported(const VescValues& values) const {
+  if (!values.status) return ControllerStop::kNone;  // before 5.03: no status byte
+  if ((*values.status & kVescStatusKillSwitch) != 0) return ControllerStop::kKillSwitch;
+  // a reply to a poll sent before the first drive frame can show the timeout of an idle
+  // controller: heed it only once replies have had the telemetry deadline to catch up
+  const bool heeded = driving_since_ && now_ - *driving_since_ >= options_.telemetry_deadline;
+  if ((*values.status & kVescStatusTimeout) != 0 && heeded) return ControllerStop::kCommandTimeout;
+  return ControllerStop::kNone;
+}
+
 bool VescLink::Believable(double erpm) const {
   if (!(std::abs(erpm - options_.erpm_at_rest) <= options_.max_reply_erpm)) return false;
   if (!accepted_) return true;
@@ -254,6 +275,7 @@ void VescLink::SendTargets(const ActuatorTargets& targets) {
     GoDown(LinkState::kLost, transport_.status().error, false);
     throw LinkLostError(status_);
   }
+  if (!driving_since_) driving_since_ = now_;
   servo_sent_ = servo;
 }
 

@@ -10,6 +10,7 @@
 #include <deque>
 #include <functional>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -86,6 +87,12 @@ class LinkLostError : public std::runtime_error {
 /// Impossible replies: a GET_VALUES reply beyond max_reply_erpm, or changing faster than
 /// max_reply_erpm_rate from the last one accepted, is rejected (counted, never telemetry) but
 /// still shows the controller is alive; max_rejected_in_a_row in a row are a loss (kLost).
+/// Firmware: any release whose GET_VALUES layout is known (FW 3.60–7.00, ValuesLayoutFor);
+/// replies are read by their length. The controller's own stop (the status byte of FW 5.03+)
+/// takes the link down as a loss does, with LinkStatus::controller_stop saying which: the kill
+/// switch at once; the command timeout once the link has been driving for telemetry_deadline
+/// (a VESC idle since boot reports its timeout fired before the first command reaches it).
+/// Fault codes are accepted, whatever their value, and counted (fault_replies()).
 class VescLink final : public ActuatorLink {
  public:
   /// Seconds, never decreasing (lock-step: simulated time; on the car: a steady clock).
@@ -127,12 +134,16 @@ class VescLink final : public ActuatorLink {
   std::uint64_t dropped_telemetry() const { return dropped_telemetry_; }
   /// GET_VALUES replies rejected as impossible (beyond the reply bounds of the options).
   std::uint64_t rejected_replies() const { return rejected_replies_; }
+  /// GET_VALUES replies that carried a fault code, by code (VescFaultText names one).
+  const std::map<std::uint8_t, std::uint64_t>& fault_replies() const { return fault_replies_; }
 
  private:
   bool Down() const;
   // `writable`: false after a write fault, when writing the stop is pointless
   void GoDown(LinkState state, std::string reason, bool writable = true);
   void HandleReply(std::span<const std::uint8_t> payload);
+  // the controller's stop its status byte reports, if the link is to heed it now
+  ControllerStop StopReported(const VescValues& values) const;
   // whether a GET_VALUES reply's ERPM is within the reply bounds (speed, then rate)
   bool Believable(double erpm) const;
   bool Emit(std::initializer_list<VescCommand> commands);
@@ -141,14 +152,14 @@ class VescLink final : public ActuatorLink {
   Clock clock_;
   VescLinkOptions options_;
   VescDecoder decoder_;
-  LinkStatus status_{LinkState::kStarting, {}};
+  LinkStatus status_{LinkState::kStarting, {}, ControllerStop::kNone};
   std::optional<VescFwVersion> firmware_;
-  VescValuesLayout layout_ = VescValuesLayout::kFw3_60;
   double now_ = 0.0;
   double started_ = 0.0;
   double next_poll_ = 0.0;
   double last_reply_ = 0.0;
   double last_send_ = 0.0;
+  std::optional<double> driving_since_;  // when the first drive (or brake) frame went out
   double next_stale_brake_ = 0.0;
   double lost_at_ = 0.0;
   bool stop_written_ = false;
@@ -160,6 +171,7 @@ class VescLink final : public ActuatorLink {
   std::uint64_t dropped_telemetry_ = 0;
   std::uint64_t rejected_replies_ = 0;
   std::size_t rejected_in_a_row_ = 0;
+  std::map<std::uint8_t, std::uint64_t> fault_replies_;
   std::optional<MotorTelemetry> accepted_;  // the last reply accepted: the rate's reference
   std::vector<std::uint8_t> rx_;
   std::vector<std::uint8_t> tx_;

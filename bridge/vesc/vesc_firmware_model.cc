@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <type_traits>
 #include <variant>
@@ -11,6 +12,14 @@
 #include "bridge/vesc/vesc_frame.h"
 
 namespace ddp::bridge {
+
+VescFirmwareOptions VescFirmwareOptions::ForRelease(VescRelease release) {
+  VescFirmwareOptions o;
+  o.firmware = FwVersionOfRelease(release);
+  // packet.c lost PACKET_RX_TIMEOUT in 5.03: an unfinished frame waits for more bytes
+  if (release >= VescRelease{5, 3}) o.half_frame_timeout = std::numeric_limits<double>::infinity();
+  return o;
+}
 
 VescFirmwareModel::VescFirmwareModel(Transport& transport, const VescFirmwareOptions& options)
     : transport_(transport),
@@ -27,21 +36,33 @@ VescFirmwareModel::VescFirmwareModel(Transport& transport, const VescFirmwareOpt
 
 bool VescFirmwareModel::Service(double now) {
   if (!transport_.status().ok) return false;
+  // timeout.c checks every 10 ms: by `now` it has fired if it was due, before the frames that
+  // arrive at `now` are handled (a reply reports it; a late command resets it again)
+  ApplyTimeout(now);
   rx_.clear();
   const bool read_ok = transport_.Read(rx_);
   decoder_.Feed(rx_, now, [this, now](std::span<const std::uint8_t> p) { Handle(p, now); });
-  // timeout.c: counted from the last timeout-resetting command, checked continuously
+  ApplyTimeout(now);
+  return read_ok && transport_.status().ok;
+}
+
+void VescFirmwareModel::ApplyTimeout(double now) {
+  // counted from the last timeout-resetting command
   if (options_.command_timeout > 0.0 && last_command_ && !timed_out_ &&
       now - *last_command_ > options_.command_timeout) {
     timed_out_ = true;
     ++counters_.timeouts;
     command_ = {VescControlMode::kCurrentBrake, options_.timeout_brake_current};
   }
-  return read_ok && transport_.status().ok;
+}
+
+void VescFirmwareModel::SetKillSwitch(bool on) {
+  kill_switch_ = on;
+  if (on) command_ = {};
 }
 
 void VescFirmwareModel::Drive(VescControlMode mode, double value, double now) {
-  command_ = {mode, value};
+  if (!kill_switch_) command_ = {mode, value};
   last_command_ = now;
   timed_out_ = false;
 }
@@ -74,7 +95,10 @@ void VescFirmwareModel::Handle(std::span<const std::uint8_t> payload, double now
           Reply();
         } else if constexpr (std::is_same_v<T, VescGetValuesRequest>) {
           payload_.clear();
-          AppendValuesReply(values_, layout_, payload_);
+          VescValues values = values_;
+          values.status = static_cast<std::uint8_t>((timed_out_ ? kVescStatusTimeout : 0) |
+                                                    (kill_switch_ ? kVescStatusKillSwitch : 0));
+          AppendValuesReply(values, layout_, payload_);
           Reply();
         } else {
           ++counters_.commands;

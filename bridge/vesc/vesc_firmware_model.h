@@ -23,7 +23,11 @@ struct VescFirmwareOptions {
   VescFwVersion firmware;              ///< what FW_VERSION answers; selects the layout
   double command_timeout = 1.0;        ///< s, timeout_msec; 0 disables the timeout
   double timeout_brake_current = 0.0;  ///< A applied when it fires; 0 releases (coasts)
-  double half_frame_timeout = kVescHalfFrameTimeout;  ///< s (FW 3.48–5.02)
+  double half_frame_timeout = kVescHalfFrameTimeout;  ///< s (FW 3.48–5.02; +∞: none)
+
+  /// `release` as shipped: its FW_VERSION reply (FwVersionOfRelease) and its half-frame
+  /// timeout (1 s up to 5.02, none from 5.03); the app configuration's defaults otherwise.
+  static VescFirmwareOptions ForRelease(VescRelease release);
 };
 
 /// How the motor is driven.
@@ -59,9 +63,10 @@ class VescFirmwareModel final {
   /// transport must outlive the model.
   explicit VescFirmwareModel(Transport& transport, const VescFirmwareOptions& options = {});
 
-  /// Reads what arrived, applies every command in order as received at `now` (s, never
-  /// decreasing), answers requests, then applies the command timeout at `now`. False once the
-  /// transport has failed (its status says why).
+  /// Applies the command timeout due by `now` (s, never decreasing), reads what arrived,
+  /// applies every command in order as received at `now`, answers requests (a GET_VALUES reply
+  /// of FW 5.03+ carries the timeout and kill-switch bits), then applies the timeout again.
+  /// False once the transport has failed (its status says why).
   bool Service(double now);
 
   /// The values the next GET_VALUES replies carry (the caller's motor model).
@@ -74,14 +79,20 @@ class VescFirmwareModel final {
   /// The servo position in [0, 1] (clamped as servo_simple.c does), nothing before the first
   /// SET_SERVO_POS; the timeout leaves it where it is.
   const std::optional<double>& servo() const { return servo_; }
-  /// Whether the command timeout has fired since the last timeout-resetting command.
+  /// Whether the command timeout has fired since the last timeout-resetting command (status
+  /// bit 0 of a FW 5.03+ GET_VALUES reply).
   bool timed_out() const { return timed_out_; }
+  /// Sets the kill switch (status bit 1 of a FW 5.03+ reply): while on, the motor is released
+  /// and drive commands do not move it (they still reset the command timeout).
+  void SetKillSwitch(bool on);
+  bool kill_switch() const { return kill_switch_; }
   const VescFirmwareCounters& counters() const { return counters_; }
   const VescDecoderCounters& decoder_counters() const { return decoder_.counters(); }
 
  private:
   void Handle(std::span<const std::uint8_t> payload, double now);
   void Drive(VescControlMode mode, double value, double now);
+  void ApplyTimeout(double now);
   bool Reply();
 
   Transport& transport_;
@@ -93,6 +104,7 @@ class VescFirmwareModel final {
   std::optional<double> servo_;
   std::optional<double> last_command_;
   bool timed_out_ = false;
+  bool kill_switch_ = false;
   VescFirmwareCounters counters_;
   std::vector<std::uint8_t> rx_;
   std::vector<std::uint8_t> tx_;

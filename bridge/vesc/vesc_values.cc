@@ -5,6 +5,7 @@
 #include "bridge/vesc/vesc_bytes_internal.h"
 #include "bridge/vesc/vesc_commands.h"
 #include "bridge/vesc/vesc_errors.h"
+#include "bridge/vesc/vesc_fw_version.h"
 
 namespace ddp::bridge {
 namespace {
@@ -20,14 +21,20 @@ constexpr int Version(int major, int minor) { return major * 1000 + minor; }
 VescValuesLayout ValuesLayoutFor(std::uint8_t major, std::uint8_t minor) {
   const int v = Version(major, minor);
   if (v >= Version(3, 60) && v <= Version(5, 2)) return VescValuesLayout::kFw3_60;
-  const std::string minor_text = (minor < 10 ? "0" : "") + std::to_string(minor);
-  throw VescUnsupportedFirmware("VESC firmware " + std::to_string(major) + "." + minor_text +
-                                ": its GET_VALUES layout is not supported (FW 3.60 to 5.02 are)");
+  if (v >= Version(5, 3) && v <= Version(7, 0)) return VescValuesLayout::kFw5_03;
+  throw VescUnsupportedFirmware("VESC firmware " + VescRelease{major, minor}.ToString() +
+                                ": its GET_VALUES layout is not supported (" +
+                                kVescSupportedReleases + " are)");
+}
+
+std::string VescFaultText(std::uint8_t code) {
+  std::string text = "fault code " + std::to_string(code);
+  if (code > kVescKnownFaultCodes) text += " (not defined up to FW 7.00)";
+  return text;
 }
 
 void AppendValuesReply(const VescValues& v, VescValuesLayout layout,
                        std::vector<std::uint8_t>& out) {
-  (void)layout;  // one layout so far; the parameter keeps callers honest about which
   // scale every field before writing any, so a bad value leaves `out` untouched
   const auto temp_fet = Scaled<std::int16_t>(v.temp_fet, 10.0, "GET_VALUES temp_fet");
   const auto temp_motor = Scaled<std::int16_t>(v.temp_motor, 10.0, "GET_VALUES temp_motor");
@@ -75,18 +82,18 @@ void AppendValuesReply(const VescValues& v, VescValuesLayout layout,
   AppendI16(out, mos3);              // 63
   AppendI32(out, vd);                // 65
   AppendI32(out, vq);                // 69
+  if (layout == VescValuesLayout::kFw5_03) out.push_back(v.status.value_or(0));  // 73
 }
 
 std::vector<std::uint8_t> EncodeValuesReply(const VescValues& values, VescValuesLayout layout) {
   std::vector<std::uint8_t> out;
-  out.reserve(kVescValuesFw3_60Size);
+  out.reserve(kVescValuesFw5_03Size);
   AppendValuesReply(values, layout, out);
   return out;
 }
 
-VescValues DecodeValuesReply(std::span<const std::uint8_t> payload, VescValuesLayout layout) {
-  (void)layout;
-  internal::RequireSize(payload, kVescValuesFw3_60Size, "GET_VALUES reply (FW 3.60-5.02 layout)");
+VescValues DecodeValuesReply(std::span<const std::uint8_t> payload) {
+  internal::RequireSize(payload, kVescValuesFw3_60Size, "GET_VALUES reply (FW 3.60-7.00 layout)");
   if (payload[0] != static_cast<std::uint8_t>(VescCommandId::kGetValues)) {
     throw VescProtocolError("GET_VALUES reply starts with id " + std::to_string(payload[0]));
   }
@@ -117,6 +124,7 @@ VescValues DecodeValuesReply(std::span<const std::uint8_t> payload, VescValuesLa
   v.temp_mos3 = r.I16() / 10.0;
   v.vd = r.I32() / 1000.0;
   v.vq = r.I32() / 1000.0;
+  if (r.remaining() > 0) v.status = r.U8();  // 5.03+; anything after it is a later release's
   return v;
 }
 

@@ -40,7 +40,7 @@ void ReadMessages(std::span<const std::uint8_t> payload) {
   } catch (const VescProtocolError&) {
   }
   try {
-    (void)DecodeValuesReply(payload, VescValuesLayout::kFw3_60);
+    (void)DecodeValuesReply(payload);
   } catch (const VescProtocolError&) {
   }
 }

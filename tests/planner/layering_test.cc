@@ -114,32 +114,30 @@ TEST(Layering, PlannerIncludesRunDownTheStages) {
   EXPECT_GT(checked, 50);
 }
 
-TEST(Layering, TwinIncludesRunDownTheStages) {
+// Every file under `layer` lies in one of its stage folders and includes of the layer run down
+// `stages`; the number of such includes checked.
+int CheckEveryFileIsStagedAndRunsDown(const std::string& layer,
+                                      const std::map<std::string, int>& stages) {
   int checked = 0;
-  for (const Include& inc : IncludesUnder("twin")) {
-    const int from = StageOf(fs::relative(inc.file, kRoot / "twin"), kTwinStage);
-    ASSERT_GE(from, 0) << fs::relative(inc.file, kRoot) << " lies outside a stage folder";
-    if (inc.target.rfind("twin/", 0) != 0) continue;
-    const int to = StageOf(fs::path(inc.target.substr(5)), kTwinStage);
-    ASSERT_GE(to, 0) << Where(inc) << ": not a stage folder";
+  const std::string prefix = layer + "/";
+  for (const Include& inc : IncludesUnder(layer)) {
+    const int from = StageOf(fs::relative(inc.file, kRoot / layer), stages);
+    EXPECT_GE(from, 0) << fs::relative(inc.file, kRoot) << " lies outside a stage folder";
+    if (from < 0 || inc.target.rfind(prefix, 0) != 0) continue;
+    const int to = StageOf(fs::path(inc.target.substr(prefix.size())), stages);
+    EXPECT_GE(to, 0) << Where(inc) << ": not a stage folder";
     EXPECT_LE(to, from) << Where(inc) << ": runs back up a stage";
     ++checked;
   }
-  EXPECT_GT(checked, 50);
+  return checked;
+}
+
+TEST(Layering, TwinIncludesRunDownTheStages) {
+  EXPECT_GT(CheckEveryFileIsStagedAndRunsDown("twin", kTwinStage), 50);
 }
 
 TEST(Layering, BridgeIncludesRunDownTheStages) {
-  int checked = 0;
-  for (const Include& inc : IncludesUnder("bridge")) {
-    const int from = StageOf(fs::relative(inc.file, kRoot / "bridge"), kBridgeStage);
-    ASSERT_GE(from, 0) << fs::relative(inc.file, kRoot) << " lies outside a stage folder";
-    if (inc.target.rfind("bridge/", 0) != 0) continue;
-    const int to = StageOf(fs::path(inc.target.substr(7)), kBridgeStage);
-    ASSERT_GE(to, 0) << Where(inc) << ": not a stage folder";
-    EXPECT_LE(to, from) << Where(inc) << ": runs back up a stage";
-    ++checked;
-  }
-  EXPECT_GT(checked, 30);
+  EXPECT_GT(CheckEveryFileIsStagedAndRunsDown("bridge", kBridgeStage), 30);
 }
 
 TEST(Layering, StageOfKnowsFoldersFromFiles) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "bridge/vesc/vesc_errors.h"
+#include "bridge/vesc/vesc_values.h"
 #include "twin/io/yaml_fields.h"
 
 namespace ddp::twin {
@@ -51,7 +53,7 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   const Field hw = root.Get("hardware");
   hw.CheckKeys({"motor_pole_pairs", "gear_ratio", "wheel_radius", "erpm_limit", "motor_kv",
                 "motor_current_max", "servo_center", "servo_rad_per_unit", "max_steering_angle",
-                "steering_rate"});
+                "steering_rate", "firmware"});
   CarHardware& h = c.hardware;
   const Field pole_pairs = hw.Get("motor_pole_pairs");
   const std::int64_t pp = pole_pairs.Integer();
@@ -66,6 +68,11 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   h.servo_rad_per_unit = NonZero(hw.Get("servo_rad_per_unit"));
   h.max_steering_angle = Positive(hw.Get("max_steering_angle"));
   h.steering_rate = Positive(hw.Get("steering_rate"));
+  if (const std::optional<Field> fw = hw.Find("firmware")) {
+    const std::optional<bridge::VescRelease> release = ParseVescRelease(fw->String());
+    if (!release) fw->Fail("must be a VESC firmware release of 3.60 to 7.00, as \"6.05\"");
+    h.firmware = *release;
+  }
 
   const Field geo = root.Get("geometry");
   geo.CheckKeys({"footprint_length", "footprint_width", "rear_axle_to_centre", "track"});
@@ -75,6 +82,17 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   g.rear_axle_to_centre = geo.Get("rear_axle_to_centre").Number();
   g.track = Positive(geo.Get("track"));
   return c;
+}
+
+std::optional<bridge::VescRelease> ParseVescRelease(const std::string& text) {
+  const std::optional<bridge::VescRelease> release = bridge::VescRelease::Parse(text);
+  if (!release) return std::nullopt;
+  try {
+    (void)bridge::ValuesLayoutFor(release->major, release->minor);
+  } catch (const bridge::VescUnsupportedFirmware&) {
+    return std::nullopt;
+  }
+  return release;
 }
 
 double SurfaceSpeedForErpm(const CarHardware& hw, double erpm) {

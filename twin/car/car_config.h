@@ -6,14 +6,21 @@
 /// body geometry the planner needs (vesc-protocol.md, "vesc_ackermann mapping").
 
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include "bridge/core/ackermann_calibration.h"
+#include "bridge/vesc/vesc_fw_version.h"
 
 namespace ddp::twin {
 
 /// vesc_ackermann calibration, as the bridge takes it (the file's `erpm_limit` L becomes
 /// erpm_min = −L, erpm_max = L).
 using CarCalibration = bridge::AckermannCalibration;
+
+/// The emulated VESC's release when car.yaml names none: 6.05, what most cars run today
+/// (vesc-protocol.md, "FW 5.03 – 7.00").
+inline constexpr bridge::VescRelease kDefaultVescRelease{6, 5};
 
 /// What the car does with a command: the motor, drive train and steering linkage.
 struct CarHardware {
@@ -27,7 +34,13 @@ struct CarHardware {
   double servo_rad_per_unit = 0.0;  ///< steering angle per servo unit (rad, ≠ 0)
   double max_steering_angle = 0.0;  ///< rad, where the linkage stops
   double steering_rate = 0.0;       ///< rad/s, servo no-load slew rate
+  /// The VESC's firmware release (`firmware: "6.05"`, optional): what the twin's emulator
+  /// speaks. Any release of FW 3.60–7.00; a current one when the file names none.
+  bridge::VescRelease firmware = kDefaultVescRelease;
 };
+
+/// `text` as a supported VESC release ("5.02", "6.05"; FW 3.60–7.00), or nothing.
+std::optional<bridge::VescRelease> ParseVescRelease(const std::string& text);
 
 /// The body as the planner sees it.
 struct CarGeometry {

@@ -6,13 +6,25 @@
 #include <stdexcept>
 
 namespace ddp::twin {
+namespace {
+
+bridge::VescFirmwareOptions FirmwareOptions(const CarHardware& hardware,
+                                            const VescEmulatorOptions& options) {
+  bridge::VescFirmwareOptions o =
+      bridge::VescFirmwareOptions::ForRelease(options.release.value_or(hardware.firmware));
+  o.command_timeout = options.command_timeout;
+  o.timeout_brake_current = options.timeout_brake_current;
+  return o;
+}
+
+}  // namespace
 
 VescEmulator::VescEmulator(const CarHardware& hardware, bridge::Transport& transport, World& world,
                            const VescEmulatorOptions& options)
     : hardware_(hardware),
       world_(world),
       options_(options),
-      firmware_(transport, options.firmware),
+      firmware_(transport, FirmwareOptions(hardware, options)),
       force_per_amp_(TractiveForceLimit(hardware) / hardware.motor_current_max) {
   if (!(options_.actuation_latency >= 0.0) || !std::isfinite(options_.actuation_latency)) {
     throw std::invalid_argument("VESC emulator actuation_latency must be finite and >= 0");

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 
 #include "bridge/transport/transport.h"
 #include "bridge/vesc/vesc_firmware_model.h"
@@ -20,8 +21,12 @@ namespace ddp::twin {
 
 /// What the emulated controller is like.
 struct VescEmulatorOptions {
-  bridge::VescFirmwareOptions firmware;  ///< version, command timeout, timeout brake current
-  double input_voltage = 11.1;           ///< V, a 3S LiPo (the twin models no sag)
+  /// The firmware release it speaks (its FW_VERSION and GET_VALUES replies, its framing);
+  /// nothing: the car's, car.yaml `hardware.firmware` (`twin run --vesc-firmware` sets it).
+  std::optional<bridge::VescRelease> release;
+  double command_timeout = 1.0;        ///< s, the app setting timeout_msec; 0 disables it
+  double timeout_brake_current = 0.0;  ///< A applied when it fires; 0 releases (coasts)
+  double input_voltage = 11.1;         ///< V, a 3S LiPo (the twin models no sag)
   /// Delay between a command's arrival and its effect on the motor (s, ≥ 0): actuation
   /// latency of the real car's controller and drive train, for robustness studies.
   double actuation_latency = 0.0;
@@ -42,6 +47,8 @@ class VescEmulator final {
 
   /// Whether the firmware's command timeout has stopped the motor.
   bool timed_out() const { return firmware_.timed_out(); }
+  /// The controller's kill switch (a FW 5.03+ reply reports it): on, the motor is released.
+  void SetKillSwitch(bool on) { firmware_.SetKillSwitch(on); }
   const bridge::VescFirmwareModel& firmware() const { return firmware_; }
 
  private:

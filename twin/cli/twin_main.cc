@@ -2,10 +2,11 @@
 //   twin run SCENARIO.yaml [--planner P] [--truth AGENT=FUTURE]... [--seed N] [--json FILE]
 //            [--log FILE] [--solver NAME] [--realtime] [--margin M]
 //            [--bridge memory|pty|serial:DEVICE] [--perfect-localisation] [--vesc-latency S]
+//            [--vesc-firmware X.YY]
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
-//              [--margin M]
+//              [--margin M] [--vesc-firmware X.YY]
 //   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
 //               [--noise L,..] [--shift S,..] [--speed K,..] [--latency S,..] [--margin M]
 //               [--no-plots]
@@ -14,6 +15,8 @@
 // option, or the --bridge that cannot be opened or does not answer), found before the run;
 // 3 the link to the car was lost during the run (the car was told to brake; the metrics are
 // still written); 4 the physics went unstable (one line with the simulated time; nothing is
+// written); 5 the controller itself stopped the car during the run (a FW 5.03+ VESC reported
+// its command timeout or kill switch; the car was told to brake; the metrics are still
 // written); 70 an internal error, a bug in ddplan (planner/io/exit_status.h); 128 + N `run`
 // was stopped by signal N (SIGINT, SIGTERM, SIGHUP, SIGQUIT: 130, 143, 129, 131; the car was
 // told to brake; the metrics are still written). Outputs (--json, --log) are written all or
@@ -29,12 +32,15 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bridge/vesc/vesc_fw_version.h"
 #include "planner/io/cli_numbers.h"
 #include "planner/io/exit_status.h"
 #include "planner/qp/qp_registry.h"
+#include "twin/car/car_config.h"
 #include "twin/clip/clip_session.h"
 #include "twin/episode/episode.h"
 #include "twin/episode/stop_signals.h"
@@ -60,12 +66,14 @@ using namespace ddp;
 using planner::kExitBadInput;
 constexpr int kLinkLost = 3;
 constexpr int kPhysicsUnstable = 4;
+constexpr int kControllerStopped = 5;
 
 // The car link options of `twin run` (README, "Driving the real car").
 struct LinkChoice {
   std::string bridge = "memory";
   bool perfect_localisation = false;
   double vesc_latency = 0.0;
+  std::string vesc_firmware;  // the emulated VESC's release; empty: car.yaml's
 };
 
 // `twin run`'s arguments as typed; validated by Run.
@@ -83,9 +91,17 @@ struct RunArgs {
 // `twin sweep`'s arguments as typed; validated by Sweep.
 struct SweepArgs {
   std::vector<std::string> files;
-  std::string json_out, shard, media_dir, margin;
+  std::string json_out, shard, media_dir, margin, vesc_firmware;
   const CLI::Option* margin_opt = nullptr;
 };
+
+// --vesc-firmware: the emulated VESC's release, or nothing (car.yaml's) when not given
+std::optional<bridge::VescRelease> ParseVescFirmware(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  if (const auto release = twin::ParseVescRelease(text)) return release;
+  throw twin::InputError("--vesc-firmware " + text +
+                         ": must be a VESC firmware release of 3.60 to 7.00, as 6.05");
+}
 
 planner::PlannerKind ParsePlanner(const std::string& s) {
   if (const auto kind = planner::PlannerKindFromString(s)) return *kind;
@@ -229,6 +245,7 @@ int Run(const RunArgs& args, const std::string& solver) {
   opt.bridge = twin::BridgeSpec::Parse(link.bridge);
   opt.perfect_localisation = link.perfect_localisation;
   opt.vesc.actuation_latency = link.vesc_latency;
+  opt.vesc.release = ParseVescFirmware(link.vesc_firmware);
   outputs.Begin();  // the temporary files: a folder that cannot be written fails here
   // the recorder writes the clip and the sheet into their temporaries; Commit renames them
   if (!clip_request.clip.empty()) clip_options.mp4 = outputs.TemporaryOf("--clip");
@@ -254,6 +271,9 @@ int Run(const RunArgs& args, const std::string& solver) {
   opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   PrintSummary(m);
+  for (const auto& [fault, replies] : m.vesc_faults) {
+    std::cerr << "twin: the VESC reported " << fault << " in " << replies << " replies\n";
+  }
   if (clip) PrintClip(clip->Finish(), clip_options);
   if (!json_out.empty()) outputs.Stream("--json") << twin::ToJson(m).dump(2) << "\n";
   outputs.Commit();
@@ -262,6 +282,11 @@ int Run(const RunArgs& args, const std::string& solver) {
     std::cerr << "twin: " << *stopped << " at " << twin::FormatFixed(m.sim_time_s)
               << " s (brake commanded)\n";
     return planner::kExitSignalBase + stop_signals.received();
+  }
+  if (m.link_lost && m.controller_stop) {
+    std::cerr << "twin: the controller stopped the car at " << twin::FormatFixed(m.sim_time_s)
+              << " s: " << *m.link_lost << " (brake commanded)\n";
+    return kControllerStopped;
   }
   if (m.link_lost) {
     std::cerr << "twin: link to the car lost at " << twin::FormatFixed(m.sim_time_s)
@@ -279,6 +304,7 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
   const std::string& json_out = args.json_out;
   const std::string& media_dir = args.media_dir;
   const twin::ShardSpec shard = twin::ParseShard(args.shard);  // InputError: exit 2
+  const std::optional<bridge::VescRelease> release = ParseVescFirmware(args.vesc_firmware);
   twin::OutputFiles outputs;
   if (!json_out.empty()) outputs.Add("--json", json_out);
   if (!media_dir.empty()) outputs.Reserve("--media", media_dir, true);
@@ -297,6 +323,7 @@ int Sweep(const SweepArgs& args, const std::string& solver) {
     twin::EpisodeOptions opt;
     opt.planner = c.planner;
     opt.solver = solver;
+    opt.vesc.release = release;
     std::unique_ptr<twin::ClipSession> clip;
     if (media) (clip = media->Begin(c))->Attach(&opt);
     runs.push_back(twin::RunEpisode(c.scenario, models, opt));
@@ -368,6 +395,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   run->add_option("--vesc-latency", a.link.vesc_latency,
                   "actuation latency of the emulated VESC (s, in [0, 10], default 0)")
       ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
+  run->add_option("--vesc-firmware", a.link.vesc_firmware,
+                  "firmware release of the emulated VESC, 3.60 to 7.00 (default: car.yaml's)");
   twin::ClipRequest& clip = a.clip;
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
   run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
@@ -391,6 +420,8 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepArgs& a, std::string& solver) {
   sweep->add_option("--media", a.media_dir, "write a clip and sheet per case, comparison sheets");
   a.margin_opt = sweep->add_option("--margin", a.margin,
                                    "safety margin (m) around every agent of every scenario");
+  sweep->add_option("--vesc-firmware", a.vesc_firmware,
+                    "firmware release of the emulated VESC, 3.60 to 7.00 (default: car.yaml's)");
   return sweep;
 }
 

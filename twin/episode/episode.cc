@@ -12,6 +12,7 @@
 
 #include "bridge/core/drive_command.h"
 #include "bridge/link/vesc_link.h"
+#include "bridge/vesc/vesc_values.h"
 #include "planner/io/plan_json.h"
 #include "planner/stack/autonomy_stack.h"
 #include "planner/stack/stack_rates.h"
@@ -136,6 +137,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
 
   double s_start = 0.0, s_now = 0.0;
   std::optional<std::string> lost;
+  bridge::ControllerStop controller_stop = bridge::ControllerStop::kNone;
   const std::int64_t total_tracks = TrackTicks(sc.duration, opt.rates.track_rate_hz);
   if (opt.on_step) opt.on_step(world, world.time());
   for (std::int64_t tick = 0; tick <= total_tracks; ++tick) {
@@ -172,6 +174,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
       cmd = car_link.Tick(decide);
     } catch (const bridge::LinkLostError& e) {
       lost = e.status().reason;
+      controller_stop = e.status().controller_stop;
       break;
     }
     if (!cmd) break;
@@ -195,8 +198,16 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   }
   if (lost) metrics.OnLinkLost(*lost);
   const planner::Horizon& h = stack.horizon();
-  return metrics.Finish(s_now - s_start, world.time(), h.steps * h.dt, stack.solver(),
-                        std::chrono::duration<double>(Clock::now() - wall_start).count());
+  RunMetrics m = metrics.Finish(s_now - s_start, world.time(), h.steps * h.dt, stack.solver(),
+                                std::chrono::duration<double>(Clock::now() - wall_start).count());
+  if (controller_stop != bridge::ControllerStop::kNone) {
+    m.controller_stop =
+        controller_stop == bridge::ControllerStop::kKillSwitch ? "kill switch" : "command timeout";
+  }
+  for (const auto& [code, replies] : car_link.link().fault_replies()) {
+    m.vesc_faults[bridge::VescFaultText(code)] = replies;
+  }
+  return m;
 }
 
 }  // namespace ddp::twin

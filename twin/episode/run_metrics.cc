@@ -58,6 +58,9 @@ nlohmann::json ToJson(const RunMetrics& m) {
   j["link_lost"] = OrNull(m.link_lost);
   j["max_brake_decel_mps2"] = m.max_brake_decel_mps2;
   j["margins_m"] = m.margins_m;
+  // only when there is something to say: a run of a healthy controller reads as before
+  if (m.controller_stop) j["controller_stop"] = *m.controller_stop;
+  if (!m.vesc_faults.empty()) j["vesc_faults"] = m.vesc_faults;
   return j;
 }
 

@@ -53,6 +53,13 @@ struct RunMetrics {
   double max_brake_decel_mps2 = 0.0;
   /// The safety margin (m) the planner kept around each agent (scenario, default or --margin).
   std::map<std::string, double> margins_m;
+  /// Set when the controller itself stopped the car and so ended the run (a FW 5.03+ VESC's
+  /// status byte): "command timeout" or "kill switch"; link_lost says more. In the JSON only
+  /// when set.
+  std::optional<std::string> controller_stop;
+  /// GET_VALUES replies that carried a fault code, by bridge::VescFaultText ("fault code 5").
+  /// In the JSON only when one did.
+  std::map<std::string, std::uint64_t> vesc_faults;
 };
 
 /// The JSON object of FORMATS.md §4 (null for absent optionals), plus additive fields.

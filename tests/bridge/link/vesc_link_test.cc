@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bridge/link/actuator_bridge.h"
@@ -108,12 +110,12 @@ TEST(VescLinkTest, AnUnsupportedFirmwareIsAClearStartError) {
   double now = 0.0;
   VescLink link(pipe.a(), [&now] { return now; });
   VescFwVersion v;
-  v.major = 6;
-  v.minor = 0;
+  v.major = 7;
+  v.minor = 1;
   pipe.b().Write(EncodeVescFrame(EncodeFwVersionReply(v)));
   const LinkStatus& s = link.Service();
   EXPECT_EQ(s.state, LinkState::kFailedToStart);
-  EXPECT_NE(s.reason.find("memory pipe a: VESC firmware 6.00"), std::string::npos) << s.reason;
+  EXPECT_NE(s.reason.find("memory pipe a: VESC firmware 7.01"), std::string::npos) << s.reason;
   try {
     link.SendTargets({});
     FAIL();
@@ -121,6 +123,148 @@ TEST(VescLinkTest, AnUnsupportedFirmwareIsAClearStartError) {
     EXPECT_EQ(e.status().state, LinkState::kFailedToStart);
     EXPECT_EQ(e.what(), s.reason);
   }
+}
+
+// The link against a controller played by hand: the test writes its replies.
+struct HandRig {
+  void Reply(const Bytes& payload) { pipe.b().Write(EncodeVescFrame(payload)); }
+  // a GET_VALUES reply of the 5.03+ layout with `status`
+  void ReplyValues(std::uint8_t status, std::uint8_t fault = 0, std::int32_t erpm = 4614) {
+    VescValues v;
+    v.erpm = erpm;
+    v.fault_code = fault;
+    v.status = status;
+    Reply(EncodeValuesReply(v, VescValuesLayout::kFw5_03));
+  }
+  // one control tick: targets out, then the controller's reply read
+  void Tick(std::uint8_t status, std::uint8_t fault = 0) {
+    now += kTick;
+    link.SendTargets({4614.0, 0.5});
+    ReplyValues(status, fault);
+    link.Service();
+  }
+  // what the controller received, decoded
+  std::vector<Bytes> Sent() { return Drain(pipe.b(), seen); }
+
+  MemoryPipe pipe;
+  double now = 0.0;
+  VescLink link{pipe.a(), [this] { return now; }};
+  VescDecoder seen;
+};
+
+// vesc-protocol.md's test frames of 5.03 and 6.05: the link starts on either FW_VERSION and
+// reads the 74-byte GET_VALUES, whose timeout bit does not count before it drove
+TEST(VescLinkTest, StartsOnThe503And605FramesAndReadsThe74ByteValues) {
+  for (const auto& [frame, release] : {std::pair{testing::kFwVersion503Frame, VescRelease{5, 3}},
+                                       std::pair{testing::kFwVersion605Frame, VescRelease{6, 5}}}) {
+    HandRig rig;
+    rig.pipe.b().Write(Hex(frame));
+    ASSERT_EQ(rig.link.Service().state, LinkState::kReady) << rig.link.Status().reason;
+    EXPECT_EQ(rig.link.firmware()->release(), release);
+    rig.pipe.b().Write(Hex(testing::kGetValues74Frame));  // status 1: command timeout
+    const std::optional<MotorTelemetry> t = rig.link.PollTelemetry();
+    ASSERT_TRUE(t.has_value());
+    EXPECT_EQ(t->erpm, 5000.0);
+    EXPECT_EQ(t->tachometer, 1234);
+    EXPECT_EQ(t->input_voltage, 16.8);
+    EXPECT_EQ(rig.link.Status().state, LinkState::kReady) << "an idle VESC's timeout is no stop";
+  }
+}
+
+TEST(VescLinkTest, ABetasPartialFwVersionAndLongerRepliesAreAccepted) {
+  HandRig rig;
+  VescFwVersion beta = FwVersionOfRelease({6, 6});
+  beta.test_version = 3;
+  Bytes partial = EncodeFwVersionReply(beta);
+  partial.resize(25);  // two of 5.03's three flags
+  rig.Reply(partial);
+  ASSERT_EQ(rig.link.Service().state, LinkState::kReady) << rig.link.Status().reason;
+  EXPECT_EQ(rig.link.firmware()->test_version, 3);
+  VescValues v;
+  v.erpm = 777;
+  v.status = 0;
+  Bytes longer = EncodeValuesReply(v, VescValuesLayout::kFw5_03);
+  longer.insert(longer.end(), 6, 0xAB);  // a later release's fields
+  rig.Reply(longer);
+  const std::optional<MotorTelemetry> t = rig.link.PollTelemetry();
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->erpm, 777.0);
+  EXPECT_EQ(rig.link.ignored_replies(), 0u);
+}
+
+TEST(VescLinkTest, TheControllersCommandTimeoutEndsTheDriveOnceItDrives) {
+  HandRig rig;
+  rig.Reply(EncodeFwVersionReply(FwVersionOfRelease({6, 5})));
+  ASSERT_EQ(rig.link.Service().state, LinkState::kReady);
+  rig.ReplyValues(kVescStatusTimeout);  // idle since boot: not heeded
+  rig.link.Service();
+  ASSERT_EQ(rig.link.Status().state, LinkState::kReady);
+  // within the telemetry deadline of the first drive frame a reply may still predate it
+  for (int i = 0; i < 5; ++i) rig.Tick(kVescStatusTimeout);
+  ASSERT_EQ(rig.link.Status().state, LinkState::kReady);
+  rig.Tick(0);
+  rig.Sent();
+  rig.Tick(kVescStatusTimeout);  // the drive commands stopped reaching it
+  const LinkStatus& s = rig.link.Status();
+  EXPECT_EQ(s.state, LinkState::kLost);
+  EXPECT_EQ(s.controller_stop, ControllerStop::kCommandTimeout);
+  EXPECT_EQ(s.reason,
+            "memory pipe a: the controller reports its command timeout fired (the drive "
+            "commands do not reach it)");
+  const std::vector<Bytes> sent = rig.Sent();
+  ASSERT_FALSE(sent.empty());
+  EXPECT_EQ(DecodeCommand(sent.back()), VescCommand{VescSetCurrentBrake{20.0}});  // the stop
+  try {
+    rig.link.SendTargets({4614.0, 0.5});
+    FAIL();
+  } catch (const LinkLostError& e) {
+    EXPECT_EQ(e.status().controller_stop, ControllerStop::kCommandTimeout);
+  }
+}
+
+TEST(VescLinkTest, TheControllersKillSwitchEndsTheDriveAtOnce) {
+  HandRig rig;
+  rig.Reply(EncodeFwVersionReply(FwVersionOfRelease({5, 3})));
+  ASSERT_EQ(rig.link.Service().state, LinkState::kReady);
+  rig.Tick(0);
+  rig.Tick(kVescStatusKillSwitch);
+  EXPECT_EQ(rig.link.Status().state, LinkState::kLost);
+  EXPECT_EQ(rig.link.Status().controller_stop, ControllerStop::kKillSwitch);
+  EXPECT_EQ(rig.link.Status().reason,
+            "memory pipe a: the controller reports its kill switch active");
+}
+
+TEST(VescLinkTest, AStatusBytelessReplyAndAPlainLossStopNothingOfTheControllers) {
+  HandRig rig;
+  rig.Reply(EncodeFwVersionReply(FwVersionOfRelease({5, 2})));
+  ASSERT_EQ(rig.link.Service().state, LinkState::kReady);
+  for (int i = 0; i < 10; ++i) {
+    rig.now += kTick;
+    rig.link.SendTargets({4614.0, 0.5});
+    rig.Reply(EncodeValuesReply({}, VescValuesLayout::kFw3_60));
+  }
+  ASSERT_EQ(rig.link.Service().state, LinkState::kReady);
+  rig.now += 1.0;  // silence
+  EXPECT_EQ(rig.link.Service().state, LinkState::kLost);
+  EXPECT_EQ(rig.link.Status().controller_stop, ControllerStop::kNone);
+}
+
+TEST(VescLinkTest, UnknownFaultCodesAreAcceptedAndCounted) {
+  HandRig rig;
+  rig.Reply(EncodeFwVersionReply(FwVersionOfRelease({7, 0})));
+  ASSERT_EQ(rig.link.Service().state, LinkState::kReady);
+  rig.Tick(0, 3);
+  rig.Tick(0, 200);  // defined by no release up to 7.00
+  rig.Tick(0, 200);
+  rig.Tick(0, 0);
+  EXPECT_EQ(rig.link.Status().state, LinkState::kReady);
+  std::vector<std::uint8_t> faults;
+  while (const std::optional<MotorTelemetry> t = rig.link.PollTelemetry()) {
+    faults.push_back(t->fault_code);
+  }
+  EXPECT_EQ(faults, (std::vector<std::uint8_t>{3, 200, 200, 0}));
+  const std::map<std::uint8_t, std::uint64_t> expected = {{3, 1}, {200, 2}};
+  EXPECT_EQ(rig.link.fault_replies(), expected);
 }
 
 TEST(VescLinkTest, EveryTickFeedsTheTimeoutAndTelemetryComesBackAt50Hz) {

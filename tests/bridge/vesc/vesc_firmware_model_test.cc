@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "bridge/transport/memory_pipe.h"
@@ -41,7 +42,7 @@ TEST(VescFirmwareModelTest, AnswersFwVersionAndGetValues) {
   const std::vector<Bytes> replies = rig.Replies();
   ASSERT_EQ(replies.size(), 2u);
   EXPECT_EQ(DecodeFwVersionReply(replies[0]), VescFwVersion{});
-  EXPECT_EQ(DecodeValuesReply(replies[1], VescValuesLayout::kFw3_60), values);
+  EXPECT_EQ(DecodeValuesReply(replies[1]), values);
   EXPECT_EQ(rig.vesc.counters().replies, 2u);
   EXPECT_EQ(rig.vesc.command().mode, VescControlMode::kReleased);
 }
@@ -135,12 +136,83 @@ TEST(VescFirmwareModelTest, CountsUnknownAndMalformedPayloads) {
 TEST(VescFirmwareModelTest, RejectsAFirmwareWithoutAKnownLayout) {
   MemoryPipe pipe;
   VescFirmwareOptions options;
-  options.firmware.major = 6;
-  options.firmware.minor = 0;
+  options.firmware.major = 7;
+  options.firmware.minor = 1;
   EXPECT_THROW(VescFirmwareModel(pipe.b(), options), VescUnsupportedFirmware);
   options = {};
   options.command_timeout = -1.0;
   EXPECT_THROW(VescFirmwareModel(pipe.b(), options), std::invalid_argument);
+}
+
+// A model of `release` as shipped, on its own pipe.
+struct ReleaseRig {
+  explicit ReleaseRig(VescRelease release, double command_timeout = 1.0)
+      : vesc(pipe.b(), Options(release, command_timeout)) {}
+  static VescFirmwareOptions Options(VescRelease release, double command_timeout) {
+    VescFirmwareOptions o = VescFirmwareOptions::ForRelease(release);
+    o.command_timeout = command_timeout;
+    return o;
+  }
+  std::vector<Bytes> Ask(const VescCommand& c, double now) {
+    pipe.a().Write(EncodeCommandFrame(c));
+    vesc.Service(now);
+    Bytes raw;
+    pipe.a().Read(raw);
+    return decoder.Feed(raw, now);
+  }
+  MemoryPipe pipe;
+  VescFirmwareModel vesc;
+  VescDecoder decoder;
+};
+
+TEST(VescFirmwareModelTest, EachReleaseAnswersInItsOwnLayouts) {
+  for (const auto& [release, fw_size, values_size] :
+       {std::tuple{VescRelease{5, 2}, 23u, 73u}, std::tuple{VescRelease{5, 3}, 26u, 74u},
+        std::tuple{VescRelease{6, 0}, 28u, 74u}, std::tuple{VescRelease{6, 5}, 32u, 74u},
+        std::tuple{VescRelease{7, 0}, 32u, 74u}}) {
+    ReleaseRig rig(release);
+    const std::vector<Bytes> fw = rig.Ask(VescFwVersionRequest{}, 0.0);
+    ASSERT_EQ(fw.size(), 1u);
+    EXPECT_EQ(fw[0].size(), fw_size) << release.ToString();
+    EXPECT_EQ(DecodeFwVersionReply(fw[0]), FwVersionOfRelease(release));
+    const std::vector<Bytes> values = rig.Ask(VescGetValuesRequest{}, 0.0);
+    ASSERT_EQ(values.size(), 1u);
+    EXPECT_EQ(values[0].size(), values_size) << release.ToString();
+    EXPECT_EQ(DecodeValuesReply(values[0]).status.has_value(), values_size == 74u);
+  }
+}
+
+TEST(VescFirmwareModelTest, TheStatusByteReportsTheTimeoutAndTheKillSwitch) {
+  ReleaseRig rig({6, 5}, 0.5);
+  rig.Ask(VescSetRpm{5000}, 0.0);
+  EXPECT_EQ(DecodeValuesReply(rig.Ask(VescGetValuesRequest{}, 0.1).at(0)).status, 0);
+  EXPECT_EQ(DecodeValuesReply(rig.Ask(VescGetValuesRequest{}, 0.6).at(0)).status,
+            kVescStatusTimeout);
+  rig.Ask(VescSetRpm{5000}, 0.7);  // resets it
+  EXPECT_EQ(rig.vesc.command(), (VescMotorCommand{VescControlMode::kRpm, 5000.0}));
+  rig.vesc.SetKillSwitch(true);
+  EXPECT_EQ(rig.vesc.command().mode, VescControlMode::kReleased);
+  rig.Ask(VescSetRpm{5000}, 0.8);  // ignored by the motor while the switch is on
+  EXPECT_EQ(rig.vesc.command().mode, VescControlMode::kReleased);
+  EXPECT_EQ(DecodeValuesReply(rig.Ask(VescGetValuesRequest{}, 0.9).at(0)).status,
+            kVescStatusKillSwitch);
+  rig.vesc.SetKillSwitch(false);
+  rig.Ask(VescSetRpm{4000}, 1.0);
+  EXPECT_EQ(rig.vesc.command(), (VescMotorCommand{VescControlMode::kRpm, 4000.0}));
+}
+
+TEST(VescFirmwareModelTest, OnlyReleasesBefore503DropAHalfFrame) {
+  for (const VescRelease release : {VescRelease{5, 2}, VescRelease{5, 3}}) {
+    ReleaseRig rig(release);
+    const Bytes frame = EncodeCommandFrame(VescGetValuesRequest{});
+    rig.pipe.a().Write(std::vector<std::uint8_t>(frame.begin(), frame.begin() + 3));
+    rig.vesc.Service(0.0);
+    rig.pipe.a().Write(std::vector<std::uint8_t>(frame.begin() + 3, frame.end()));
+    rig.vesc.Service(5.0);  // the rest 5 s later
+    const bool waits = release >= VescRelease{5, 3};
+    EXPECT_EQ(rig.vesc.decoder_counters().timeouts, waits ? 0u : 1u) << release.ToString();
+    EXPECT_EQ(rig.vesc.counters().replies, waits ? 1u : 0u) << release.ToString();
+  }
 }
 
 TEST(VescFirmwareModelTest, ReportsAFailedTransport) {

@@ -129,5 +129,37 @@ TEST_F(CarConfigTest, ErrorsNameFileAndField) {
               HasSubstr("calibration.speed_to_erpm_gain: must not be 0"));
 }
 
+// hardware.firmware: the emulated VESC's release, optional, any of FW 3.60 to 7.00
+TEST_F(CarConfigTest, FirmwareIsASupportedReleaseOrTheDefault) {
+  EXPECT_EQ(Shipped().hardware.firmware, (bridge::VescRelease{6, 5}));
+  const fs::path dir = fs::path(::testing::TempDir()) / "ddplan_car_config_firmware";
+  fs::create_directories(dir);
+  std::ifstream in(ModelsDir() / "car.yaml");
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string line = "  firmware: \"6.05\"";
+  ASSERT_NE(good.find(line), std::string::npos);
+  auto load_with = [&](const std::string& replacement) {
+    std::string text = good;
+    text.replace(text.find(line), line.size(), replacement);
+    const fs::path file = dir / "car.yaml";
+    std::ofstream(file) << text;
+    return LoadCarConfig(file);
+  };
+  EXPECT_EQ(load_with("").hardware.firmware, kDefaultVescRelease);
+  EXPECT_EQ(load_with("  firmware: \"5.02\"").hardware.firmware, (bridge::VescRelease{5, 2}));
+  EXPECT_EQ(load_with("  firmware: 7.00").hardware.firmware, (bridge::VescRelease{7, 0}));
+  for (const char* bad : {"\"7.01\"", "\"3.48\"", "\"6.5\"", "six"}) {
+    try {
+      load_with(std::string("  firmware: ") + bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("car.yaml: hardware.firmware: ")) << bad;
+      EXPECT_THAT(e.what(), HasSubstr("3.60 to 7.00")) << bad;
+    }
+  }
+  EXPECT_EQ(ParseVescRelease("6.06"), (bridge::VescRelease{6, 6}));
+  EXPECT_FALSE(ParseVescRelease("7.01").has_value());
+}
+
 }  // namespace
 }  // namespace ddp::twin

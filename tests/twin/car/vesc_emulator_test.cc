@@ -44,8 +44,7 @@ class VescEmulatorTest : public testing::MujocoTest {
     pipe_.a().Read(bytes);
     std::optional<bridge::VescValues> v;
     decoder_.Feed(bytes, world_.time(), [&v](std::span<const std::uint8_t> p) {
-      if (!p.empty() && p[0] == 4)
-        v = bridge::DecodeValuesReply(p, bridge::VescValuesLayout::kFw3_60);
+      if (!p.empty() && p[0] == 4) v = bridge::DecodeValuesReply(p);
     });
     return v;
   }
@@ -90,8 +89,8 @@ TEST_F(VescEmulatorTest, TheFirmwareTimeoutCoastsByDefaultAndBrakesWhenConfigure
     world_.Reset({0.0, -0.3, 0.0}, 1.5);
     bridge::MemoryPipe pipe;
     VescEmulatorOptions o;
-    o.firmware.command_timeout = 0.5;
-    o.firmware.timeout_brake_current = brake;
+    o.command_timeout = 0.5;
+    o.timeout_brake_current = brake;
     VescEmulator vesc(car_.hardware, pipe.b(), world_, o);
     const std::int32_t erpm =
         static_cast<std::int32_t>(std::lround(ErpmForSurfaceSpeed(car_.hardware, 1.5)));

@@ -26,6 +26,7 @@
 
 #include "bridge/transport/pty_transport.h"
 #include "bridge/vesc/vesc_firmware_model.h"
+#include "bridge/vesc/vesc_fw_version.h"
 #include "tests/test_paths.h"
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/twin_cli_runner.h"
@@ -305,6 +306,21 @@ INSTANTIATE_TEST_SUITE_P(
             "MarginNotANumber", "", "", "run {S} --json {J} --margin 0.1m", {"--margin 0.1m"}},
         BadInputCase{
             "SweepMarginNaN", "", "", "sweep {S} --json {J} --margin NaN", {"--margin NaN"}},
+        BadInputCase{"VescFirmwareUnsupported",
+                     "",
+                     "",
+                     "run {S} --json {J} --vesc-firmware 7.01",
+                     {"--vesc-firmware 7.01", "3.60 to 7.00"}},
+        BadInputCase{"VescFirmwareMalformed",
+                     "",
+                     "",
+                     "run {S} --json {J} --vesc-firmware 6.5",
+                     {"--vesc-firmware 6.5", "as 6.05"}},
+        BadInputCase{"SweepVescFirmwareTooOld",
+                     "",
+                     "",
+                     "sweep {S} --json {J} --vesc-firmware 3.48",
+                     {"--vesc-firmware 3.48"}},
         BadInputCase{"AgentMarginNegative",
                      "    type: pedestrian",
                      "    type: pedestrian\n    margin: -0.05",
@@ -636,12 +652,14 @@ pid_t SpawnTwin(const std::vector<std::string>& args, const fs::path& dir) {
   return failed == 0 ? pid : -1;
 }
 
-// Runs `twin run SCENARIO --bridge serial:PTY args...` against a stand-in VESC reporting `erpm`;
-// `signo` (0: none) is sent once the twin drives (the first SET_RPM).
+// Runs `twin run SCENARIO --bridge serial:PTY args...` against a stand-in VESC of `release`
+// reporting `erpm`; `signo` (0: none) is sent once the twin drives (the first SET_RPM), and
+// then too the kill switch set if `kill_switch`.
 StandInRun RunAgainstStandIn(const fs::path& scenario, const std::vector<std::string>& args,
-                             std::int32_t erpm, int signo, const fs::path& dir) {
+                             std::int32_t erpm, int signo, const fs::path& dir,
+                             bridge::VescRelease release = {5, 2}, bool kill_switch = false) {
   bridge::PtyTransport far_end;
-  bridge::VescFirmwareModel vesc(far_end);
+  bridge::VescFirmwareModel vesc(far_end, bridge::VescFirmwareOptions::ForRelease(release));
   bridge::VescValues values;
   values.erpm = erpm;
   values.input_voltage = 11.1;
@@ -661,9 +679,9 @@ StandInRun RunAgainstStandIn(const fs::path& scenario, const std::vector<std::st
   while (!exited && seconds() < 60.0) {
     far_end.WaitReadable(0.002);
     vesc.Service(seconds());
-    if (!sent && vesc.command().mode == bridge::VescControlMode::kRpm) {
-      sent = ::kill(pid, signo) == 0;
-    }
+    const bool driving = vesc.command().mode == bridge::VescControlMode::kRpm;
+    if (!sent && driving) sent = ::kill(pid, signo) == 0;
+    if (kill_switch && driving) vesc.SetKillSwitch(true);
     exited = ::waitpid(pid, &raw, WNOHANG) == pid;
   }
   if (!exited) {
@@ -730,6 +748,65 @@ TEST_F(TwinCliTest, ImpossibleOdometryRepliesEndASerialRunAsALostLink) {
   const json m = json::parse(ReadAll(json_file));
   EXPECT_NE(m.at("link_lost").get<std::string>().find("beyond the car's speed"), std::string::npos);
   EXPECT_EQ(r.last, (bridge::VescMotorCommand{bridge::VescControlMode::kCurrentBrake, 20.0}));
+}
+
+// ---- issue #20: VESC firmware 5.03 – 7.00.
+
+// The twin's emulator as an old and a new release, each behind a real pseudo-terminal
+// (`--bridge pty --vesc-firmware`): the same run as the default in-memory one.
+TEST_F(TwinCliTest, TheEmulatorAsEachReleaseDrivesThroughAPty) {
+  const fs::path scenario = Scenario("s.yaml");
+  const fs::path base_json = dir_ / "memory.json";
+  const CliRun base = Twin("run " + Quote(scenario) + " --json " + Quote(base_json));
+  ASSERT_EQ(base.status, 0) << base.err;
+  const json expected = json::parse(ReadAll(base_json));
+  for (const char* release : {"3.60", "5.02", "5.03", "6.00", "6.05", "7.00"}) {
+    SCOPED_TRACE(release);
+    const fs::path json_file = dir_ / (std::string(release) + ".json");
+    const CliRun r = Twin("run " + Quote(scenario) + " --bridge pty --vesc-firmware " + release +
+                          " --json " + Quote(json_file));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const json m = json::parse(ReadAll(json_file));
+    EXPECT_EQ(m.at("bridge"), "pty");
+    EXPECT_TRUE(m.at("link_lost").is_null());
+    EXPECT_FALSE(m.contains("controller_stop"));
+    for (const char* same : {"collided", "reached_goal", "cycles"}) {
+      EXPECT_EQ(m.at(same), expected.at(same)) << same;
+    }
+    EXPECT_NEAR(m.at("progress_m").get<double>(), expected.at("progress_m").get<double>(), 0.01);
+  }
+}
+
+// A real 5.03 or 6.05 VESC on the serial path (a stand-in of that release on a pty's far end):
+// the run drives to its end.
+TEST_F(TwinCliTest, ASerialRunDrivesA503And605Vesc) {
+  for (const bridge::VescRelease release : {bridge::VescRelease{5, 3}, bridge::VescRelease{6, 5}}) {
+    SCOPED_TRACE(release.ToString());
+    const fs::path json_file = dir_ / "m.json";
+    const StandInRun r = RunAgainstStandIn(Scenario("s.yaml"), {"--json", json_file.string()}, 4614,
+                                           0, dir_, release);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json m = json::parse(ReadAll(json_file));
+    EXPECT_TRUE(m.at("link_lost").is_null());
+  }
+}
+
+// A 6.05 VESC whose kill switch goes on once the car drives: the status byte says so, the car
+// is told to brake, the run ends with exit 5 and one line, the metrics written.
+TEST_F(TwinCliTest, AControllersKillSwitchEndsASerialRunWithExit5) {
+  const fs::path json_file = dir_ / "m.json";
+  const StandInRun r = RunAgainstStandIn(Scenario("s.yaml", "duration: 1.0", "duration: 4.0"),
+                                         {"--json", json_file.string()}, 4614, 0, dir_,
+                                         bridge::VescRelease{6, 5}, true);
+  EXPECT_EQ(r.status, 5) << r.err;
+  EXPECT_EQ(r.err.rfind("twin: the controller stopped the car at ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("its kill switch active (brake commanded)\n"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const json m = json::parse(ReadAll(json_file));
+  EXPECT_EQ(m.at("controller_stop"), "kill switch");
+  EXPECT_NE(m.at("link_lost").get<std::string>().find("kill switch"), std::string::npos);
+  EXPECT_LT(m.at("sim_time_s").get<double>(), 3.0);  // ended early
 }
 
 }  // namespace
