@@ -6,6 +6,8 @@
 #include <numbers>
 #include <string>
 
+#include "bridge/vesc/vesc_errors.h"
+#include "bridge/vesc/vesc_values.h"
 #include "twin/io/number_format.h"
 #include "twin/io/yaml_fields.h"
 
@@ -83,7 +85,7 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   const Field hw = root.Get("hardware");
   hw.CheckOnlyKeys({"motor_pole_pairs", "gear_ratio", "wheel_radius", "erpm_limit", "motor_kv",
                     "motor_current_max", "servo_center", "servo_rad_per_unit", "max_steering_angle",
-                    "steering_rate"});
+                    "steering_rate", "firmware"});
   CarHardware& h = c.hardware;
   const Field pole_pairs = hw.Get("motor_pole_pairs");
   const std::int64_t pp = pole_pairs.Integer();
@@ -116,6 +118,11 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
     hw_erpm.Fail("gives a top speed of " + Fmt(top_speed) + " m/s with this motor, gear and " +
                  "wheel, more than the car limit of " + Fmt(lim::kMaxTopSpeed) + " m/s");
   }
+  if (const std::optional<Field> fw = hw.Find("firmware")) {
+    const std::optional<bridge::VescRelease> release = ParseVescRelease(fw->String());
+    if (!release) fw->Fail("must be a VESC firmware release of 3.60 to 7.00, as \"6.05\"");
+    h.firmware = *release;
+  }
 
   const Field geo = root.Get("geometry");
   geo.CheckOnlyKeys({"footprint_length", "footprint_width", "rear_axle_to_centre", "track"});
@@ -137,6 +144,17 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
                Fmt(g.track));
   }
   return c;
+}
+
+std::optional<bridge::VescRelease> ParseVescRelease(const std::string& text) {
+  const std::optional<bridge::VescRelease> release = bridge::VescRelease::Parse(text);
+  if (!release) return std::nullopt;
+  try {
+    (void)bridge::ValuesLayoutFor(release->major, release->minor);
+  } catch (const bridge::VescUnsupportedFirmware&) {
+    return std::nullopt;
+  }
+  return release;
 }
 
 double SurfaceSpeedForErpm(const CarHardware& hw, double erpm) {

@@ -62,6 +62,9 @@ nlohmann::json ToJson(const RunMetrics& m) {
   j["first_at_fault_collision_s"] = OrNull(m.first_at_fault_collision_s);
   j["at_fault_collisions"] = m.at_fault_collisions;
   j["min_time_to_collision_s"] = OrNull(m.min_time_to_collision_s);
+  // only when there is something to say: a run of a healthy controller reads as before
+  if (m.controller_stop) j["controller_stop"] = *m.controller_stop;
+  if (!m.vesc_faults.empty()) j["vesc_faults"] = m.vesc_faults;
   return j;
 }
 

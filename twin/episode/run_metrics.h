@@ -62,6 +62,13 @@ struct RunMetrics {
   /// their velocities, the earliest overlap within kTimeToCollisionHorizonS (0 while they
   /// touch); nothing when no tick's extrapolation overlapped.
   std::optional<double> min_time_to_collision_s;
+  /// Set when the controller itself stopped the car and so ended the run (a FW 5.03+ VESC's
+  /// status byte): "command timeout" or "kill switch"; link_lost says more. In the JSON only
+  /// when set.
+  std::optional<std::string> controller_stop;
+  /// GET_VALUES replies that carried a fault code, by bridge::VescFaultText ("fault code 5").
+  /// In the JSON only when one did.
+  std::map<std::string, std::uint64_t> vesc_faults;
 };
 
 /// The JSON object of FORMATS.md §4 (null for absent optionals), plus additive fields.
