@@ -16,6 +16,7 @@ calibration:
   erpm_limit: 23250                     # |ERPM| the bridge never exceeds (about 5.04 m/s)
   wheelbase: 0.3302                     # m, for odometry yaw rate v tan(delta) / L
   max_steering_angle: 0.4189            # rad
+  actuation_latency_s: 0.1              # s, command to motion (speed step on the stand, models/README.md)
 
 hardware:
   motor_pole_pairs: 2          # 4-pole sensorless BLDC (Traxxas Velineon 3500 class)

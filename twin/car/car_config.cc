@@ -31,7 +31,7 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   const Field cal = root.Get("calibration");
   cal.CheckKeys({"speed_to_erpm_gain", "speed_to_erpm_offset", "steering_angle_to_servo_gain",
                  "steering_angle_to_servo_offset", "servo_min", "servo_max", "erpm_limit",
-                 "wheelbase", "max_steering_angle"});
+                 "wheelbase", "max_steering_angle", "actuation_latency_s"});
   CarCalibration& k = c.calibration;
   k.speed_to_erpm_gain = NonZero(cal.Get("speed_to_erpm_gain"));
   k.speed_to_erpm_offset = cal.Get("speed_to_erpm_offset").Number();
@@ -47,6 +47,13 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   k.erpm_max = erpm_limit;
   k.wheelbase = Positive(cal.Get("wheelbase"));
   k.max_steering_angle = Positive(cal.Get("max_steering_angle"));
+  // beyond half a second a 10 Hz planner's commands would act five cycles late: a car that
+  // slow needs its controller fixed, not compensated
+  const Field latency = cal.Get("actuation_latency_s");
+  c.actuation_latency_s = latency.Number();
+  if (!(c.actuation_latency_s >= 0.0 && c.actuation_latency_s <= 0.5)) {
+    latency.Fail("must be in [0, 0.5] s");
+  }
 
   const Field hw = root.Get("hardware");
   hw.CheckKeys({"motor_pole_pairs", "gear_ratio", "wheel_radius", "erpm_limit", "motor_kv",

@@ -40,6 +40,9 @@ struct CarGeometry {
 /// All of models/car.yaml.
 struct CarConfig {
   CarCalibration calibration;
+  /// calibration.actuation_latency_s: command to motion (s, in [0, 0.5]), measured on the
+  /// stand (models/README.md). The stack plans for it; the twin's VESC emulates it by default.
+  double actuation_latency_s = 0.0;
   CarHardware hardware;
   CarGeometry geometry;
 };

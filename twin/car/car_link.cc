@@ -62,7 +62,7 @@ CarLink::CarLink(const BridgeSpec& spec, const CarConfig& car, World& world,
     throw BridgeSetupError("--bridge " + spec.ToString() + ": " + e.what());
   }
   if (emulator_end_ != nullptr) {
-    emulator_ = std::make_unique<VescEmulator>(car.hardware, *emulator_end_, world, emulator);
+    emulator_ = std::make_unique<VescEmulator>(car, *emulator_end_, world, emulator);
   }
   link_ = std::make_unique<bridge::VescLink>(*car_end, clock_, lo);
   bridge_ = std::make_unique<bridge::ActuatorBridge>(car.calibration, *link_);

@@ -7,14 +7,15 @@
 
 namespace ddp::twin {
 
-VescEmulator::VescEmulator(const CarHardware& hardware, bridge::Transport& transport, World& world,
+VescEmulator::VescEmulator(const CarConfig& car, bridge::Transport& transport, World& world,
                            const VescEmulatorOptions& options)
-    : hardware_(hardware),
+    : hardware_(car.hardware),
       world_(world),
       options_(options),
+      latency_(options.actuation_latency.value_or(car.actuation_latency_s)),
       firmware_(transport, options.firmware),
-      force_per_amp_(TractiveForceLimit(hardware) / hardware.motor_current_max) {
-  if (!(options_.actuation_latency >= 0.0) || !std::isfinite(options_.actuation_latency)) {
+      force_per_amp_(TractiveForceLimit(car.hardware) / car.hardware.motor_current_max) {
+  if (!(latency_ >= 0.0) || !std::isfinite(latency_)) {
     throw std::invalid_argument("VESC emulator actuation_latency must be finite and >= 0");
   }
 }
@@ -43,7 +44,7 @@ bool VescEmulator::Apply(double now) {
   const bridge::VescMotorCommand motor = firmware_.command();
   const double servo = firmware_.servo().value_or(hardware_.servo_center);
   if (pending_.empty() || !(pending_.back().motor == motor) || pending_.back().servo != servo) {
-    pending_.push_back({now + options_.actuation_latency, motor, servo});
+    pending_.push_back({now + latency_, motor, servo});
   }
   // the newest command whose latency has passed is in force; older ones are done
   while (pending_.size() > 1 && pending_[1].due <= now) pending_.pop_front();

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 
 #include "bridge/transport.h"
 #include "bridge/vesc_firmware_model.h"
@@ -23,16 +24,21 @@ struct VescEmulatorOptions {
   bridge::VescFirmwareOptions firmware;  ///< version, command timeout, timeout brake current
   double input_voltage = 11.1;           ///< V, a 3S LiPo (the twin models no sag)
   /// Delay between a command's arrival and its effect on the motor (s, ≥ 0): actuation
-  /// latency of the real car's controller and drive train, for robustness studies.
-  double actuation_latency = 0.0;
+  /// latency of the real car's controller and drive train. Unset: the car's calibrated
+  /// latency (CarConfig::actuation_latency_s), so every run exercises it; a robustness study
+  /// (`twin report --latency`, `twin run --vesc-latency`) sets its own level instead.
+  std::optional<double> actuation_latency;
 };
 
 class VescEmulator final {
  public:
   /// transport and world must outlive the emulator. Throws what VescFirmwareModel throws for
-  /// bad firmware options, std::invalid_argument for a negative latency.
-  VescEmulator(const CarHardware& hardware, bridge::Transport& transport, World& world,
+  /// bad firmware options, std::invalid_argument for a negative or non-finite latency.
+  VescEmulator(const CarConfig& car, bridge::Transport& transport, World& world,
                const VescEmulatorOptions& options = {});
+
+  /// The latency in force (s): the options' or, unset, the car's calibrated one.
+  double actuation_latency() const { return latency_; }
 
   /// One step of the controller at `now`: the motor's values for the next GET_VALUES reply,
   /// the frames that arrived, and the actuator inputs of the command in force. CarLink calls
@@ -55,6 +61,7 @@ class VescEmulator final {
   CarHardware hardware_;
   World& world_;
   VescEmulatorOptions options_;
+  double latency_ = 0.0;
   bridge::VescFirmwareModel firmware_;
   double force_per_amp_ = 0.0;  // N at the tyres per A of motor current
   double tachometer_ = 0.0;     // six counts per electrical revolution, as the firmware counts

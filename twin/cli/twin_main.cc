@@ -29,6 +29,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,7 @@ constexpr int kPhysicsUnstable = 4;
 struct LinkChoice {
   std::string bridge = "memory";
   bool perfect_localisation = false;
-  double vesc_latency = 0.0;
+  std::optional<double> vesc_latency;  // unset: the car's calibrated latency
 };
 
 // `twin run`'s arguments as typed; validated by Run.
@@ -366,7 +367,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
       run->add_option("--margin", a.margin,
                       "safety margin (m) around every agent, instead of the scenario's per agent");
   run->add_option("--vesc-latency", a.link.vesc_latency,
-                  "actuation latency of the emulated VESC (s, in [0, 10], default 0)")
+                  "actuation latency of the emulated VESC (s, in [0, 10]; default: the car's "
+                  "calibration.actuation_latency_s)")
       ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
   twin::ClipRequest& clip = a.clip;
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");

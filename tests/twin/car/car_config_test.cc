@@ -25,6 +25,7 @@ TEST_F(CarConfigTest, ShippedCalibrationLoads) {
   const CarConfig c = Shipped();
   EXPECT_DOUBLE_EQ(c.calibration.speed_to_erpm_gain, 4614.0);
   EXPECT_DOUBLE_EQ(c.calibration.steering_angle_to_servo_offset, 0.5304);
+  EXPECT_DOUBLE_EQ(c.actuation_latency_s, 0.1);
   EXPECT_EQ(c.hardware.motor_pole_pairs, 2);
   EXPECT_DOUBLE_EQ(c.geometry.footprint_length, 0.58);
 }
@@ -127,6 +128,14 @@ TEST_F(CarConfigTest, ErrorsNameFileAndField) {
               HasSubstr("geometry.trak: unknown key 'trak' (did you mean 'track'?)"));
   EXPECT_THAT(error_with("speed_to_erpm_gain: 4614.0", "speed_to_erpm_gain: 0"),
               HasSubstr("calibration.speed_to_erpm_gain: must not be 0"));
+  EXPECT_THAT(error_with("actuation_latency_s: 0.1", "actuation_latency_s: -0.01"),
+              HasSubstr("car.yaml: calibration.actuation_latency_s: must be in [0, 0.5] s"));
+  EXPECT_THAT(error_with("actuation_latency_s: 0.1", "actuation_latency_s: 0.6"),
+              HasSubstr("calibration.actuation_latency_s: must be in [0, 0.5] s"));
+  EXPECT_THAT(error_with("actuation_latency_s: 0.1", "actuation_latency_s: .nan"),
+              HasSubstr("calibration.actuation_latency_s: expected a finite number"));
+  EXPECT_THAT(error_with("  actuation_latency_s: 0.1", ""),
+              HasSubstr("calibration.actuation_latency_s: missing"));
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "bridge/memory_pipe.h"
@@ -58,7 +60,7 @@ class VescEmulatorTest : public testing::MujocoTest {
 
 TEST_F(VescEmulatorTest, SetRpmDrivesTheSpeedLoopAndGetValuesReportsTheMotor) {
   world_.Reset({0.0, -0.3, 0.0}, 0.0);
-  VescEmulator vesc(car_.hardware, pipe_.b(), world_);
+  VescEmulator vesc(car_, pipe_.b(), world_);
   const double erpm = ErpmForSurfaceSpeed(car_.hardware, 1.5);
   Drive(vesc, bridge::VescSetRpm{static_cast<std::int32_t>(std::lround(erpm))},
         car_.hardware.servo_center, 2.0);
@@ -78,7 +80,7 @@ TEST_F(VescEmulatorTest, SetRpmDrivesTheSpeedLoopAndGetValuesReportsTheMotor) {
 
 TEST_F(VescEmulatorTest, CurrentBrakeStopsTheCarAndTheServoSteers) {
   world_.Reset({0.0, -0.3, 0.0}, 1.5);
-  VescEmulator vesc(car_.hardware, pipe_.b(), world_);
+  VescEmulator vesc(car_, pipe_.b(), world_);
   const double servo = car_.hardware.servo_center + 0.1;
   Drive(vesc, bridge::VescSetCurrentBrake{20.0}, servo, 1.5);
   EXPECT_LT(std::abs(world_.Ego().speed), 0.05);
@@ -92,7 +94,8 @@ TEST_F(VescEmulatorTest, TheFirmwareTimeoutCoastsByDefaultAndBrakesWhenConfigure
     VescEmulatorOptions o;
     o.firmware.command_timeout = 0.5;
     o.firmware.timeout_brake_current = brake;
-    VescEmulator vesc(car_.hardware, pipe.b(), world_, o);
+    o.actuation_latency = 0.0;  // the release acts at once
+    VescEmulator vesc(car_, pipe.b(), world_, o);
     const std::int32_t erpm =
         static_cast<std::int32_t>(std::lround(ErpmForSurfaceSpeed(car_.hardware, 1.5)));
     ASSERT_TRUE(pipe.a().Write(bridge::EncodeCommandFrame(bridge::VescSetRpm{erpm})));
@@ -114,7 +117,7 @@ TEST_F(VescEmulatorTest, ActuationLatencyDelaysTheCommand) {
   world_.Reset({0.0, -0.3, 0.0}, 0.0);
   VescEmulatorOptions o;
   o.actuation_latency = 0.1;
-  VescEmulator vesc(car_.hardware, pipe_.b(), world_, o);
+  VescEmulator vesc(car_, pipe_.b(), world_, o);
   const std::int32_t erpm =
       static_cast<std::int32_t>(std::lround(ErpmForSurfaceSpeed(car_.hardware, 1.0)));
   Send(bridge::VescSetRpm{erpm});
@@ -122,6 +125,18 @@ TEST_F(VescEmulatorTest, ActuationLatencyDelaysTheCommand) {
   EXPECT_LT(world_.Ego().wheel_speed, 0.01);  // not yet
   Simulate(vesc, 0.3);
   EXPECT_GT(world_.Ego().wheel_speed, 0.5);
+}
+
+TEST_F(VescEmulatorTest, TheLatencyDefaultsToTheCarsCalibration) {
+  EXPECT_DOUBLE_EQ(VescEmulator(car_, pipe_.b(), world_).actuation_latency(),
+                   car_.actuation_latency_s);
+  VescEmulatorOptions o;
+  o.actuation_latency = 0.0;
+  EXPECT_DOUBLE_EQ(VescEmulator(car_, pipe_.b(), world_, o).actuation_latency(), 0.0);
+  o.actuation_latency = -0.1;
+  EXPECT_THROW(VescEmulator(car_, pipe_.b(), world_, o), std::invalid_argument);
+  o.actuation_latency = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(VescEmulator(car_, pipe_.b(), world_, o), std::invalid_argument);
 }
 
 }  // namespace
