@@ -26,4 +26,12 @@ const char* ToString(PlanStatus status) {
   return "unknown";
 }
 
+int BranchToFollow(const Plan& plan) {
+  int follow = 0;
+  for (int i = 1; i < static_cast<int>(plan.branches.size()); ++i) {
+    if (plan.branches[i].probability > plan.branches[follow].probability) follow = i;
+  }
+  return follow;
+}
+
 }  // namespace ddp::planner

@@ -57,6 +57,15 @@ struct PlanStats {
   std::string solver;                        ///< QP backend used
   int reveal_step = 0;                       ///< the step nearest the reveal time (search mode)
   bool rest_wait = false;  ///< an ok plan that holds the car at rest: no QP was feasible from rest
+  /// The fail-safe stop (planner/decide/failsafe.h), when the caller asked for one: "verified"
+  /// (the plan leaves one: failsafe_branch followed to failsafe_step, then a stop), "previous"
+  /// (it did not, or no QP was feasible: the last verified stop, one step on, is driven:
+  /// status fallback), "brake" (neither: an emergency stop now, which avoids the set), "none"
+  /// (nothing avoids it, the emergency stop included: the plan as made is driven), "rest" (a
+  /// rest wait: standing is the stop); empty when no fail-safe was asked for.
+  std::string failsafe;
+  int failsafe_branch = -1;  ///< index into branches of the verified stop's branch
+  int failsafe_step = -1;    ///< step where its braking starts
 };
 
 struct Plan {
@@ -68,5 +77,9 @@ struct Plan {
   PlanStats stats;
   std::vector<PlanBranch> branches;
 };
+
+/// The branch the car follows: the trunk is every branch's, and after the decision step the
+/// car drives the branch of the currently most probable future (the first among equals).
+int BranchToFollow(const Plan& plan);
 
 }  // namespace ddp::planner

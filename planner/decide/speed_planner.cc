@@ -343,10 +343,25 @@ SpeedPlanner::SpeedPlanner(PlannerOptions options, std::unique_ptr<QpSolver> sol
 
 void SpeedPlanner::Reset() {
   previous_.reset();
+  failsafe_.reset();
   consecutive_fallbacks_ = 0;
 }
 
-Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
+Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) { return Make(problem, nullptr); }
+
+Plan SpeedPlanner::MakePlan(const PlanningProblem& problem, const FailsafeRequest& failsafe) {
+  return Make(problem, &failsafe);
+}
+
+std::optional<BranchTrajectory> SpeedPlanner::PreviousFailsafe(const PlanningProblem& p,
+                                                               const OccupancySet& set) const {
+  if (!failsafe_ || failsafe_->s.size() != p.horizon.steps + 1) return std::nullopt;
+  BranchTrajectory shifted = ShiftOneStep(*failsafe_, p.horizon, p.limits);
+  if (!set.Avoids(shifted)) return std::nullopt;
+  return shifted;
+}
+
+Plan SpeedPlanner::Make(const PlanningProblem& problem, const FailsafeRequest* failsafe) {
   ValidateProblem(problem);  // the same check as `plan` and the twin: throws ValidationError
   const auto t_start = std::chrono::steady_clock::now();
   // solved with the ego at s = 0 (ego_frame.h); the fallbacks and the stop are made on the
@@ -390,6 +405,45 @@ Plan SpeedPlanner::MakePlan(const PlanningProblem& problem) {
     const BranchTrajectory traj =
         FallbackTrajectory(problem, RevealedFuture(p, planned), frame, &plan.status);
     plan.branches = SharedBranches(problem, kept, planned, traj);
+  }
+  if (failsafe) {
+    // on the path, as the plan's branches are now
+    const OccupancySet set(failsafe->occupancy, problem.horizon, problem.limits);
+    std::optional<Failsafe> verified;
+    if (plan.stats.rest_wait) {
+      plan.stats.failsafe = "rest";
+    } else if (plan.status == PlanStatus::kOk) {
+      verified = FindFailsafe(plan, BranchToFollow(plan), failsafe->committed_steps, set,
+                              problem.limits);
+    }
+    if (verified) {
+      plan.stats.failsafe = "verified";
+      plan.stats.failsafe_branch = verified->branch;
+      plan.stats.failsafe_step = verified->stop_step;
+      failsafe_ = std::move(verified->trajectory);
+    } else if (!plan.stats.rest_wait) {
+      // the plan leaves no stop (or none was feasible): the last verified stop, else brake now
+      const std::optional<BranchTrajectory> previous = PreviousFailsafe(problem, set);
+      const BranchTrajectory brake = EmergencyStop(problem.ego, p.horizon, p.limits);
+      if (previous) {
+        plan.status = PlanStatus::kFallback;
+        plan.stats.failsafe = "previous";
+        plan.decision_step = p.horizon.steps;
+        plan.branches = SharedBranches(problem, kept, planned, *previous);
+        failsafe_ = previous;
+      } else if (set.Avoids(brake)) {
+        plan.status = PlanStatus::kEmergency;
+        plan.stats.failsafe = "brake";
+        plan.decision_step = p.horizon.steps;
+        plan.branches = SharedBranches(problem, kept, planned, brake);
+        failsafe_ = brake;
+      } else {
+        // nothing avoids the set: a stop inside an agent's path is no safer than the plan,
+        // which serves every future it kept (or is the fallback / emergency already made)
+        plan.stats.failsafe = "none";
+        failsafe_.reset();
+      }
+    }
   }
   plan.cost = PlanCost(plan, p.weights);
   plan.stats.solve_ms =

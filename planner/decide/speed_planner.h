@@ -14,6 +14,7 @@
 #include "planner/core/plan.h"
 #include "planner/core/planning_problem.h"
 #include "planner/decide/ego_frame.h"
+#include "planner/decide/failsafe.h"
 #include "planner/qp/qp_solver.h"
 
 namespace ddp::planner {
@@ -58,6 +59,14 @@ class SpeedPlanner final {
   /// problem; never throws for a valid one: infeasibility gives a fallback or an emergency plan.
   planner::Plan MakePlan(const PlanningProblem& problem);
 
+  /// As above, and every plan driven leaves a fail-safe stop that avoids `failsafe.occupancy`
+  /// (failsafe.h; README "Latency and the fail-safe stop"): an ok plan without one gives way
+  /// to the last verified stop, one step on, if it still avoids the set (status fallback),
+  /// else to an emergency stop now if that does (status emergency); when nothing avoids it the
+  /// plan as made stays. With no QP feasible, the last verified stop comes before the shifted
+  /// backup. stats.failsafe says which; the verified stop is kept for the next cycle.
+  planner::Plan MakePlan(const PlanningProblem& problem, const FailsafeRequest& failsafe);
+
   /// Forgets the previous plan (a new episode).
   void Reset();
 
@@ -70,10 +79,15 @@ class SpeedPlanner final {
   // ego at s = 0). Sets *status.
   BranchTrajectory FallbackTrajectory(const PlanningProblem& problem, const Future& revealed,
                                       const EgoFrame& frame, PlanStatus* status);
+  planner::Plan Make(const PlanningProblem& problem, const FailsafeRequest* failsafe);
+  // The last verified fail-safe advanced one step to this problem, if it still avoids `set`.
+  std::optional<BranchTrajectory> PreviousFailsafe(const PlanningProblem& problem,
+                                                   const OccupancySet& set) const;
 
   PlannerOptions options_;
   std::unique_ptr<QpSolver> solver_;
   std::optional<planner::Plan> previous_;
+  std::optional<BranchTrajectory> failsafe_;  // the last verified fail-safe stop, on the path
   int consecutive_fallbacks_ = 0;
 };
 

@@ -31,6 +31,12 @@ nlohmann::json PlanToJson(const Plan& plan) {
   stats["reveal_step"] = plan.stats.reveal_step;
   stats["dropped_futures"] = plan.stats.dropped_futures;
   stats["rest_wait"] = plan.stats.rest_wait;
+  if (!plan.stats.failsafe.empty()) {
+    // only a caller that asked for a fail-safe (the stack) has these: `plan` output is unchanged
+    stats["failsafe"] = plan.stats.failsafe;
+    stats["failsafe_branch"] = plan.stats.failsafe_branch;
+    stats["failsafe_step"] = plan.stats.failsafe_step;
+  }
   j["stats"] = stats;
   nlohmann::json branches = nlohmann::json::array();
   for (const PlanBranch& b : plan.branches) {

@@ -26,6 +26,7 @@
 #include "planner/geometry/path.h"
 #include "planner/predict/prediction.h"
 #include "planner/predict/st_geometry.h"
+#include "planner/stack/delay_compensation.h"
 #include "planner/stack/ego_estimator.h"
 #include "planner/stack/problem_assembly.h"
 #include "planner/stack/stack_rates.h"
@@ -59,6 +60,14 @@ struct StackConfig {
   TrackingParams tracking;
   StackRates rates;   ///< planning and tracking rates, horizon
   EgoEstimate start;  ///< the ego's known start pose and speed
+  /// Command to motion (s, finite, ≥ 0): the car's calibrated actuation latency
+  /// (models/car.yaml calibration.actuation_latency_s). Each cycle plans from the state at
+  /// now + latency (delay compensation) and tracking commands the plan's speed for the time
+  /// the command will act.
+  double actuation_latency = 0.0;
+  /// Whether every plan must leave a fail-safe stop that avoids every hypothesis of every
+  /// agent (planner/decide/failsafe.h).
+  bool failsafe = true;
 };
 
 /// The inputs of one tick: what the car can know at `now`.
@@ -77,17 +86,16 @@ struct StackWatch {
   double ego_s = 0.0;             ///< its arc length on the path
   bool planned = false;           ///< whether this tick ran a planning cycle
   int cycles = 0;                 ///< planning cycles so far
-  double plan_stamp = 0.0;        ///< run time of the current plan's step 0
+  double plan_stamp = 0.0;        ///< run time of the current plan's step 0: now + latency
+  /// The commands sent and not yet acting when the plan was made, oldest first (with the one
+  /// in force before them): what the plan's start state has been rolled through.
+  std::vector<SentCommand> in_flight;
   PlanningProblem problem;        ///< the current plan's problem
   HypothesisObstacles obstacles;  ///< its ST obstacles per agent and hypothesis
   Plan plan;                      ///< the current plan
   int followed_branch = 0;        ///< index into plan.branches that tracking follows
   bridge::DriveCommand command;   ///< this tick's command
 };
-
-/// The branch the car follows: the trunk is every branch's, and after the decision step the
-/// car drives the branch of the currently most probable future (the first among equals).
-int BranchToFollow(const Plan& plan);
 
 class AutonomyStack final {
  public:
@@ -125,7 +133,8 @@ class AutonomyStack final {
   SpeedPlanner planner_;
   TrackingController tracker_;
   SpeedPlan speed_plan_;
-  double planned_a_next_ = 0.0;  // the last plan's acceleration one step ahead
+  Eigen::VectorXd planned_a_;  // the followed branch's accelerations (speed_plan_'s steps)
+  CommandQueue sent_;
   StackWatch watch_;
 };
 

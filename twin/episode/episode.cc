@@ -71,6 +71,9 @@ planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
   c.tracking.wheelbase = car.calibration.wheelbase;
   c.tracking.max_steering = car.calibration.max_steering_angle;
   c.rates = opt.rates;
+  // the calibrated latency, whatever the emulated VESC is set to (a robustness level is a
+  // world the stack does not know)
+  c.actuation_latency = car.actuation_latency_s;
   const planner::Point2 p0 = sc.ego.path.PointAt(0.0);
   c.start.pose = {p0.x(), p0.y(), sc.ego.path.HeadingAt(0.0)};
   c.start.speed = sc.ego.speed;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
 
 namespace ddp::planner {
@@ -97,13 +98,58 @@ TEST(AutonomyStack, RejectsRatesThatDoNotDivide) {
   EXPECT_THROW(AutonomyStack{c}, std::invalid_argument);
 }
 
-TEST(BranchToFollow, TheFirstMostProbable) {
-  Plan plan;
-  plan.branches.resize(3);
-  plan.branches[0].probability = 0.3;
-  plan.branches[1].probability = 0.35;
-  plan.branches[2].probability = 0.35;
-  EXPECT_EQ(BranchToFollow(plan), 1);
+// Delay compensation: the plan starts one latency ahead, from the estimate rolled through the
+// commands sent and not yet acting, and predicts the agents at that time
+TEST(AutonomyStack, PlansFromTheStateTheCommandsInFlightLeadTo) {
+  StackConfig c = Config(true);
+  c.actuation_latency = 0.1;
+  AutonomyStack stack(c);
+  for (int tick = 0; tick <= 10; ++tick) {
+    const double now = tick * 0.02;
+    TickInput in = At(now, 1.5 * now, 1.5);
+    if (stack.PlansThisTick()) in.observations = {AgentObservation{now, 6.0, 1.0, 0.0}};
+    stack.Tick(in);
+  }
+  const StackWatch& w = stack.watch();
+  ASSERT_TRUE(w.planned);  // tick 10: now = 0.2
+  EXPECT_NEAR(w.plan_stamp, 0.3, 1e-12);
+  // the commands of ticks 5..9 (and the one of tick 4, in force now) are in flight
+  ASSERT_EQ(w.in_flight.size(), 6u);
+  EXPECT_NEAR(w.in_flight.front().stamp, 0.08, 1e-12);
+  EXPECT_NEAR(w.in_flight.back().stamp, 0.18, 1e-12);
+  CommandQueue q(0.1);
+  for (const SentCommand& sent : w.in_flight) q.Push(sent);
+  const RolledState x = RollThroughCommands({0.3, 1.5, 0.0}, 0.2, q, c.limits, 0.02);
+  EXPECT_DOUBLE_EQ(w.problem.ego.s, x.s);
+  EXPECT_DOUBLE_EQ(w.problem.ego.v, x.v);
+  EXPECT_GT(w.problem.ego.s, 0.3 + 0.1 * 1.5 - 1e-9);  // commands ≥ 1.5 m/s were in flight
+  EXPECT_DOUBLE_EQ(w.plan.branches[0].trajectory.s[0], x.s);
+  // tracking asks for the plan's speed when the command acts: one latency ahead
+  SpeedPlan followed{w.plan_stamp, 0.1, w.plan.branches[w.followed_branch].trajectory.v};
+  EXPECT_NEAR(w.command.speed, PlannedSpeedAt(followed, 0.2 + 0.1 + c.tracking.actuator_lead),
+              1e-12);
+}
+
+TEST(AutonomyStack, EveryOkPlanLeavesAVerifiedFailsafe) {
+  AutonomyStack stack(Config(true));
+  TickInput in = At(0.0, 0.0, 1.5);
+  in.observations = {AgentObservation{0.0, 6.0, 1.0, 0.0}};
+  stack.Tick(in);
+  EXPECT_EQ(stack.watch().plan.status, PlanStatus::kOk);
+  EXPECT_EQ(stack.watch().plan.stats.failsafe, "verified");
+  StackConfig off = Config(true);
+  off.failsafe = false;
+  AutonomyStack unchecked(off);
+  unchecked.Tick(in);
+  EXPECT_EQ(unchecked.watch().plan.stats.failsafe, "");
+}
+
+TEST(AutonomyStack, RejectsABadLatency) {
+  StackConfig c = Config(false);
+  c.actuation_latency = -0.1;
+  EXPECT_THROW(AutonomyStack{c}, std::invalid_argument);
+  c.actuation_latency = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(AutonomyStack{c}, std::invalid_argument);
 }
 
 }  // namespace
