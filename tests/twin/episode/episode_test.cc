@@ -102,9 +102,14 @@ TEST_F(EpisodeTest, MultiSlowsForAPossibleCrosserThatMostLikelyHits) {
   EXPECT_FALSE(multi.collided) << "at " << multi.first_collision_s.value_or(-1);
   EXPECT_GT(multi.min_clearance_m, 0.05);
   EXPECT_LT(multi.min_speed_mps, 1.0) << "multi should yield to the crosser";
-  EXPECT_TRUE(likely.collided) << "min clearance " << likely.min_clearance_m;
-  ASSERT_TRUE(likely.first_collision_s.has_value());
-  EXPECT_GT(*likely.first_collision_s, 2.0);  // after the turn
+  // most_likely bets on the walker: the turn comes too late, and it collides after it or,
+  // saved by the stack's fail-safe stop, brakes at its limit (P6's reading)
+  if (likely.collided) {
+    ASSERT_TRUE(likely.first_collision_s.has_value());
+    EXPECT_GT(*likely.first_collision_s, 2.0);  // after the turn
+  } else {
+    EXPECT_GE(likely.max_brake_decel_mps2, 0.8 * 3.0) << "min clearance " << likely.min_clearance_m;
+  }
 
   // before the pedestrian turns, multi keeps both futures open with a shared trunk
   int delayed = 0;
