@@ -1,6 +1,8 @@
 // cycle/k<K>/m<M>: one whole planning cycle — ST obstacles to the chosen plan, basins,
 // approximate profiles, pairing, QPs and the decision-time search — for K agents crossing
 // the ego path and M joint futures (log2 M agents with two hypotheses each).
+// cycle_failsafe/k<K>/m<M>: the same cycle as the stack runs it, with the fail-safe stop checked
+// against the union of every future's obstacles (planner/decide/failsafe.h).
 
 #include <benchmark/benchmark.h>
 
@@ -50,14 +52,18 @@ PlanningProblem CycleProblem(int k, int m) {
   return p;
 }
 
-void BM_Cycle(benchmark::State& state, int k, int m) {
+void BM_Cycle(benchmark::State& state, int k, int m, bool failsafe) {
   const PlanningProblem problem = CycleProblem(k, m);
+  FailsafeRequest request;
+  for (const Future& f : problem.futures) {
+    request.occupancy.insert(request.occupancy.end(), f.obstacles.begin(), f.obstacles.end());
+  }
   SpeedPlanner planner;
   std::vector<double> ms;
   int ok = 0;
   for (auto _ : state) {
     planner.Reset();  // the same cold cycle every time: no fallback state carried over
-    const Plan plan = planner.MakePlan(problem);
+    const Plan plan = failsafe ? planner.MakePlan(problem, request) : planner.MakePlan(problem);
     benchmark::DoNotOptimize(plan.cost);
     ms.push_back(plan.stats.solve_ms);
     ok += plan.status == PlanStatus::kOk;
@@ -74,10 +80,14 @@ void BM_Cycle(benchmark::State& state, int k, int m) {
 void Register() {
   for (int k : {1, 5, 16}) {
     for (int m : {1, 4, 8}) {
-      benchmark::RegisterBenchmark(
-          ("cycle/k" + std::to_string(k) + "/m" + std::to_string(m)).c_str(),
-          [k, m](benchmark::State& s) { BM_Cycle(s, k, m); })
-          ->Unit(benchmark::kMillisecond);
+      for (const bool failsafe : {false, true}) {
+        benchmark::RegisterBenchmark(
+            ((failsafe ? "cycle_failsafe/k" : "cycle/k") + std::to_string(k) + "/m" +
+             std::to_string(m))
+                .c_str(),
+            [k, m, failsafe](benchmark::State& s) { BM_Cycle(s, k, m, failsafe); })
+            ->Unit(benchmark::kMillisecond);
+      }
     }
   }
 }
