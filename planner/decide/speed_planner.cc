@@ -413,8 +413,8 @@ Plan SpeedPlanner::Make(const PlanningProblem& problem, const FailsafeRequest* f
     if (plan.stats.rest_wait) {
       plan.stats.failsafe = "rest";
     } else if (plan.status == PlanStatus::kOk) {
-      verified = FindFailsafe(plan, BranchToFollow(plan), failsafe->committed_steps, set,
-                              problem.limits);
+      verified =
+          FindFailsafe(plan, BranchToFollow(plan), failsafe->committed_steps, set, problem.limits);
     }
     if (verified) {
       plan.stats.failsafe = "verified";

@@ -57,7 +57,7 @@ void AutonomyStack::PlanCycle(const TickInput& in) {
   // delay compensation: the plan starts when this tick's command acts, from the estimate
   // rolled through the commands still in flight
   const double stamp = in.now + config_.actuation_latency;
-  const RolledState start =
+  const EgoState start =
       RollThroughCommands({watch_.ego_s, std::max(0.0, watch_.ego.speed), 0.0}, in.now, sent_,
                           config_.limits, 1.0 / config_.rates.track_rate_hz);
   watch_.in_flight.assign(sent_.commands().begin(), sent_.commands().end());
@@ -72,9 +72,9 @@ void AutonomyStack::PlanCycle(const TickInput& in) {
   frame.horizon = horizon_;
   // the acceleration the last plan has at the new step 0 (what the car is doing then)
   SpeedPlan accel{speed_plan_.stamp, speed_plan_.dt, planned_a_};
-  frame.ego = {start.s, start.v,
-               std::clamp(PlannedSpeedAt(accel, stamp), config_.limits.a_min,
-                          config_.limits.a_max)};
+  frame.ego = {
+      start.s, start.v,
+      std::clamp(PlannedSpeedAt(accel, stamp), config_.limits.a_min, config_.limits.a_max)};
   frame.limits = config_.limits;
   frame.weights = config_.weights;
   frame.planner = config_.planner;

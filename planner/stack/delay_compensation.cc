@@ -20,7 +20,7 @@ CommandQueue::CommandQueue(double latency) : latency_(latency) {
 void CommandQueue::Push(const SentCommand& command) {
   commands_.push_back(command);
   // the oldest is needed while its successor has not acted yet (it is in force until then)
-  while (commands_.size() > 1 && commands_[1].stamp <= command.stamp - latency_ + kStampTol) {
+  while (commands_.size() > 1 && commands_[1].t <= command.t - latency_ + kStampTol) {
     commands_.pop_front();
   }
 }
@@ -28,23 +28,23 @@ void CommandQueue::Push(const SentCommand& command) {
 const SentCommand* CommandQueue::ActingAt(double t) const {
   const SentCommand* acting = nullptr;
   for (const SentCommand& c : commands_) {
-    if (c.stamp <= t - latency_ + kStampTol) acting = &c;
+    if (c.t <= t - latency_ + kStampTol) acting = &c;
   }
   return acting;
 }
 
-RolledState RollThroughCommands(const RolledState& now_state, double now,
-                                const CommandQueue& queue, const Limits& limits, double dt) {
+EgoState RollThroughCommands(const EgoState& now_state, double now, const CommandQueue& queue,
+                             const Limits& limits, double dt) {
   if (!(std::isfinite(dt) && dt > 0.0)) {
     throw std::invalid_argument("RollThroughCommands: dt must be positive");
   }
-  RolledState x = now_state;
+  EgoState x = now_state;
   const double end = now + queue.latency();
   double t = now;
   while (t < end - 1e-12) {
     const double h = std::min(dt, end - t);
     const SentCommand* acting = queue.ActingAt(t);
-    const double target = acting ? std::max(acting->speed, 0.0) : x.v;
+    const double target = acting ? std::max(acting->v, 0.0) : x.v;
     const double v_next =
         std::max(0.0, std::clamp(target, x.v + limits.a_min * h, x.v + limits.a_max * h));
     x.s += (x.v + v_next) / 2 * h;

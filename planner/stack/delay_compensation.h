@@ -9,15 +9,14 @@
 
 #include <deque>
 
-#include "planner/core/limits.h"
+#include "planner/core/limits.h"  // Limits, EgoState (the ego along its path: s, v, a)
+#include "planner/geometry/speed_profile.h"
 
 namespace ddp::planner {
 
-/// A speed command as sent: its send time and the speed it asks for (m/s).
-struct SentCommand {
-  double stamp = 0.0;
-  double speed = 0.0;
-};
+/// A speed command as sent: its send time t and the speed v (m/s) it asks for, a knot of the
+/// commanded speed over time.
+using SentCommand = SpeedKnot;
 
 /// The commands sent within the last `latency` seconds (oldest first), and the one before
 /// them, which is the command in force now.
@@ -26,7 +25,7 @@ class CommandQueue final {
   /// Throws std::invalid_argument unless latency is finite and ≥ 0.
   explicit CommandQueue(double latency);
 
-  /// Records a command sent at `stamp` (stamps must not decrease) and forgets the commands
+  /// Records a command sent at time t (times must not decrease) and forgets the commands
   /// whose successor has already acted by then.
   void Push(const SentCommand& command);
 
@@ -42,19 +41,12 @@ class CommandQueue final {
   std::deque<SentCommand> commands_;
 };
 
-/// The ego along its path as the compensation rolls it: arc length, speed, acceleration.
-struct RolledState {
-  double s = 0.0;
-  double v = 0.0;
-  double a = 0.0;
-};
-
 /// The state at now + latency from the estimate at now: in steps of at most `dt`, the speed
 /// moves toward the command acting then (CommandQueue::ActingAt), as fast as the limits let
 /// it (a_min ≤ dv/dt ≤ a_max, the speed never below 0), and s integrates it (trapezoid: the
 /// speed is linear within a step). The returned a is the last step's dv/dt. With no latency
 /// the estimate comes back unchanged (a = 0). Throws std::invalid_argument unless dt > 0.
-RolledState RollThroughCommands(const RolledState& now_state, double now,
-                                const CommandQueue& queue, const Limits& limits, double dt);
+EgoState RollThroughCommands(const EgoState& now_state, double now, const CommandQueue& queue,
+                             const Limits& limits, double dt);
 
 }  // namespace ddp::planner

@@ -17,10 +17,12 @@ namespace {
 const Horizon kHorizon{0.1, 50};
 const Limits kLimits{3.0, -3.0, 1.5, -10.0, 10.0};
 
-// a constant-speed branch from s = 0
+// a constant-speed branch from s = 0: s_k = v·k·dt, a = j = 0
 BranchTrajectory Cruise(double v) {
-  BranchTrajectory b = BranchTrajectory::Starting({0.0, v, 0.0}, kHorizon.steps);
-  for (int k = 0; k < kHorizon.steps; ++k) b.StepFrom(k, 0.0, kHorizon.dt);
+  const int n = kHorizon.steps;
+  BranchTrajectory b = BranchTrajectory::Starting({0.0, v, 0.0}, n);
+  b.s = Eigen::VectorXd::LinSpaced(n + 1, 0.0, v * n * kHorizon.dt);
+  b.v.setConstant(v);
   return b;
 }
 
@@ -73,8 +75,8 @@ TEST(FindFailsafe, FinishesAPassItIsCommittedToRatherThanStopInThePath) {
   EXPECT_TRUE(MeetsNone(fs->trajectory, set));
   EXPECT_GE(fs->trajectory.s[kHorizon.steps], 1.6 - 1e-4);  // stopped beyond the zone
   // the earliest such stop: one step sooner would end in the zone
-  EXPECT_FALSE(occupancy.Avoids(StopFrom(plan.branches[0].trajectory, fs->stop_step - 1,
-                                         kHorizon, kLimits)));
+  EXPECT_FALSE(occupancy.Avoids(
+      StopFrom(plan.branches[0].trajectory, fs->stop_step - 1, kHorizon, kLimits)));
   // a zone the car can neither stop before nor pass: none
   const std::vector<StObstacle> wall{StObstacle::Rectangle("wall", 0.0, 5.0, 0.5, 100.0)};
   EXPECT_FALSE(FindFailsafe(plan, 0, 1, OccupancySet(wall, kHorizon, kLimits), kLimits));
@@ -192,8 +194,8 @@ TEST(FailsafeProperty, APlanWithoutAStopDrivesTheLastVerifiedOne) {
   ASSERT_EQ(first.stats.failsafe, "verified");
   // then a wall appears just beyond where that stop ends: a stop from the new plan's step 1
   // (one step later) cannot avoid it; the last verified stop, one step on, is driven
-  const BranchTrajectory kept = StopFrom(first.branches[0].trajectory, first.stats.failsafe_step,
-                                         kHorizon, kLimits);
+  const BranchTrajectory kept =
+      StopFrom(first.branches[0].trajectory, first.stats.failsafe_step, kHorizon, kLimits);
   const double s_rest = kept.s[kHorizon.steps];
   request.occupancy = {StObstacle::Rectangle("wall", 0.0, 5.0, s_rest + 0.01, 100.0)};
   PlanningProblem next = p;

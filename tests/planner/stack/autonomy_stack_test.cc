@@ -115,11 +115,11 @@ TEST(AutonomyStack, PlansFromTheStateTheCommandsInFlightLeadTo) {
   EXPECT_NEAR(w.plan_stamp, 0.3, 1e-12);
   // the commands of ticks 5..9 (and the one of tick 4, in force now) are in flight
   ASSERT_EQ(w.in_flight.size(), 6u);
-  EXPECT_NEAR(w.in_flight.front().stamp, 0.08, 1e-12);
-  EXPECT_NEAR(w.in_flight.back().stamp, 0.18, 1e-12);
+  EXPECT_NEAR(w.in_flight.front().t, 0.08, 1e-12);
+  EXPECT_NEAR(w.in_flight.back().t, 0.18, 1e-12);
   CommandQueue q(0.1);
   for (const SentCommand& sent : w.in_flight) q.Push(sent);
-  const RolledState x = RollThroughCommands({0.3, 1.5, 0.0}, 0.2, q, c.limits, 0.02);
+  const EgoState x = RollThroughCommands({0.3, 1.5, 0.0}, 0.2, q, c.limits, 0.02);
   EXPECT_DOUBLE_EQ(w.problem.ego.s, x.s);
   EXPECT_DOUBLE_EQ(w.problem.ego.v, x.v);
   EXPECT_GT(w.problem.ego.s, 0.3 + 0.1 * 1.5 - 1e-9);  // commands ≥ 1.5 m/s were in flight

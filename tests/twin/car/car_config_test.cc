@@ -5,10 +5,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/twin/mujoco_test_fixture.h"
-#include "twin/world/world.h"
 #include "twin/io/yaml_fields.h"
+#include "twin/world/world.h"
 
 namespace ddp::twin {
 namespace {
@@ -128,14 +131,16 @@ TEST_F(CarConfigTest, ErrorsNameFileAndField) {
               HasSubstr("geometry.trak: unknown key 'trak' (did you mean 'track'?)"));
   EXPECT_THAT(error_with("speed_to_erpm_gain: 4614.0", "speed_to_erpm_gain: 0"),
               HasSubstr("calibration.speed_to_erpm_gain: must not be 0"));
-  EXPECT_THAT(error_with("actuation_latency_s: 0.1", "actuation_latency_s: -0.01"),
-              HasSubstr("car.yaml: calibration.actuation_latency_s: must be in [0, 0.5] s"));
-  EXPECT_THAT(error_with("actuation_latency_s: 0.1", "actuation_latency_s: 0.6"),
-              HasSubstr("calibration.actuation_latency_s: must be in [0, 0.5] s"));
-  EXPECT_THAT(error_with("actuation_latency_s: 0.1", "actuation_latency_s: .nan"),
-              HasSubstr("calibration.actuation_latency_s: expected a finite number"));
-  EXPECT_THAT(error_with("  actuation_latency_s: 0.1", ""),
-              HasSubstr("calibration.actuation_latency_s: missing"));
+  // the latency: in [0, 0.5] s, finite, required
+  const std::string latency = "actuation_latency_s: 0.1";
+  for (const auto& [bad, why] : std::vector<std::pair<std::string, std::string>>{
+           {"actuation_latency_s: -0.01", "must be in [0, 0.5] s"},
+           {"actuation_latency_s: 0.6", "must be in [0, 0.5] s"},
+           {"actuation_latency_s: .nan", "expected a finite number"},
+           {"", "missing"}}) {
+    EXPECT_THAT(error_with("  " + latency, bad.empty() ? bad : "  " + bad),
+                HasSubstr("car.yaml: calibration.actuation_latency_s: " + why));
+  }
 }
 
 }  // namespace
