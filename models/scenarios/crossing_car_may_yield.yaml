@@ -39,6 +39,10 @@ expectations:
   - planner: most_likely
     truth: {cross: stops}
     collided: false
+  # betting on the yield: when the car passes instead, it collides or (saved by the stack's
+  # fail-safe stop, README "Latency and the fail-safe stop") brakes at its limit
   - planner: most_likely
     truth: {cross: passes}
-    collided: true
+    any_of:
+      - {collided: true}
+      - {max_brake_decel_at_least_mps2: 2.5}
