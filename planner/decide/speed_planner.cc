@@ -412,6 +412,7 @@ Plan SpeedPlanner::Make(const PlanningProblem& problem, const FailsafeRequest* f
     std::optional<Failsafe> verified;
     if (plan.stats.rest_wait) {
       plan.stats.failsafe = "rest";
+      failsafe_.reset();  // standing is the stop; a stored one would start where the car is not
     } else if (plan.status == PlanStatus::kOk) {
       verified =
           FindFailsafe(plan, BranchToFollow(plan), failsafe->committed_steps, set, problem.limits);
@@ -445,6 +446,7 @@ Plan SpeedPlanner::Make(const PlanningProblem& problem, const FailsafeRequest* f
       }
     }
   }
+  if (!failsafe) failsafe_.reset();  // a stop kept from another kind of call is stale
   plan.cost = PlanCost(plan, p.weights);
   plan.stats.solve_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
