@@ -52,7 +52,7 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   const Field cal = root.Get("calibration");
   cal.CheckOnlyKeys({"speed_to_erpm_gain", "speed_to_erpm_offset", "steering_angle_to_servo_gain",
                      "steering_angle_to_servo_offset", "servo_min", "servo_max", "erpm_limit",
-                     "wheelbase", "max_steering_angle"});
+                     "wheelbase", "max_steering_angle", "actuation_latency_s"});
   CarCalibration& k = c.calibration;
   k.speed_to_erpm_gain = MagnitudeInRange(cal.Get("speed_to_erpm_gain"), lim::kMinErpmGain,
                                           lim::kMaxErpmGain, "ERPM per m/s");
@@ -81,6 +81,9 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   k.wheelbase = InRange(cal.Get("wheelbase"), lim::kMinWheelbase, lim::kMaxWheelbase, "m");
   k.max_steering_angle =
       InRange(cal.Get("max_steering_angle"), lim::kMinSteeringAngle, lim::kMaxSteeringAngle, "rad");
+  // beyond half a second a 10 Hz planner's commands would act five cycles late: a car that
+  // slow needs its controller fixed, not compensated
+  c.actuation_latency_s = InRange(cal.Get("actuation_latency_s"), 0.0, 0.5, "s");
 
   const Field hw = root.Get("hardware");
   hw.CheckOnlyKeys({"motor_pole_pairs", "gear_ratio", "wheel_radius", "erpm_limit", "motor_kv",

@@ -74,8 +74,8 @@ constexpr int kControllerStopped = 5;
 struct LinkChoice {
   std::string bridge = "memory";
   bool perfect_localisation = false;
-  double vesc_latency = 0.0;
-  std::string vesc_firmware;  // the emulated VESC's release; empty: car.yaml's
+  std::optional<double> vesc_latency;  // unset: the car's calibrated latency
+  std::string vesc_firmware;           // the emulated VESC's release; empty: car.yaml's
 };
 
 // `twin run`'s arguments as typed; validated by Run.
@@ -447,7 +447,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
       run->add_option("--margin", a.margin,
                       "safety margin (m) around every agent, instead of the scenario's per agent");
   run->add_option("--vesc-latency", a.link.vesc_latency,
-                  "actuation latency of the emulated VESC (s, in [0, 10], default 0)")
+                  "actuation latency of the emulated VESC (s, in [0, 10]; default: the car's "
+                  "calibration.actuation_latency_s)")
       ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
   run->add_option("--vesc-firmware", a.link.vesc_firmware,
                   "firmware release of the emulated VESC, 3.60 to 7.00 (default: car.yaml's)");

@@ -5,11 +5,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <string>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "tests/twin/mujoco_test_fixture.h"
-#include "twin/world/world.h"
 #include "twin/io/yaml_fields.h"
+#include "twin/world/world.h"
 
 namespace ddp::twin {
 namespace {
@@ -26,6 +29,7 @@ TEST_F(CarConfigTest, ShippedCalibrationLoads) {
   const CarConfig c = Shipped();
   EXPECT_DOUBLE_EQ(c.calibration.speed_to_erpm_gain, 4614.0);
   EXPECT_DOUBLE_EQ(c.calibration.steering_angle_to_servo_offset, 0.5304);
+  EXPECT_DOUBLE_EQ(c.actuation_latency_s, 0.1);
   EXPECT_EQ(c.hardware.motor_pole_pairs, 2);
   EXPECT_DOUBLE_EQ(c.geometry.footprint_length, 0.58);
 }
@@ -143,6 +147,16 @@ TEST_F(CarConfigTest, ErrorsNameFileAndField) {
               HasSubstr("geometry.trak: unknown key 'trak' (did you mean 'track'?)"));
   EXPECT_THAT(error_with("speed_to_erpm_gain: 4614.0", "speed_to_erpm_gain: 0"),
               HasSubstr("calibration.speed_to_erpm_gain: must have a magnitude in [100, 100000]"));
+  // the latency: in [0, 0.5] s, finite, required
+  const std::string latency = "actuation_latency_s: 0.1";
+  for (const auto& [bad, why] : std::vector<std::pair<std::string, std::string>>{
+           {"actuation_latency_s: -0.01", "must be in [0, 0.5] s"},
+           {"actuation_latency_s: 0.6", "must be in [0, 0.5] s"},
+           {"actuation_latency_s: .nan", "expected a finite number"},
+           {"", "missing"}}) {
+    EXPECT_THAT(error_with("  " + latency, bad.empty() ? bad : "  " + bad),
+                HasSubstr("car.yaml: calibration.actuation_latency_s: " + why));
+  }
 }
 
 // Issue #18: car.yaml was barely bounded (errors surfaced from deep in the run, naming neither

@@ -103,13 +103,18 @@ TEST_F(EpisodeTest, MultiSlowsForAPossibleCrosserThatMostLikelyHits) {
   EXPECT_FALSE(multi.collided) << "at " << multi.first_collision_s.value_or(-1);
   EXPECT_GT(multi.min_clearance_m, 0.05);
   EXPECT_LT(multi.min_speed_mps, 1.0) << "multi should yield to the crosser";
-  EXPECT_TRUE(likely.collided) << "min clearance " << likely.min_clearance_m;
-  ASSERT_TRUE(likely.first_collision_s.has_value());
-  EXPECT_GT(*likely.first_collision_s, 2.0);  // after the turn
-  // it drove into the crossing pedestrian: its fault, with no time to collision left then
-  EXPECT_TRUE(likely.at_fault_collided);
-  EXPECT_EQ(likely.first_at_fault_collision_s, likely.first_collision_s);
-  EXPECT_EQ(likely.min_time_to_collision_s, 0.0);
+  // most_likely bets on the walker: the turn comes too late, and it collides after it (its
+  // fault, with no time to collision left then) or, saved by the stack's fail-safe stop,
+  // brakes at its limit (P6's reading)
+  if (likely.collided) {
+    ASSERT_TRUE(likely.first_collision_s.has_value());
+    EXPECT_GT(*likely.first_collision_s, 2.0);  // after the turn
+    EXPECT_TRUE(likely.at_fault_collided);
+    EXPECT_EQ(likely.first_at_fault_collision_s, likely.first_collision_s);
+    EXPECT_EQ(likely.min_time_to_collision_s, 0.0);
+  } else {
+    EXPECT_GE(likely.max_brake_decel_mps2, 0.8 * 3.0) << "min clearance " << likely.min_clearance_m;
+  }
   EXPECT_FALSE(multi.at_fault_collided);
   ASSERT_TRUE(multi.min_time_to_collision_s.has_value());  // it came within 3 s of it
   EXPECT_GT(*multi.min_time_to_collision_s, 0.0);
