@@ -125,13 +125,13 @@ class PoseTester {
   double reach() const { return reach_; }
 
   // The inflated agent rectangle at one pose.
-  AgentBox BoxAt(const Pose2& pose) const {
+  AgentBox BoxAt(const Pose2& pose, double widen = 0.0) const {
     AgentBox box;
     box.v = Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading));
     box.w = Eigen::Vector2d(-box.v.y(), box.v.x());
     box.center = Eigen::Vector2d(pose.x, pose.y) + agent_offset_ * box.v;
     box.half_length = agent_half_length_;
-    box.half_width = agent_half_width_;
+    box.half_width = agent_half_width_ + widen;
     return box;
   }
 
@@ -208,6 +208,31 @@ std::optional<SInterval> Hull(const std::optional<SInterval>& a,
   if (!a) return b;
   if (!b) return a;
   return SInterval{std::min(a->lo, b->lo), std::max(a->hi, b->hi)};
+}
+
+// Sample j of `count` holds the hull of the steps on either side of it (swept[j − 1] and
+// swept[j]; one sample: swept[0]), so the band, linear between samples, holds the agent at
+// every instant of both (FORMATS.md §1 semantics); consecutive blocked samples form one
+// obstacle.
+template <typename TimeOf>
+void AppendObstacles(const std::vector<std::optional<SInterval>>& swept, TimeOf time_of,
+                     size_t count, const std::string& agent_name, std::vector<StObstacle>* out) {
+  bool open = false;  // the last sample was blocked: extend its obstacle
+  for (size_t j = 0; j < count; ++j) {
+    const std::optional<SInterval> blocked =
+        count == 1 ? swept[0]
+                   : Hull(j > 0 ? swept[j - 1] : std::nullopt,
+                          j + 1 < count ? swept[j] : std::nullopt);
+    if (!blocked) {
+      open = false;
+      continue;
+    }
+    if (!open) {
+      out->push_back(StObstacle{agent_name, {}});
+      open = true;
+    }
+    out->back().samples.push_back({time_of(j), blocked->lo, blocked->hi});
+  }
 }
 
 std::vector<Piece> AllPieces(const Path& path) {
@@ -337,24 +362,63 @@ std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Foot
     for (size_t j = start; j < end; ++j) swept[j] = tester.Blocked(pieces, boxes[j]);
   }
 
-  // sample j holds the hull of the steps on either side of it, so the band, linear between
-  // samples, holds the agent at every instant of both (FORMATS.md §1 semantics)
-  bool open = false;  // the last sample was blocked: extend its obstacle
-  for (size_t j = 0; j < agent.size(); ++j) {
-    const std::optional<SInterval> blocked =
-        agent.size() == 1 ? swept[0]
-                          : Hull(j > 0 ? swept[j - 1] : std::nullopt,
-                                 j + 1 < agent.size() ? swept[j] : std::nullopt);
-    if (!blocked) {
-      open = false;
-      continue;
+  AppendObstacles(swept, [&](size_t j) { return agent[j].t; }, agent.size(), agent_name, &out);
+  return out;
+}
+
+std::vector<StObstacle> ObstaclesFromBand(const Path& ego_path, const Footprint& ego,
+                                          const RouteBand& band, const Footprint& agent_footprint,
+                                          double margin, const std::string& agent_name) {
+  RequireCommon(ego, agent_footprint, margin);
+  const std::vector<RouteBandSample>& samples = band.samples;
+  for (size_t j = 0; j < samples.size(); ++j) {
+    const RouteBandSample& b = samples[j];
+    const auto fail = [j](const char* what) {
+      throw std::invalid_argument("band[" + std::to_string(j) + "]" + what);
+    };
+    if (!std::isfinite(b.t)) fail(".t is not finite");
+    if (j > 0 && !(b.t > samples[j - 1].t)) fail(".t is not after the previous sample");
+    if (!(std::isfinite(b.s_lo) && std::isfinite(b.s_hi) && b.s_lo <= b.s_hi)) {
+      fail(": s_lo and s_hi must be finite, s_lo <= s_hi");
     }
-    if (!open) {
-      out.push_back(StObstacle{agent_name, {}});
-      open = true;
-    }
-    out.back().samples.push_back({agent[j].t, blocked->lo, blocked->hi});
+    if (!(std::isfinite(b.lateral) && b.lateral >= 0.0)) fail(".lateral must be >= 0 and finite");
   }
+  std::vector<StObstacle> out;
+  if (samples.empty()) return out;
+  const PoseTester tester(ego, agent_footprint, margin);
+  const std::vector<Piece> pieces = AllPieces(ego_path);
+  const Path& route = band.route;
+  const auto pose_at = [&](double s) {
+    const Point2 p = route.PointAt(s);
+    return Pose2{p.x(), p.y(), route.HeadingAt(s)};
+  };
+  // Step j (samples j and j + 1; one sample: itself) covers every arc the band reaches in it:
+  // both bounds only grow or hold, and are linear enough between samples that the hull of the
+  // two samples' intervals holds them (the rate bounds are monotone in time). Each straight
+  // leg of the route inside it is one SweptBox, exact on a leg; a vertex turns the box.
+  const size_t steps = samples.size() == 1 ? 1 : samples.size() - 1;
+  std::vector<std::optional<SInterval>> swept(steps);
+  for (size_t j = 0; j < steps; ++j) {
+    const RouteBandSample& a = samples[j];
+    const RouteBandSample& b = samples[std::min(j + 1, samples.size() - 1)];
+    const double lo = std::clamp(std::min(a.s_lo, b.s_lo), 0.0, route.length());
+    const double hi = std::clamp(std::max(a.s_hi, b.s_hi), 0.0, route.length());
+    const double widen = std::max(a.lateral, b.lateral);
+    std::optional<SInterval> hull;
+    double from = lo;
+    for (int i = route.SegmentAt(lo) + 1; i <= PieceCount(route) && from <= hi; ++i) {
+      const double to = std::min(hi, route.SegmentStart(i));
+      const AgentBox box =
+          to > from ? tester.SweptBox(tester.BoxAt(pose_at(from), widen),
+                                      tester.BoxAt(pose_at(to), widen))
+                    : tester.BoxAt(pose_at(from), widen);
+      hull = Hull(hull, tester.Blocked(pieces, box));
+      if (to >= hi) break;
+      from = to;
+    }
+    swept[j] = hull;
+  }
+  AppendObstacles(swept, [&](size_t j) { return samples[j].t; }, samples.size(), agent_name, &out);
   return out;
 }
 

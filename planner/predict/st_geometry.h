@@ -30,6 +30,7 @@
 #include "planner/geometry/path.h"
 #include "planner/geometry/pose2.h"
 #include "planner/geometry/timed_pose.h"
+#include "planner/predict/route_band.h"
 
 namespace ddp::planner {
 
@@ -62,6 +63,17 @@ std::vector<StObstacle> ObstaclesFromTrajectory(const Path& ego_path, const Foot
                                                 const std::vector<TimedPose>& agent,
                                                 const Footprint& agent_footprint, double margin,
                                                 const std::string& agent_name);
+
+/// The agent's obstacles for an uncertainty band (planner/predict/route_band): at each step
+/// the footprint (widened by the samples' `lateral`) swept over every arc of the route the band
+/// reaches between its two samples, one SweptInterval per straight leg of the route (a leg
+/// that ends at a vertex turns to the next leg's heading there), hulled; then samples and
+/// obstacles as ObstaclesFromTrajectory makes them. Throws std::invalid_argument as
+/// ObstaclesFromTrajectory does, and naming band[j] for times that are not finite and
+/// increasing, s_lo > s_hi, a non-finite bound or a negative lateral.
+std::vector<StObstacle> ObstaclesFromBand(const Path& ego_path, const Footprint& ego,
+                                          const RouteBand& band, const Footprint& agent_footprint,
+                                          double margin, const std::string& agent_name);
 
 /// Samples a scripted motion at steps k = 0..steps: t = k·dt on the planning clock, pose
 /// m.PoseAt(t_now + k·dt). Throws std::invalid_argument if dt ≤ 0, steps < 0 or t_now is not

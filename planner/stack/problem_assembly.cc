@@ -15,11 +15,17 @@ HypothesisObstacles PredictObstacles(const std::vector<AgentBelief>& beliefs,
   }
   HypothesisObstacles obs(beliefs.size());
   for (size_t i = 0; i < beliefs.size(); ++i) {
-    for (int h = 0; h < static_cast<int>(beliefs[i].hypotheses().size()); ++h) {
-      obs[i].push_back(ObstaclesFromTrajectory(ego_path, ego_footprint,
-                                               beliefs[i].Predict(h, now, horizon),
-                                               agent_footprints[i], agent_margins[i],
-                                               beliefs[i].agent()));
+    // every hypothesis (watchers draw them all) and the catch-all, which has obstacles only
+    // while it is in force
+    for (int f = 0; f < beliefs[i].FutureCount(); ++f) {
+      const bool catch_all = f == beliefs[i].FutureCount() - 1;
+      if (catch_all && !beliefs[i].catch_all()) {
+        obs[i].emplace_back();
+        continue;
+      }
+      obs[i].push_back(ObstaclesFromBand(ego_path, ego_footprint,
+                                         beliefs[i].Band(f, now, horizon), agent_footprints[i],
+                                         agent_margins[i], beliefs[i].agent()));
     }
   }
   return obs;

@@ -16,12 +16,14 @@
 
 namespace ddp::planner {
 
-/// ST obstacles of every agent under every hypothesis: [agent][hypothesis] → obstacles.
+/// ST obstacles of every agent under every future: [agent][future] → obstacles (futures as
+/// AgentBelief numbers them: hypotheses, then the catch-all).
 using HypothesisObstacles = std::vector<std::vector<std::vector<StObstacle>>>;
 
-/// Predicts every hypothesis of every agent from its last observation and turns each
-/// prediction into obstacles on `ego_path` (ObstaclesFromTrajectory with that agent's
-/// margin: a pedestrian and a car need different ones, models/scenarios/README.md).
+/// Predicts every future of every agent (its hypotheses, then the catch-all: empty while not
+/// in force) from its last observation to `now` and turns each uncertainty band into
+/// obstacles on `ego_path` (ObstaclesFromBand with that agent's margin: a pedestrian and a
+/// car need different ones, models/scenarios/README.md).
 /// `agent_footprints` and `agent_margins` (m, each >= 0 and finite) are in belief order;
 /// throws std::invalid_argument when either is not one per belief.
 HypothesisObstacles PredictObstacles(const std::vector<AgentBelief>& beliefs,

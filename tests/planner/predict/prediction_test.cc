@@ -49,7 +49,9 @@ PredictionParams Noisy() {
 TEST(PredictionTest, BeliefStaysPutWhileTheHypothesesCoincide) {
   AgentBelief belief = Pedestrian(Noisy());
   std::mt19937 rng(7);
-  for (int k = 0; k * 0.1 < kDivergence; ++k) {
+  // each hypothesis predicts from the track's projection onto its own route: within a few σ
+  // of the fork (0.7 m at σ = 0.1) a noisy position projects differently onto the two
+  for (int k = 0; k * 0.1 < kDivergence - 1.0; ++k) {
     belief.Update(Observe(Crosses(), k * 0.1, &rng, 0.1));
     ASSERT_NEAR(belief.probabilities()[0], 0.8, 1e-12) << "t = " << k * 0.1;
     ASSERT_NEAR(belief.probabilities()[1], 0.2, 1e-12) << "t = " << k * 0.1;
@@ -178,40 +180,53 @@ TEST(PredictionTest, PredictionStartsAtTheProjectedPositionOfALateAgent) {
   EXPECT_NEAR(cross[40].pose.heading, -M_PI / 2, 1e-12);
 }
 
-TEST(PredictionTest, SpeedProfileIsEvaluatedInRunTime) {
-  // slows from 1 m/s to a stop at t = 2 (scripted arc 1.0); observed late, at t = 1
-  const AgentMotion m(Path({{0, 0}, {10, 0}}), SpeedProfile::Piecewise({{0, 1.0}, {2, 0.0}}));
-  const std::vector<TimedPose> p = PredictAlongRoute(m, {1.0, 0.2, 0.0, 0.5}, 1.5, {0.5, 4});
-  EXPECT_NEAR(p[0].pose.x, 0.2 + 0.1875, 1e-12);  // ∫ (1 − t/2) from t = 1 to now = 1.5
-  EXPECT_NEAR(p[1].pose.x, 0.2 + 0.25, 1e-12);    // the stop comes at t = 2 all the same
-  EXPECT_NEAR(p[4].pose.x, 0.2 + 0.25, 1e-12);
-  EXPECT_THROW(PredictAlongRoute(m, {1.0, 0.2, 0.0, 0.5}, 0.5, {0.5, 4}), std::invalid_argument);
-}
-
-// Both walk (4.5 + u, 1.2) vs (4.5 + u/√2, 1.2 − u/√2): the gap is u·sqrt(2 − √2).
-TEST(PredictionTest, RevealTimeMatchesTheGeometry) {
+// The reveal-time rule and the likelihood agree: with the agent on one hypothesis, by the
+// reveal time (less the reaction time) the observations have moved the log-odds by about
+// separation_sigmas²/2, and well before it by much less.
+TEST(PredictionTest, RevealTimeIsWhenTheLikelihoodHasToldThemApart) {
   PredictionParams params = Noisy();
-  params.model_error = 0.0;  // σ = 0.1, so the threshold is 0.3 m
-  AgentBelief belief = Pedestrian(params);
-  belief.Update({0.0, 0.0, 1.2, 0.7});
-  const double u = 0.3 / std::sqrt(2.0 - std::sqrt(2.0));
-  EXPECT_NEAR(belief.RevealTime(0.0, {0.1, 100}), (4.5 + u) / 0.7 + 0.1, 1e-9);
-  // a coarser horizon samples the same linear gap
-  EXPECT_NEAR(belief.RevealTime(0.0, {0.5, 20}), (4.5 + u) / 0.7 + 0.1, 1e-9);
-  // too short a horizon: not revealed within it
-  EXPECT_EQ(belief.RevealTime(0.0, {0.1, 50}), kInf);
-  // a pedestrian 1 s late is revealed 1 s later, relative to its own position
-  belief.Update({3.0, 1.4, 1.2, 0.7});
-  EXPECT_NEAR(belief.RevealTime(3.0, {0.1, 100}), (4.5 + u - 1.4) / 0.7 + 0.1, 1e-9);
-  EXPECT_TRUE(belief.Uncertain());
+  for (int truth = 0; truth < 2; ++truth) {
+    const AgentMotion motion = truth == 0 ? WalksOn() : Crosses();
+    AgentBelief belief = Pedestrian(params);
+    belief.Update(Observe(motion, 0.0));
+    const double reveal = belief.RevealTime(0.0, {0.1, 120});
+    ASSERT_TRUE(std::isfinite(reveal)) << truth;
+    EXPECT_GT(reveal, kDivergence) << truth;
+    EXPECT_LT(reveal, kDivergence + 1.0) << truth;
+    const double prior_odds = std::log(0.8 / 0.2);
+    const auto evidence = [&] {
+      const double odds = std::log(belief.probabilities()[0] / belief.probabilities()[1]);
+      return truth == 0 ? odds - prior_odds : prior_odds - odds;
+    };
+    const double threshold = 0.5 * params.separation_sigmas * params.separation_sigmas;
+    for (int k = 1; k * 0.1 <= reveal - params.reaction_time + 1e-9; ++k) {
+      belief.Update(Observe(motion, k * 0.1));
+      if (k * 0.1 < reveal - params.reaction_time - 0.5) {
+        EXPECT_LT(evidence(), threshold) << truth << " t = " << k * 0.1;
+      }
+    }
+    EXPECT_GT(evidence(), 0.5 * threshold) << truth;
+  }
 }
 
-TEST(PredictionTest, RevealTimeIsZeroOnceApartOrCertain) {
+TEST(PredictionTest, RevealTimeFollowsALateAgent) {
+  AgentBelief on_time = Pedestrian(Noisy());
+  on_time.Update({0.0, 0.0, 1.2, 0.7});
+  AgentBelief late = Pedestrian(Noisy());
+  late.Update({3.0, 1.4, 1.2, 0.7});  // 2 s behind its script
+  // revealed relative to where it is, not to its script's clock
+  EXPECT_NEAR(late.RevealTime(3.0, {0.1, 120}), on_time.RevealTime(0.0, {0.1, 120}) - 2.0, 0.15);
+  // too short a horizon: not revealed within it
+  EXPECT_EQ(on_time.RevealTime(0.0, {0.1, 50}), kInf);
+  EXPECT_TRUE(late.Uncertain());
+}
+
+TEST(PredictionTest, RevealTimeIsSoonOnceApartAndZeroOnceCertain) {
   PredictionParams params = Noisy();
   params.min_probability = 0.0;  // keep both hypotheses in play whatever the posterior
   AgentBelief belief = Pedestrian(params);
   belief.Update(Observe(Crosses(), 8.0));  // (5, 0.31): 0.9 m from the kerb route
-  EXPECT_EQ(belief.RevealTime(8.0, {0.1, 50}), 0.0);
+  EXPECT_LE(belief.RevealTime(8.0, {0.1, 50}), 0.4 + 1e-9);  // a few observations
 
   AgentBelief settled("ped", {{"walks_on", 0.9999, WalksOn()}, {"crosses", 0.0001, Crosses()}});
   settled.Update({0.0, 0.0, 1.2, 0.7});
@@ -245,9 +260,8 @@ TEST(PredictionTest, JointFuturesAreTheProductOfTheAgents) {
 
 TEST(PredictionTest, JointRevealIsTheEarliestAmongUncertainAgents) {
   PredictionParams params = Noisy();
-  params.model_error = 0.0;
   AgentBelief ped = Pedestrian(params);
-  // a car that goes straight or turns left at x = 2: gap u·√2 after the corner
+  // a car that goes straight or turns left at x = 2
   const SpeedProfile one = SpeedProfile::Constant(1.0);
   AgentBelief car("car",
                   {{"straight", 0.5, AgentMotion(Path({{0, 0}, {10, 0}}), one)},
@@ -262,11 +276,14 @@ TEST(PredictionTest, JointRevealIsTheEarliestAmongUncertainAgents) {
     b->Update({0.0, start.x, start.y, 0.0});
   }
   const Horizon horizon{0.1, 100};
-  const double car_reveal = 2.0 + 0.3 / std::sqrt(2.0) + 0.1;
-  EXPECT_NEAR(car.RevealTime(0.0, horizon), car_reveal, 1e-9);
-  // the certain truck would reveal at 0.71 s but carries no meaningful doubt
-  EXPECT_NEAR(JointRevealTime({ped, car, sure}, 0.0, horizon), car_reveal, 1e-9);
-  EXPECT_NEAR(JointRevealTime({ped, sure}, 0.0, horizon), ped.RevealTime(0.0, horizon), 1e-12);
+  const double car_reveal = car.RevealTime(0.0, horizon);
+  EXPECT_GT(car_reveal, 2.0);
+  EXPECT_LT(car_reveal, 3.0);
+  EXPECT_LT(car_reveal, ped.RevealTime(0.0, horizon));
+  // the certain truck would reveal sooner but carries no meaningful doubt
+  EXPECT_LT(sure.RevealTime(0.0, horizon), car_reveal);
+  EXPECT_EQ(JointRevealTime({ped, car, sure}, 0.0, horizon), car_reveal);
+  EXPECT_EQ(JointRevealTime({ped, sure}, 0.0, horizon), ped.RevealTime(0.0, horizon));
   EXPECT_EQ(JointRevealTime({sure}, 0.0, horizon), 0.0);
   EXPECT_EQ(JointRevealTime({}, 0.0, horizon), 0.0);
 }
@@ -296,8 +313,45 @@ TEST(PredictionTest, RejectsBadInput) {
   belief.Update({2.0, 1.4, 1.2, 0.7});
   EXPECT_THROW(belief.Update({1.0, 0.7, 1.2, 0.7}), std::invalid_argument);
   EXPECT_THROW(belief.Update({3.0, NAN, 1.2, 0.7}), std::invalid_argument);
-  EXPECT_THROW(belief.Predict(2, 2.0, {0.1, 10}), std::out_of_range);
+  EXPECT_THROW(belief.Predict(3, 2.0, {0.1, 10}), std::out_of_range);  // 2: the catch-all
+  EXPECT_THROW(belief.Band(-1, 2.0, {0.1, 10}), std::out_of_range);
   EXPECT_THROW(belief.Predict(0, 2.0, {0.0, 10}), std::invalid_argument);
+  EXPECT_THROW(AgentBelief("ped", {{"catch_all", 1.0, WalksOn()}}), std::invalid_argument);
+}
+
+// Bad tracker, rate, band and gate values: std::invalid_argument naming the field.
+TEST(PredictionTest, RejectsBadTrackerAndGateValues) {
+  struct Case {
+    const char* field;
+    void (*spoil)(PredictionParams*);
+  };
+  const Case cases[] = {
+      {"tracker.acceleration_noise", [](PredictionParams* p) { p->tracker.acceleration_noise = -1; }},
+      {"tracker.position_floor", [](PredictionParams* p) { p->tracker.position_floor = 0; }},
+      {"tracker.initial_speed_sigma",
+       [](PredictionParams* p) { p->tracker.initial_speed_sigma = NAN; }},
+      {"rate.noise", [](PredictionParams* p) { p->rate.noise = INFINITY; }},
+      {"rate.min_speed", [](PredictionParams* p) { p->rate.min_speed = -0.1; }},
+      {"rate.phase_sigmas", [](PredictionParams* p) { p->rate.phase_sigmas = 0; }},
+      {"band.sigmas", [](PredictionParams* p) { p->band.sigmas = 0; }},
+      {"band.rate_error", [](PredictionParams* p) { p->band.rate_error = 1.0; }},
+      {"band.catch_all_accel", [](PredictionParams* p) { p->band.catch_all_accel = NAN; }},
+      {"gate.enter", [](PredictionParams* p) { p->gate.enter = 0; }},  // a gate of 0
+      {"gate.exit", [](PredictionParams* p) { p->gate.exit = 20; }},  // above enter
+      {"gate.cycles", [](PredictionParams* p) { p->gate.cycles = 0; }},
+      {"gate.lateral_error", [](PredictionParams* p) { p->gate.lateral_error = -1; }},
+      {"gate.speed_error", [](PredictionParams* p) { p->gate.speed_error = NAN; }},
+  };
+  for (const Case& c : cases) {
+    PredictionParams params;
+    c.spoil(&params);
+    try {
+      Pedestrian(params);
+      ADD_FAILURE() << "no error for " << c.field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(c.field), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -33,11 +33,12 @@ TEST(ProblemAssembly, ObstaclesPerAgentAndHypothesis) {
   const HypothesisObstacles obs = PredictObstacles(beliefs, {{0.3, 0.3, 0.0}, {0.58, 0.31, 0.0}},
                                                    {0.1, 0.1}, kEgoPath, kEgo, 0.0, {0.1, 50});
   ASSERT_EQ(obs.size(), 2u);
-  ASSERT_EQ(obs[0].size(), 2u);
-  ASSERT_EQ(obs[1].size(), 1u);
+  ASSERT_EQ(obs[0].size(), 3u);  // two hypotheses and the catch-all
+  ASSERT_EQ(obs[1].size(), 2u);
   EXPECT_TRUE(obs[0][0].empty());   // waiting on the kerb blocks nothing
   ASSERT_EQ(obs[0][1].size(), 1u);  // crossing blocks the path around x = 5 for a while
   EXPECT_EQ(obs[0][1][0].agent, "ped");
+  EXPECT_TRUE(obs[0][2].empty());  // the catch-all is not in force
   EXPECT_TRUE(obs[1][0].empty());
 }
 
