@@ -29,7 +29,7 @@ struct GateParams {
   int cycles = 3;               ///< consecutive observations to take over / hand back
   double lateral_error = 0.15;  ///< m
   double speed_error = 0.2;     ///< m/s
-  double heading_error = 0.3;   ///< rad
+  double heading_error = 0.2;   ///< rad
 };
 
 /// Throws std::invalid_argument naming the field ("prediction gate.<field>"): non-finite

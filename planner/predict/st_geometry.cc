@@ -156,10 +156,11 @@ class PoseTester {
     box.center = 0.5 * (a.center + b.center);
     const Eigen::Vector2d d = b.center - a.center;
     const double dev = 0.5 * d.norm() * t + std::abs(agent_offset_) * t;
-    box.half_length =
-        agent_half_length_ + agent_half_width_ * t + 0.5 * std::abs(d.dot(box.v)) + dev;
-    box.half_width =
-        agent_half_width_ + agent_half_length_ * t + 0.5 * std::abs(d.dot(box.w)) + dev;
+    // the half extents of the rectangles it joins (a band's may be widened, BoxAt)
+    const double hl = std::max(a.half_length, b.half_length);
+    const double hw = std::max(a.half_width, b.half_width);
+    box.half_length = hl + hw * t + 0.5 * std::abs(d.dot(box.v)) + dev;
+    box.half_width = hw + hl * t + 0.5 * std::abs(d.dot(box.w)) + dev;
     return box;
   }
 

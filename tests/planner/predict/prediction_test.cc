@@ -225,8 +225,9 @@ TEST(PredictionTest, RevealTimeIsSoonOnceApartAndZeroOnceCertain) {
   PredictionParams params = Noisy();
   params.min_probability = 0.0;  // keep both hypotheses in play whatever the posterior
   AgentBelief belief = Pedestrian(params);
-  belief.Update(Observe(Crosses(), 8.0));  // (5, 0.31): 0.9 m from the kerb route
-  EXPECT_LE(belief.RevealTime(8.0, {0.1, 50}), 0.4 + 1e-9);  // a few observations
+  // at (5, 0.31), 0.9 m from the kerb route: told apart within a few observations
+  belief.Update(Observe(Crosses(), 8.0));
+  EXPECT_LE(belief.RevealTime(8.0, {0.1, 50}), 0.4 + 1e-9);
 
   AgentBelief settled("ped", {{"walks_on", 0.9999, WalksOn()}, {"crosses", 0.0001, Crosses()}});
   settled.Update({0.0, 0.0, 1.2, 0.7});
@@ -326,7 +327,8 @@ TEST(PredictionTest, RejectsBadTrackerAndGateValues) {
     void (*spoil)(PredictionParams*);
   };
   const Case cases[] = {
-      {"tracker.acceleration_noise", [](PredictionParams* p) { p->tracker.acceleration_noise = -1; }},
+      {"tracker.acceleration_noise",
+       [](PredictionParams* p) { p->tracker.acceleration_noise = -1; }},
       {"tracker.position_floor", [](PredictionParams* p) { p->tracker.position_floor = 0; }},
       {"tracker.initial_speed_sigma",
        [](PredictionParams* p) { p->tracker.initial_speed_sigma = NAN; }},
@@ -337,7 +339,7 @@ TEST(PredictionTest, RejectsBadTrackerAndGateValues) {
       {"band.rate_error", [](PredictionParams* p) { p->band.rate_error = 1.0; }},
       {"band.catch_all_accel", [](PredictionParams* p) { p->band.catch_all_accel = NAN; }},
       {"gate.enter", [](PredictionParams* p) { p->gate.enter = 0; }},  // a gate of 0
-      {"gate.exit", [](PredictionParams* p) { p->gate.exit = 20; }},  // above enter
+      {"gate.exit", [](PredictionParams* p) { p->gate.exit = 20; }},   // above enter
       {"gate.cycles", [](PredictionParams* p) { p->gate.cycles = 0; }},
       {"gate.lateral_error", [](PredictionParams* p) { p->gate.lateral_error = -1; }},
       {"gate.speed_error", [](PredictionParams* p) { p->gate.speed_error = NAN; }},

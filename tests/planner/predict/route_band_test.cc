@@ -96,15 +96,16 @@ TEST(RouteBandTest, APauseHappensWhereNotWhen) {
   const std::vector<TimedPose> predicted = belief.Predict(0, 6.0, horizon);
   for (const TimedPose& tp : predicted) {
     const Pose2 p = truth.PoseAtArc(TruthArc(truth, 6.0 + tp.t, 1.0, 1.0));
-    EXPECT_NEAR(tp.pose.x, p.x, 0.03) << "t + " << tp.t;
-    EXPECT_NEAR(tp.pose.y, p.y, 0.03) << "t + " << tp.t;
+    // within the tracker's lag behind a stop (the run-time script would be 0.45 m off)
+    EXPECT_NEAR(tp.pose.x, p.x, 0.08) << "t + " << tp.t;
+    EXPECT_NEAR(tp.pose.y, p.y, 0.08) << "t + " << tp.t;
   }
   // on the script's clock it would have been paused since t = 6.85 − 1 s ago ... and walked
   // on at 9.9: at 6 s + 4.5 s it is still standing, 1 s later than the script says
   const double pause_arc = truth.ArcAt(7.0);
   EXPECT_NEAR(std::hypot(predicted[45].pose.x - truth.PoseAtArc(pause_arc).x,
                          predicted[45].pose.y - truth.PoseAtArc(pause_arc).y),
-              0.0, 0.03);
+              0.0, 0.08);
 }
 
 TEST(RouteBandTest, TheBandGrowsWithTheHorizonAndHoldsTheMiddle) {

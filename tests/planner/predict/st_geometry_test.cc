@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -347,6 +349,81 @@ TEST(StGeometryTest, BandsHoldTheMotionBetweenTheSamples) {
     }
   }
   EXPECT_GT(contacts, 20000);
+}
+
+}  // namespace
+}  // namespace ddp::planner
+
+namespace ddp::planner {
+namespace {
+
+// A band's obstacles hold the footprint at every arc of the band: brute force over arcs
+// in [s_lo, s_hi] (and between the two samples of a step) on an L-shaped route, with lateral
+// widening, against BlockedInterval of the widened footprint at that arc.
+TEST(StGeometryBandTest, BandObstaclesHoldEveryArcOfTheBand) {
+  const Path ego_path({{-5.0, 0.0}, {10.0, 0.0}});
+  const Path route({{2.0, -4.0}, {2.0, -1.0}, {4.0, 1.0}, {4.0, 5.0}});
+  RouteBand band{route, {}};
+  for (int k = 0; k <= 30; ++k) {
+    const double t = 0.1 * k;
+    band.samples.push_back({t, 0.9 * t * 2.0, 1.3 * t * 2.0 + 0.1, 0.05 * t});
+  }
+  const std::vector<StObstacle> obs = ObstaclesFromBand(ego_path, kEgo, band, kPed, 0.1, "ped");
+  ASSERT_FALSE(obs.empty());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int k = static_cast<int>(u(rng) * 30);
+    const double f = u(rng);
+    const RouteBandSample& a = band.samples[k];
+    const RouteBandSample& b = band.samples[k + 1];
+    const double t = a.t + f * (b.t - a.t);
+    // somewhere in the band at t: between the bounds interpolated, widened at most as b
+    const double lo = a.s_lo + f * (b.s_lo - a.s_lo), hi = a.s_hi + f * (b.s_hi - a.s_hi);
+    const double s = std::clamp(lo + u(rng) * (hi - lo), 0.0, route.length());
+    const Point2 p = route.PointAt(s);
+    const double widen = a.lateral + f * (b.lateral - a.lateral);
+    const Footprint wide{kPed.length, kPed.width + 2.0 * widen, 0.0};
+    const std::optional<SInterval> blocked =
+        BlockedInterval(ego_path, kEgo, {p.x(), p.y(), route.HeadingAt(s)}, wide, 0.1);
+    if (!blocked) continue;
+    // the obstacle's band at t, linear between its samples, holds the blocked interval
+    bool held = false;
+    for (const StObstacle& o : obs) {
+      for (size_t j = 0; j + 1 < o.samples.size(); ++j) {
+        const BandSample& p0 = o.samples[j];
+        const BandSample& p1 = o.samples[j + 1];
+        if (t < p0.t - 1e-12 || t > p1.t + 1e-12) continue;
+        const double g = (t - p0.t) / (p1.t - p0.t);
+        held = held || (p0.s_lo + g * (p1.s_lo - p0.s_lo) <= blocked->lo + 1e-9 &&
+                        p0.s_hi + g * (p1.s_hi - p0.s_hi) >= blocked->hi - 1e-9);
+      }
+    }
+    EXPECT_TRUE(held) << "t " << t << " s " << s << ": blocked " << blocked->lo << " "
+                      << blocked->hi;
+  }
+}
+
+TEST(StGeometryBandTest, APointBandIsTheBlockedIntervalAndBadBandsAreRejected) {
+  const Path ego_path({{-5.0, 0.0}, {10.0, 0.0}});
+  const Path route({{3.0, -2.0}, {3.0, 2.0}});
+  const RouteBand point{route, {{0.0, 2.0, 2.0, 0.0}}};
+  const std::vector<StObstacle> obs = ObstaclesFromBand(ego_path, kEgo, point, kPed, 0.1, "ped");
+  const std::optional<SInterval> exact =
+      BlockedInterval(ego_path, kEgo, {3.0, 0.0, M_PI / 2}, kPed, 0.1);
+  ASSERT_EQ(obs.size(), 1u);
+  ASSERT_TRUE(exact);
+  EXPECT_NEAR(obs[0].samples[0].s_lo, exact->lo, 1e-9);
+  EXPECT_NEAR(obs[0].samples[0].s_hi, exact->hi, 1e-9);
+  const RouteBand inverted{route, {{0.0, 2.0, 1.0, 0.0}}};
+  EXPECT_THROW(ObstaclesFromBand(ego_path, kEgo, inverted, kPed, 0.1, "ped"),
+               std::invalid_argument);
+  const RouteBand negative{route, {{0.0, 1.0, 2.0, -0.1}}};
+  EXPECT_THROW(ObstaclesFromBand(ego_path, kEgo, negative, kPed, 0.1, "ped"),
+               std::invalid_argument);
+  const RouteBand unordered{route, {{0.1, 1.0, 2.0, 0.0}, {0.1, 1.0, 2.0, 0.0}}};
+  EXPECT_THROW(ObstaclesFromBand(ego_path, kEgo, unordered, kPed, 0.1, "ped"),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -65,9 +65,8 @@ TEST_F(AgentSensorTest, SpeedIsDifferencedFromTheReportedPositions) {
   const double dt = second[0]->t - first[0]->t;
   ASSERT_GT(dt, 0.0);
   for (int i = 0; i < 2; ++i) {
-    EXPECT_DOUBLE_EQ(second[i]->speed, std::hypot(second[i]->x - first[i]->x,
-                                                   second[i]->y - first[i]->y) /
-                                           dt);
+    EXPECT_DOUBLE_EQ(second[i]->speed,
+                     std::hypot(second[i]->x - first[i]->x, second[i]->y - first[i]->y) / dt);
     EXPECT_GT(second[i]->speed, 0.0);  // the agents stand: all of it is noise
   }
 }
