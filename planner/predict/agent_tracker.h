@@ -21,7 +21,7 @@ namespace ddp::planner {
 /// The tracker's tuning; Validate checks it.
 struct TrackerParams {
   /// σ_a (m/s² per √Hz): how fast an agent may change its velocity unannounced.
-  double acceleration_noise = 0.5;
+  double acceleration_noise = 1.0;
   /// Floor added to the sensor's position noise (m), for a noise-free twin.
   double position_floor = 0.01;
   /// σ of each velocity component before anything is known (m/s).

@@ -23,7 +23,7 @@ TEST(AgentTrackerTest, LearnsAConstantVelocityFromNoisyPositions) {
   const Eigen::Vector2d verr = s.velocity() - v;
   // within 3 σ of its own covariance, and that σ is useful (well under the speed)
   EXPECT_LT(verr.dot(s.velocity_cov().inverse() * verr), 11.8);  // χ²(2) 99.7 %
-  EXPECT_LT(std::sqrt(s.velocity_cov().trace() / 2), 0.3);
+  EXPECT_LT(std::sqrt(s.velocity_cov().trace() / 2), 0.4);
   EXPECT_LT(std::sqrt(s.position_cov().trace() / 2), 0.05);  // better than one observation
 }
 

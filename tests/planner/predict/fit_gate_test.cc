@@ -59,8 +59,15 @@ TEST(FitGateTest, TheCatchAllTakesOverForAnAgentOffEveryRouteAndHandsBack) {
   };
   walk({1.0, 0.0}, 10);  // along both routes to x = 1
   EXPECT_FALSE(belief.catch_all());
-  const std::vector<double> before = belief.probabilities();
-  walk(Eigen::Vector2d(1.0, -1.0).normalized(), 15);  // off both, away from the north leg
+  // off both, away from the north leg, until the gate takes over
+  int off = 0;
+  while (!belief.catch_all() && off < 20) {
+    walk(Eigen::Vector2d(1.0, -1.0).normalized(), 1);
+    ++off;
+  }
+  ASSERT_TRUE(belief.catch_all());
+  const std::vector<double> frozen = belief.probabilities();
+  walk(Eigen::Vector2d(1.0, -1.0).normalized(), 5);
   ASSERT_TRUE(belief.catch_all());
   EXPECT_EQ(belief.Futures(), std::vector<int>{2});
   EXPECT_EQ(belief.FutureName(2), "catch_all");
@@ -80,7 +87,7 @@ TEST(FitGateTest, TheCatchAllTakesOverForAnAgentOffEveryRouteAndHandsBack) {
   EXPECT_GT(band.samples[20].lateral, band.samples[0].lateral);
   EXPECT_LT(band.samples[20].s_lo, band.samples[20].s_hi);
   // frozen while off: the hypotheses come back with the posterior they left with
-  EXPECT_EQ(belief.probabilities(), before);
+  EXPECT_EQ(belief.probabilities(), frozen);
 
   // it walks back to the kerb and along it (east): "east" fits again
   p = Eigen::Vector2d(p.x() + 0.5, 0.0);

@@ -218,6 +218,13 @@ TEST(PredictionTest, RevealTimeFollowsALateAgent) {
   EXPECT_NEAR(late.RevealTime(3.0, {0.1, 120}), on_time.RevealTime(0.0, {0.1, 120}) - 2.0, 0.15);
   // too short a horizon: not revealed within it
   EXPECT_EQ(on_time.RevealTime(0.0, {0.1, 50}), kInf);
+  // the reaction time is added to the separation
+  PredictionParams slow = Noisy();
+  slow.reaction_time = 0.5;
+  AgentBelief slow_to_react = Pedestrian(slow);
+  slow_to_react.Update({0.0, 0.0, 1.2, 0.7});
+  EXPECT_NEAR(slow_to_react.RevealTime(0.0, {0.1, 120}), on_time.RevealTime(0.0, {0.1, 120}) + 0.4,
+              1e-9);
   EXPECT_TRUE(late.Uncertain());
 }
 
