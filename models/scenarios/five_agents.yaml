@@ -80,7 +80,8 @@ expectations:
     stopped: true
     max_brake_decel_at_most_mps2: 2.0
   # betting on the likely future: fine when it comes true; when it does not, the reveal
-  # comes too late, and it collides or brakes at its limit
+  # comes too late, and it collides or brakes at its limit (80 % of |a_min|, the report's P6:
+  # with predictions re-anchored on the track it brakes at 2.42 m/s² under overtakes)
   - planner: most_likely
     truth: {ped: walks_on, oncoming: waits_behind}
     collided: false
@@ -88,7 +89,7 @@ expectations:
     truth: {ped: crosses}
     any_of:
       - {collided: true}
-      - {max_brake_decel_at_least_mps2: 2.5}
+      - {max_brake_decel_at_least_mps2: 2.4}
   # yielding to every future is safe too
   - planner: conservative
     collided: false
