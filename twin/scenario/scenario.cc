@@ -8,6 +8,7 @@
 
 #include "planner/core/planning_problem.h"
 #include "planner/core/problem_validation.h"
+#include "planner/predict/prediction.h"
 #include "twin/io/model_paths.h"
 #include "twin/io/number_format.h"
 #include "twin/io/safe_name.h"
@@ -237,6 +238,10 @@ ScenarioAgent ParseAgent(const Field& f) {
     AgentFuture future = ParseFuture(futures.At(j), only);
     if (a.FutureIndex(future.name) >= 0) {
       futures.At(j).Get("name").Fail("future '" + future.name + "' is named twice");
+    }
+    if (future.name == planner::AgentBelief::kCatchAll) {
+      futures.At(j).Get("name").Fail("'" + future.name +
+                                     "' is the name of the stack's catch-all future");
     }
     const planner::Point2 start = future.path.points().front();
     if (j > 0 && (start - a.futures.front().path.points().front()).norm() > kSameStart) {

@@ -191,6 +191,11 @@ TEST(ScenarioTest, DuplicateNamesAreRejected) {
                           "  - name: ped\n    type: car\n    size: [1, 1]\n    futures:\n"
                           "      - {name: parked, path: [[0, 0], [1, 0]], speed: 0}\n";
   EXPECT_THAT(ErrorOf(two), HasSubstr("agents[1].name: agent 'ped' is named twice"));
+  // the stack's catch-all future takes that name (README "Prediction that follows the
+  // observation")
+  EXPECT_THAT(ErrorOf(With("name: crosses", "name: catch_all")),
+              HasSubstr("agents[0].futures[1].name: 'catch_all' is the name of the stack's "
+                        "catch-all future"));
 }
 
 // Names are data (FORMATS.md §3): a name a shell or gnuplot would run, or a path would follow
