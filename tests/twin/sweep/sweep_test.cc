@@ -294,7 +294,7 @@ TEST(Sweep, APerturbationIsAppliedToTheRunsScenarioAndOptions) {
   p.shift_s = 0.5;
   p.noise_scale = 3.0;
   ApplyPerturbation(p, &sc, &opt);
-  EXPECT_DOUBLE_EQ(opt.vesc.actuation_latency, 0.15);
+  EXPECT_EQ(opt.vesc.actuation_latency, std::optional<double>(0.15));
   EXPECT_DOUBLE_EQ(opt.truth_deviation.speed_scale, 0.7);
   EXPECT_DOUBLE_EQ(opt.truth_deviation.time_shift_s, 0.5);
   // a noise-free scenario scales the reference noise
