@@ -27,7 +27,7 @@ TEST_F(EpisodeLatencyTest, ALatencyRunIsAsSafeAsOneWithout) {
   EXPECT_FALSE(none.collided);
   EXPECT_FALSE(late.collided) << "at " << late.first_collision_s.value_or(-1);
   EXPECT_GE(late.min_clearance_m, 0.1);  // the scenario's own expectation
-  EXPECT_NEAR(late.min_clearance_m, none.min_clearance_m, 0.05);
+  EXPECT_GE(late.min_clearance_m, none.min_clearance_m - 0.05);  // not less safe
   EXPECT_EQ(late.emergencies, 0);
 }
 
