@@ -80,13 +80,24 @@ void AutonomyStack::PlanCycle(const TickInput& in) {
   frame.planner = config_.planner;
   watch_.problem = AssembleProblem(frame, beliefs_, watch_.obstacles, stamp);
   if (config_.failsafe) {
-    // every hypothesis of every agent that the observations have not ruled out (posterior
-    // under the floor that drops futures from the plan): the set no stop may meet
+    // the set no stop may meet: every future of every agent (its hypotheses' bands, or the
+    // catch-all in force) that the observations have not ruled out (a probability under the
+    // floor that drops futures from the plan). most_likely guards only the future it plans
+    // for: it is the paper's baseline that bets on one future, and guarding it against the
+    // others made it a contingency planner (fallbacks in 90 % of its report runs, P7 lost)
     FailsafeRequest request;
+    const bool only_likely = config_.planner == PlannerKind::kMostLikely;
     for (size_t i = 0; i < watch_.obstacles.size(); ++i) {
-      for (size_t h = 0; h < watch_.obstacles[i].size(); ++h) {
-        if (beliefs_[i].probabilities()[h] < config_.planner_options.probability_floor) continue;
-        const std::vector<StObstacle>& o = watch_.obstacles[i][h];
+      const AgentBelief& b = beliefs_[i];
+      int likely = 0;  // the agent's most probable future, the first among equals
+      for (int f = 1; f < b.FutureCount(); ++f) {
+        if (b.FutureProbability(f) > b.FutureProbability(likely)) likely = f;
+      }
+      for (size_t f = 0; f < watch_.obstacles[i].size(); ++f) {
+        const int future = static_cast<int>(f);
+        if (b.FutureProbability(future) < config_.planner_options.probability_floor) continue;
+        if (only_likely && future != likely) continue;
+        const std::vector<StObstacle>& o = watch_.obstacles[i][f];
         request.occupancy.insert(request.occupancy.end(), o.begin(), o.end());
       }
     }
