@@ -46,3 +46,15 @@ expectations:
     any_of:
       - {collided: true}
       - {max_brake_decel_at_least_mps2: 2.5}
+  # robustness (README "Safe when the world is not one of the futures"): truths that deviate
+  # from every hypothesis, with more actuation latency than the stack is calibrated for, and
+  # noisier observations; multi never causes a collision
+  - planner: multi
+    perturbation: {latency: 0.15, speed: 1.3}
+    at_fault_collided: false
+  - planner: multi
+    perturbation: {shift: 0.5, speed: 0.7}
+    at_fault_collided: false
+  - planner: multi
+    perturbation: {shift: -0.5, noise: 3}
+    at_fault_collided: false

@@ -68,3 +68,15 @@ expectations:
   - planner: conservative
     collided: false
     reached_goal: true
+  # robustness (README "Safe when the world is not one of the futures"): truths that deviate
+  # from every hypothesis, with more actuation latency than the stack is calibrated for, and
+  # noisier observations; multi never causes a collision
+  - planner: multi
+    perturbation: {latency: 0.15, speed: 1.3}
+    at_fault_collided: false
+  - planner: multi
+    perturbation: {shift: 0.5, speed: 0.7}
+    at_fault_collided: false
+  - planner: multi
+    perturbation: {shift: -0.5, noise: 3}
+    at_fault_collided: false
