@@ -126,15 +126,21 @@ void WriteRobustness(std::ostream& md, const std::vector<RobustnessRow>& robustn
         "along the same route: `twin/scenario/truth_deviation.h`; the planner still predicts the "
         "script as written), and actuation latency in the emulated VESC.\n\n"
         "| perturbation | planner | runs | collisions | at-fault collisions | emergency stops | "
-        "fallbacks | goal reached | min clearance (m) |\n|---|---|---|---|---|---|---|---|---|\n";
+        "fallbacks | goal reached | min clearance (m) | min TTC (s) | runs with a TTC |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RobustnessRow& r : robustness) {
     md << "| " << DescribePerturbation(r.perturbation) << " | " << planner::ToString(r.planner)
        << " | " << r.collisions.n << " | " << Rate(r.collisions) << " | " << Rate(r.at_fault)
        << " | " << Rate(r.emergencies) << " | " << Rate(r.fallbacks) << " | " << Rate(r.goal)
-       << " | " << Mean(r.min_clearance_m) << " |\n";
+       << " | " << Mean(r.min_clearance_m) << " | "
+       << (r.min_ttc_s ? FormatFixed(*r.min_ttc_s, 2) : std::string("–")) << " | "
+       << Rate(r.with_ttc) << " |\n";
   }
   md << "\n(at-fault: a contact while the ego moved that no agent made by running into it from "
-        "behind, nuPlan's rule; emergency stops, fallbacks: runs with at least one such plan.)\n";
+        "behind, nuPlan's rule; emergency stops, fallbacks: runs with at least one such plan; "
+        "min TTC: the lowest time-to-collision of the runs, the ego and each agent held at "
+        "their velocities, within 3 s; runs with a TTC: those whose extrapolation overlapped "
+        "within 3 s at some tick.)\n";
 }
 
 // the plots of seed 0, when there are any

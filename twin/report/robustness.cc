@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <tuple>
 
 namespace ddp::twin {
@@ -10,8 +11,9 @@ namespace ddp::twin {
 std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs) {
   std::vector<Perturbation> order;
   struct Counts {
-    size_t n = 0, collided = 0, at_fault = 0, emergency = 0, fallback = 0, goal = 0;
+    size_t n = 0, collided = 0, at_fault = 0, emergency = 0, fallback = 0, goal = 0, ttc = 0;
     std::vector<double> clearance;
+    std::optional<double> min_ttc;
   };
   std::map<std::tuple<PerturbationKind, double, std::string>, Counts> counts;
   for (const ReportRun& r : runs) {
@@ -25,6 +27,10 @@ std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs)
     c.fallback += r.metrics.fallbacks > 0;
     c.goal += r.metrics.reached_goal;
     if (std::isfinite(r.metrics.min_clearance_m)) c.clearance.push_back(r.metrics.min_clearance_m);
+    if (const std::optional<double>& t = r.metrics.min_time_to_collision_s) {
+      ++c.ttc;
+      c.min_ttc = std::min(c.min_ttc.value_or(*t), *t);
+    }
   }
   std::vector<RobustnessRow> rows;
   for (const Perturbation& p : order) {
@@ -34,7 +40,8 @@ std::vector<RobustnessRow> ComputeRobustness(const std::vector<ReportRun>& runs)
       const Counts& c = it->second;
       rows.push_back({p, planner, RateWithCi(c.collided, c.n), RateWithCi(c.at_fault, c.n),
                       RateWithCi(c.emergency, c.n), RateWithCi(c.fallback, c.n),
-                      RateWithCi(c.goal, c.n), MeanWithCi(c.clearance)});
+                      RateWithCi(c.goal, c.n), MeanWithCi(c.clearance), c.min_ttc,
+                      RateWithCi(c.ttc, c.n)});
     }
   }
   return rows;

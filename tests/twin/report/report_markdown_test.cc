@@ -81,7 +81,9 @@ std::vector<RobustnessRow> Robustness() {
            RateWithCi(0, 2),
            RateWithCi(2, 2),
            RateWithCi(1, 2),
-           MeanWithCi({0.25, 0.45})}};
+           MeanWithCi({0.25, 0.45}),
+           0.8,
+           RateWithCi(1, 2)}};
 }
 
 bool Has(const std::string& md, const std::string& line) {
@@ -139,8 +141,9 @@ TEST(ReportMarkdown, RobustnessRowsDescribeTheirPerturbation) {
                   "| truth 0.5 s sooner | most_likely | 2 | 1/2 = 50.0 % [9.5, 90.5 %] | "
                   "1/2 = 50.0 % [9.5, 90.5 %] | 0/2 = 0.0 % [0.0, 65.8 %] | 2/2 = 100.0 % [34.2, "
                   "100.0 %] | 1/2 = 50.0 % "
-                  "[9.5, 90.5 %] | 0.35 [-0.92, 1.62] |\n"));
+                  "[9.5, 90.5 %] | 0.35 [-0.92, 1.62] | 0.80 | 1/2 = 50.0 % [9.5, 90.5 %] |\n"));
   EXPECT_TRUE(Has(md, "| collisions | at-fault collisions | emergency stops |"));
+  EXPECT_TRUE(Has(md, "| min clearance (m) | min TTC (s) | runs with a TTC |"));
 }
 
 TEST(ReportMarkdown, PlotsOnlyWhenDrawn) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct Spec {
   bool goal = true;
   double clearance = 0.5;
   bool at_fault = false;
+  std::optional<double> ttc = std::nullopt;
 };
 
 ReportRun Make(const Spec& s) {
@@ -39,6 +41,7 @@ ReportRun Make(const Spec& s) {
   r.metrics.fallbacks = s.fallbacks;
   r.metrics.reached_goal = s.goal;
   r.metrics.min_clearance_m = s.clearance;
+  r.metrics.min_time_to_collision_s = s.ttc;
   return r;
 }
 
@@ -48,10 +51,10 @@ const Perturbation kNoise2{PerturbationKind::kNoise, 2.0};
 
 std::vector<ReportRun> Runs() {
   return {
-      Make({PlannerKind::kMulti, kNone, false, 0, 1, true, 0.2}),
+      Make({PlannerKind::kMulti, kNone, false, 0, 1, true, 0.2, false, 1.5}),
       Make({PlannerKind::kConservative, kNoise3, false, 0, 0, true, 0.6}),
       Make({PlannerKind::kConservative, kNone, false, 0, 0, true, kNoAgent}),
-      Make({PlannerKind::kMulti, kNone, false, 0, 0, false, 0.4}),
+      Make({PlannerKind::kMulti, kNone, false, 0, 0, false, 0.4, false, 0.7}),
       Make({PlannerKind::kMostLikely, kNone, true, 2, 0, false, 0.0, true}),
       Make({PlannerKind::kConservative, kNone, false, 0, 0, true, kNoAgent}),
       Make({PlannerKind::kMulti, kNoise3, true, 1, 3, true, 0.0, false}),  // not its fault
@@ -86,6 +89,8 @@ TEST(Robustness, CountsAndClearanceOfEachRow) {
   EXPECT_EQ(multi.min_clearance_m.n, 2U);
   EXPECT_DOUBLE_EQ(multi.min_clearance_m.mean, 0.3);
   EXPECT_NEAR(multi.min_clearance_m.lo, 0.3 - 12.7062 * 0.1, 1e-9);  // t(1) · s / √2, s = 0.1√2
+  EXPECT_EQ(multi.min_ttc_s, 0.7);  // the lower of its two runs' minima
+  EXPECT_EQ(multi.with_ttc.count, 2U);
 
   const RobustnessRow& most_likely = rows[1];
   EXPECT_EQ(most_likely.collisions.count, 1U);
@@ -98,6 +103,8 @@ TEST(Robustness, CountsAndClearanceOfEachRow) {
   const RobustnessRow& conservative = rows[2];  // no agent: no clearance to average
   EXPECT_EQ(conservative.collisions.n, 2U);
   EXPECT_EQ(conservative.min_clearance_m.n, 0U);
+  EXPECT_FALSE(conservative.min_ttc_s.has_value());  // no run came within the horizon
+  EXPECT_EQ(conservative.with_ttc.count, 0U);
 
   const RobustnessRow& noisy = rows[3];  // noise × 3, multi: run 6 only
   EXPECT_EQ(noisy.collisions.n, 1U);
