@@ -69,6 +69,7 @@ planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
   c.weights = sc.ego.weights;
   c.planner = opt.planner;
   c.planner_options.solver = opt.solver;
+  c.prediction = sc.prediction;
   c.prediction.observation_noise = sc.observation_noise.position;
   c.tracking.wheelbase = car.calibration.wheelbase;
   c.tracking.max_steering = car.calibration.max_steering_angle;

@@ -13,6 +13,7 @@
 #include "twin/io/number_format.h"
 #include "twin/io/safe_name.h"
 #include "twin/io/yaml_fields.h"
+#include "twin/scenario/prediction_settings.h"
 #include "twin/scenario/scenario_limits.h"
 
 namespace ddp::twin {
@@ -490,7 +491,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
   const Field root = Field::Parse(text, file_label);
   if (!root.IsMap()) root.Fail("expected a mapping of keys to values at the top level");
   root.CheckKeys({"name", "description", "scene", "duration", "ego", "agents", "expectations",
-                  "observation_noise", "seed", "localisation"});
+                  "observation_noise", "seed", "localisation", "prediction"});
   std::string name = SafeName(root.Get("name"));
   std::string description;
   if (auto d = root.Find("description")) description = d->String();
@@ -546,6 +547,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file_label,
               seed,
               std::move(expectations),
               std::filesystem::path()};
+  sc.prediction = ParsePrediction(root.Find("prediction"));
   return sc;
 }
 

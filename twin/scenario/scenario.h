@@ -17,6 +17,7 @@
 #include "planner/geometry/agent_motion.h"
 #include "planner/geometry/path.h"
 #include "planner/geometry/speed_profile.h"
+#include "planner/predict/prediction.h"
 #include "twin/world/agent_body.h"
 #include "twin/scenario/localisation_settings.h"
 
@@ -135,6 +136,9 @@ struct Scenario {
   std::optional<std::uint64_t> seed;  ///< for observation noise
   std::vector<Expectation> expectations;
   std::filesystem::path source;  ///< the file it came from ("" if parsed from text)
+  /// The stack's prediction parameters: the defaults, or the `prediction` block's
+  /// (twin/scenario/prediction_settings.h); observation_noise is the scenario's own.
+  planner::PredictionParams prediction = {};
 
   /// The truth as agent → future name.
   std::map<std::string, std::string> TruthMap() const;
