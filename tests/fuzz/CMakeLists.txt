@@ -61,12 +61,13 @@ ddplan_add_fuzz_target(problem_planner_fuzz
   LIBS ddplan_planner_fuzz)
 
 # bytes → twin::ParseScenario, with only the parser's part of the twin (no MuJoCo): the scenario
-# parser, the whole io stage it stands on (globbed: a new io helper of the parser's cannot be
-# left out of this list, as number_format and safe_name once were) and the agents' body kinds
+# stage and the io stage it stands on (both globbed: a new helper of the parser's cannot be
+# left out of this list, as number_format, safe_name and prediction_settings once were) and the
+# agents' body kinds
 find_package(yaml-cpp REQUIRED)
-file(GLOB ddplan_fuzz_twin_io_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/twin/io/*.cc)
+file(GLOB ddplan_fuzz_twin_io_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/twin/io/*.cc
+  ${PROJECT_SOURCE_DIR}/twin/scenario/*.cc)
 ddplan_add_fuzz_target(scenario_parser_fuzz SOURCES scenario_parser_fuzz.cc
-  ${PROJECT_SOURCE_DIR}/twin/scenario/scenario.cc
   ${ddplan_fuzz_twin_io_sources}
   ${PROJECT_SOURCE_DIR}/twin/world/agent_body.cc
   LIBS ddplan_planner_fuzz yaml-cpp)
