@@ -19,7 +19,9 @@ namespace {
 using nlohmann::json;
 
 std::string At(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
+  // an empty key is shown as "" so that a field path is never empty (a message names it)
+  const std::string shown = key.empty() ? std::string("\"\"") : key;
+  return path.empty() ? shown : path + "." + shown;
 }
 std::string At(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
 

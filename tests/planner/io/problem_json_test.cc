@@ -254,6 +254,8 @@ TEST(ProblemJsonTest, AKeyGivenTwiceIsRefusedWithItsPath) {
   // the second future's second obstacle: a band given its samples twice
   text.replace(text.find("{\"samples\""), 1, R"({"samples":[],)");
   EXPECT_EQ(FieldOfText(text), "futures[1].obstacles[1].samples: key given twice");
+  // an empty key is named too (the fuzzer found a message with no field: {"":{"":0,"":1}})
+  EXPECT_EQ(FieldOfText(R"({"":{"":0,"":1}})"), R"(""."": key given twice)");
   // keys in different objects, and inside strings, are no repeat
   p = Minimal();
   p["futures"][0]["name"] = R"({"dt": 1, "dt": 2})";
