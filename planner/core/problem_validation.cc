@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "planner/core/escape_control.h"
 #include "planner/core/input_limits.h"
 
 namespace ddp::planner {
@@ -69,10 +70,12 @@ void ValidateObstacle(const StObstacle& o, const std::string& path) {
 
 }  // namespace
 
+// Field and reason as a message shows them (control characters escaped: a JSON key or name may
+// hold "\n", and a message is one line), so every way a field path is built is covered.
 ValidationError::ValidationError(std::string field, std::string reason)
-    : InputError(field + ": " + reason),
-      field_(std::move(field)),
-      reason_(std::move(reason)) {}
+    : InputError(EscapeControl(field) + ": " + EscapeControl(reason)),
+      field_(EscapeControl(field)),
+      reason_(EscapeControl(reason)) {}
 
 ValidationError ValidationError::Within(const std::string& prefix) const {
   return ValidationError(prefix.empty() ? field_ : prefix + "." + field_, reason_);

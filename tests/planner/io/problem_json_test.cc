@@ -256,6 +256,11 @@ TEST(ProblemJsonTest, AKeyGivenTwiceIsRefusedWithItsPath) {
   EXPECT_EQ(FieldOfText(text), "futures[1].obstacles[1].samples: key given twice");
   // an empty key is named too (the fuzzer found a message with no field: {"":{"":0,"":1}})
   EXPECT_EQ(FieldOfText(R"({"":{"":0,"":1}})"), R"(""."": key given twice)");
+  // and a key holding a control character is escaped: a message stays one line (fuzzer)
+  text = m;
+  text.replace(text.find("\"a_min\""), 7, R"("a_mi\n")");
+  EXPECT_EQ(FieldOfText(text).find('\n'), std::string::npos) << FieldOfText(text);
+  EXPECT_EQ(FieldOfText(text).rfind(R"(limits.a_mi\n: unknown key)", 0), 0U) << FieldOfText(text);
   // keys in different objects, and inside strings, are no repeat
   p = Minimal();
   p["futures"][0]["name"] = R"({"dt": 1, "dt": 2})";
