@@ -72,7 +72,7 @@ void ValidateObstacle(const StObstacle& o, const std::string& path) {
 
 // Field and reason as a message shows them (control characters escaped: a JSON key or name may
 // hold "\n", and a message is one line), so every way a field path is built is covered.
-ValidationError::ValidationError(std::string field, std::string reason)
+ValidationError::ValidationError(const std::string& field, const std::string& reason)
     : InputError(EscapeControl(field) + ": " + EscapeControl(reason)),
       field_(EscapeControl(field)),
       reason_(EscapeControl(reason)) {}

@@ -21,7 +21,7 @@ namespace ddp::planner {
 /// status 2 of `plan` and `twin`).
 class ValidationError : public InputError {
  public:
-  ValidationError(std::string field, std::string reason);
+  ValidationError(const std::string& field, const std::string& reason);
   const std::string& field() const { return field_; }
   const std::string& reason() const { return reason_; }
   /// The same error with `prefix` put in front of the field ("limits" + "v_max").
