@@ -10,6 +10,7 @@
 //   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
 //               [--noise L,..] [--shift S,..] [--speed K,..] [--latency S,..] [--margin M]
 //               [--no-plots]
+//   twin generate FAMILY.yaml --count N [--seed S] --out DIR
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or another
 // failure during the run; 2 bad input or usage (one line naming the file and field, the
 // option, or the --bridge that cannot be opened or does not answer), found before the run;
@@ -57,6 +58,7 @@
 #include "twin/render/mp4_encoder.h"
 #include "twin/report/command_exit.h"
 #include "twin/report/report_command.h"
+#include "twin/scenario/generate_command.h"
 #include "twin/scenario/scenario.h"
 #include "twin/scenario/scenario_limits.h"
 #include "twin/scenario/truth_text.h"
@@ -502,6 +504,17 @@ CLI::App* AddReportCommand(CLI::App& app, twin::ReportRequest& r, std::string& s
 }
 
 // The exit status and one line for the exception being handled (call only inside a catch).
+// twin generate (twin/scenario/generate_command.h): the options as typed, validated there
+CLI::App* AddGenerateCommand(CLI::App& app, twin::GenerateRequest& g) {
+  CLI::App* generate =
+      app.add_subcommand("generate", "writes concrete scenarios drawn from a scenario family");
+  generate->add_option("FAMILY", g.family, "scenario family YAML file")->required();
+  generate->add_option("--count", g.count, "how many variants (1-10000)");
+  generate->add_option("--seed", g.seed, "seed of the draws (default 0)");
+  generate->add_option("--out", g.out, "a new or empty directory for the variants");
+  return generate;
+}
+
 int ReportCurrentException() {
   const planner::ExitReport report = twin::ReportCommandException();
   return Report(report.message, report.status);
@@ -523,6 +536,8 @@ int Main(int argc, char** argv) {
   AddSweepCommand(app, sweep_args, solver);
   twin::ReportRequest report_req;
   const CLI::App* report = AddReportCommand(app, report_req, solver);
+  twin::GenerateRequest generate_req;
+  const CLI::App* generate = AddGenerateCommand(app, generate_req);
   for (int i = 0; i < argc; ++i) {
     report_req.command_line += (i ? " " : "") + std::string(i ? argv[i] : "twin");
   }
@@ -547,6 +562,7 @@ int Main(int argc, char** argv) {
     // "Outputs and signals"); `run` brakes and writes its outputs, the others clean up
     const twin::StopSignals stop_signals;
     if (*run) return Run(run_args, solver, stop_signals);
+    if (*generate) return twin::RunGenerate(generate_req, std::cout);
     if (*report) {
       report_req.solver = solver;
       return twin::RunReport(report_req, std::cout, std::cerr);
