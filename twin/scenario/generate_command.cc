@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <system_error>
 #include <vector>
@@ -26,47 +27,11 @@ std::uint64_t Whole(const std::string& option, const std::string& text, std::int
                     std::int64_t hi) {
   const std::optional<std::int64_t> v = planner::ParsePlainInteger(text);  // plain decimal
   if (!v || *v < lo || *v > hi) {
-    Bad(option, text, "must be a whole number from " + std::to_string(lo) + " to " +
-                          std::to_string(hi));
+    Bad(option, text,
+        "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
   }
   return static_cast<std::uint64_t>(*v);
 }
-
-// --out: a new directory in an existing folder, or an empty one, so the variants never mix
-// with (or replace) other scenarios. Made once everything is generated; removed again if
-// still empty when the command does not finish.
-class NewOutFolder final {
- public:
-  static void Check(const std::string& out) {
-    if (out.empty()) throw InputError("--out: required; a new or empty directory");
-    const fs::path dir(out);
-    std::error_code ec;
-    if (fs::exists(dir, ec)) {
-      if (!fs::is_directory(dir, ec)) Bad("--out", out, "exists and is not a directory");
-      if (!fs::is_empty(dir, ec)) Bad("--out", out, "is not empty");
-    } else if (!fs::is_directory(fs::absolute(dir).parent_path(), ec)) {
-      Bad("--out", out, "its parent directory does not exist");
-    }
-  }
-  explicit NewOutFolder(const std::string& out) : dir_(out) {
-    std::error_code ec;
-    if (fs::is_directory(dir_, ec)) return;
-    if (!fs::create_directory(dir_, ec) || ec) Bad("--out", out, "cannot create it");
-    made_ = true;
-  }
-  ~NewOutFolder() {
-    std::error_code ec;
-    if (made_ && !kept_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
-  }
-  NewOutFolder(const NewOutFolder&) = delete;
-  NewOutFolder& operator=(const NewOutFolder&) = delete;
-  void Keep() { kept_ = true; }
-
- private:
-  fs::path dir_;
-  bool made_ = false;
-  bool kept_ = false;
-};
 
 }  // namespace
 
@@ -75,10 +40,17 @@ int RunGenerate(const GenerateRequest& req, std::ostream& out) {
   const auto count = static_cast<std::size_t>(
       Whole("--count", req.count, 1, static_cast<std::int64_t>(kMaxFamilyVariants)));
   const std::uint64_t seed = Whole("--seed", req.seed, 0, INT64_MAX);
-  NewOutFolder::Check(req.out);
+  if (req.out.empty()) throw InputError("--out: required; a new or empty directory");
+  // a new or an empty folder, so the variants never mix with (or replace) other scenarios;
+  // its kind and parent are checked by AddDirectory below
+  std::error_code ec;
+  if (fs::is_directory(req.out, ec) && !fs::is_empty(req.out, ec)) {
+    Bad("--out", req.out, "is not empty");
+  }
   const fs::path dir(req.out);
   OutputFiles outputs;
-  outputs.Container("--out", dir);
+  // the whole folder all or nothing: filled as a staging folder beside it, renamed onto it
+  outputs.AddDirectory("--out", dir);
   outputs.AddInput("the family file", req.family);
   const ScenarioFamily family = ScenarioFamily::Load(req.family, ModelsDir());
 
@@ -86,17 +58,18 @@ int RunGenerate(const GenerateRequest& req, std::ostream& out) {
   std::vector<FamilyVariant> variants;
   variants.reserve(count);
   for (std::size_t i = 0; i < count; ++i) variants.push_back(family.Variant(seed, i, count));
-  std::optional<NewOutFolder> made;
-  made.emplace(req.out);
-  std::vector<fs::path> files;
-  for (const FamilyVariant& v : variants) {
-    files.push_back(PathInside(dir, v.name + ".yaml"));  // a safe name: one entry of DIR
-    outputs.Add("--out (" + v.name + ".yaml)", files.back());
-  }
   outputs.Begin();
-  for (const FamilyVariant& v : variants) outputs.Stream("--out (" + v.name + ".yaml)") << v.text;
+  const fs::path staging = outputs.TemporaryOf("--out");
+  for (const FamilyVariant& v : variants) {
+    const fs::path file = PathInside(staging, v.name + ".yaml");  // a safe name: one entry
+    std::ofstream stream(file, std::ios::binary);
+    stream << v.text;
+    stream.close();
+    if (!stream) {
+      throw OutputWriteError("--out: cannot write " + (dir / file.filename()).string());
+    }
+  }
   outputs.Commit();
-  made->Keep();
   out << "wrote " << count << " variant(s) of " << family.name() << " to " << dir.string()
       << " (seed " << seed << ")\n";
   return 0;

@@ -5,8 +5,9 @@
 /// scenario family (twin/scenario/scenario_family.h) as DIR/NAME-0000.yaml ..., each named
 /// like its file. Deterministic in (the family file's content, S). Every input is checked and
 /// every variant generated and validated before anything is made; DIR must be new (its parent
-/// existing) or an empty directory, and holds no input; the files are written all or nothing
-/// (twin/io/output_files), DIR removed again if it was made and nothing was written.
+/// existing) or an empty directory, and holds no input. DIR is written all or nothing
+/// (twin/io/output_files' AddDirectory): filled as a staging folder beside it and renamed onto
+/// it once every file is complete.
 
 #include <ostream>
 #include <string>

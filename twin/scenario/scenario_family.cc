@@ -53,8 +53,8 @@ std::optional<std::vector<FieldStep>> ParsePathText(const std::string& text, std
   size_t i = 0;
   while (i < text.size()) {
     size_t j = i;
-    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) != 0 ||
-                               text[j] == '_')) {
+    while (j < text.size() &&
+           (std::isalnum(static_cast<unsigned char>(text[j])) != 0 || text[j] == '_')) {
       ++j;
     }
     if (j == i) {
@@ -103,9 +103,8 @@ std::string StepText(const FieldStep& s, bool first) {
 
 // Every field the steps name in `node` ([*] expanded), each with its concrete steps; fails
 // `f` with what is missing.
-void Expand(const Field& f, const YAML::Node& node, const std::vector<FieldStep>& steps,
-            size_t at, std::vector<FieldStep>& prefix, std::string& path,
-            std::vector<FamilyField>& out) {
+void Expand(const Field& f, const YAML::Node& node, const std::vector<FieldStep>& steps, size_t at,
+            std::vector<FieldStep>& prefix, std::string& path, std::vector<FamilyField>& out) {
   if (at == steps.size()) {
     if (!node.IsScalar()) {
       f.Fail("'" + path + "' is " + (node.IsSequence() ? "a list" : "a mapping") +
@@ -175,10 +174,9 @@ FamilyMode ParseMode(const Field& f) {
 void ResolvePrior(const Field& fields, const YAML::Node& base, FamilyParameter& p) {
   const FamilyField& only = p.fields.front();
   const auto& s = only.steps;
-  const bool shape = p.fields.size() == 1 && s.size() == 5 &&
-                     std::get_if<std::string>(&s[0]) && std::get<std::string>(s[0]) == "agents" &&
-                     std::get_if<std::string>(&s[2]) && std::get<std::string>(s[2]) == "futures" &&
-                     std::get_if<std::string>(&s[4]) &&
+  const bool shape = p.fields.size() == 1 && s.size() == 5 && std::get_if<std::string>(&s[0]) &&
+                     std::get<std::string>(s[0]) == "agents" && std::get_if<std::string>(&s[2]) &&
+                     std::get<std::string>(s[2]) == "futures" && std::get_if<std::string>(&s[4]) &&
                      std::get<std::string>(s[4]) == "probability";
   if (!shape) {
     fields.Fail("a prior names one future's probability, agents[I].futures[J].probability");
@@ -347,8 +345,8 @@ ScenarioFamily ScenarioFamily::Parse(const std::string& text, const std::string&
       try {
         ParseScenario(variant, file_label, models_dir);
       } catch (const InputError& err) {
-        const Field at = p.choices.empty() ? item.Get(e == 0 ? "min" : "max")
-                                           : item.Get("choices").At(e);
+        const Field at =
+            p.choices.empty() ? item.Get(e == 0 ? "min" : "max") : item.Get("choices").At(e);
         at.Fail(written[i] + " makes no valid scenario: " + WithoutLabel(err.what(), file_label));
       }
     }

@@ -10,6 +10,8 @@
 /// alone keeps the scenario valid (within twin/scenario/scenario_limits.h); each variant is
 /// then validated again as a whole. Errors name the file and the field path.
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -18,8 +20,6 @@
 #include <utility>
 #include <variant>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace ddp::twin {
 
@@ -51,7 +51,7 @@ struct FamilyParameter {
   std::vector<FamilyField> fields;  ///< every field its paths name ([*] expanded)
   double min = 0.0;
   double max = 0.0;
-  std::optional<double> step;  ///< values min + k·step ≤ max, each as likely
+  std::optional<double> step;   ///< values min + k·step ≤ max, each as likely
   std::vector<double> choices;  ///< or one of these, each as likely (then min, max unused)
   /// Digits after the point its values are written with (those of its bounds, step or
   /// choices as written); none: the drawn double in full (shortest text that reads back).
@@ -99,8 +99,8 @@ class ScenarioFamily final {
 
   YAML::Node base_;  // the file's root without the family block
   std::string name_;
-  std::string label_;     // the file in messages
-  std::string source_;    // the file's name only, for the variants' header
+  std::string label_;   // the file in messages
+  std::string source_;  // the file's name only, for the variants' header
   std::filesystem::path models_dir_;
   std::vector<FamilyParameter> parameters_;
 };

@@ -122,7 +122,7 @@ TEST(ScenarioFamily, EveryVariantIsAValidScenarioWithinItsRanges) {
     EXPECT_NEAR(std::remainder(ego_x - 0.9, 0.1), 0.0, 1e-9);
     EXPECT_LE(std::abs(ego_x - 0.9), 0.2 + 1e-9);
     EXPECT_TRUE(s.ego.speed == 1.2 || s.ego.speed == 1.35 || s.ego.speed == 1.5) << s.ego.speed;
-    EXPECT_THAT(v.text, HasSubstr("ego_speed=" ));
+    EXPECT_THAT(v.text, HasSubstr("ego_speed="));
   }
 }
 
@@ -133,49 +133,76 @@ TEST(ScenarioFamily, OffsetsAndStepsAreWrittenInTheirOwnDigits) {
   EXPECT_THAT(v.text, ::testing::Not(HasSubstr("family:")));  // the variant is a scenario
 }
 
-TEST(ScenarioFamily, BadRangesNameTheirField) {
-  EXPECT_THAT(ErrorOf("max: 3.5", "max: 2.0"),
-              HasSubstr("fam.yaml: family.parameters[0].max: must be >= min (2.5), got 2"));
-  EXPECT_THAT(ErrorOf("max: 3.5", "max: .inf"),
-              HasSubstr("family.parameters[0].max: expected a finite number"));
-  EXPECT_THAT(ErrorOf("min: 2.5", "min: .nan"),
-              HasSubstr("family.parameters[0].min: expected a finite number"));
-  // a bound outside the scenario limits: the scenario's own message for the field
-  EXPECT_THAT(ErrorOf("max: 1.2", "max: 20"),
-              HasSubstr("family.parameters[1].max: ped_speed=20 makes no valid scenario: "
-                        "agents[0].futures[0].speed: must lie in [0, 15] m/s (scenario limit)"));
-  EXPECT_THAT(ErrorOf("choices: [1.2, 1.35, 1.5]", "choices: [1.2, 11]"),
-              HasSubstr("family.parameters[4].choices[1]: ego_speed=11.0 makes no valid "
-                        "scenario: ego.speed: must lie in [0, 10] m/s"));
-  EXPECT_THAT(ErrorOf("max: 0.4", "max: 1.5"),
-              HasSubstr("family.parameters[3].max: a probability must lie in [0, 1]"));
-  EXPECT_THAT(ErrorOf("step: 0.1", "step: 0"), HasSubstr("family.parameters[2].step: must be > 0"));
+// One bad family: kParameters with `from` replaced by `to`, and what the message must say.
+struct BadFamily {
+  const char* label;
+  const char* from;
+  const char* to;
+  const char* message;
+};
+
+class ScenarioFamilyBadTest : public ::testing::TestWithParam<BadFamily> {};
+
+TEST_P(ScenarioFamilyBadTest, IsRefusedNamingTheField) {
+  const BadFamily& c = GetParam();
+  EXPECT_THAT(ErrorOf(c.from, c.to), HasSubstr(c.message));
 }
 
-TEST(ScenarioFamily, PathsThatNameNoNumberAreRefused) {
-  EXPECT_THAT(ErrorOf("[ego.speed]", "[ego.sped]"),
-              HasSubstr("family.parameters[4].fields[0]: names no field of the scenario: 'ego' "
-                        "has no 'sped'"));
-  EXPECT_THAT(ErrorOf("agents[0].futures[*].speed", "agents[0].futures[2].speed"),
-              HasSubstr("'agents[0].futures' has 2 elements, no [2]"));
-  EXPECT_THAT(ErrorOf("[ego.speed]", "[ego.path]"), HasSubstr("is a list, not a number"));
-  EXPECT_THAT(ErrorOf("[ego.speed]", "[\"agents[0].name\"]"), HasSubstr("'ped', not a number"));
-  EXPECT_THAT(ErrorOf("[ego.speed]", "[\"ego..speed\"]"), HasSubstr("is no field path"));
-  EXPECT_THAT(ErrorOf("[ego.speed]", "[\"ego.path[x]\"]"), HasSubstr("neither an index nor [*]"));
-  EXPECT_THAT(ErrorOf("agents[0].futures[1].probability", "ego.speed"),
-              HasSubstr("a prior names one future's probability"));
-}
+std::string Label(const ::testing::TestParamInfo<BadFamily>& info) { return info.param.label; }
 
-TEST(ScenarioFamily, TheBlockIsStrict) {
-  EXPECT_THAT(ErrorOf("step: 0.05", "stepp: 0.05"),
-              HasSubstr("family.parameters[0].stepp: unknown key 'stepp' (did you mean 'step'?)"));
-  EXPECT_THAT(ErrorOf("mode: offset", "mode: add"),
-              HasSubstr("family.parameters[2].mode: must be set, offset or prior"));
-  EXPECT_THAT(ErrorOf("name: ego_speed", "name: ped_start"), HasSubstr("is named twice"));
-  EXPECT_THAT(ErrorOf("[ego.speed]", "[\"agents[0].futures[0].path[0][0]\"]"),
-              HasSubstr("is parameter 'ped_start''s too"));
-  EXPECT_THAT(ErrorOf("choices: [1.2, 1.35, 1.5]", "choices: [1.2]\n      min: 1.0"),
-              HasSubstr("not both"));
+// min > max, non-finite, outside the scenario limits (the scenario's own message), a prior
+// outside [0, 1], a step of 0
+INSTANTIATE_TEST_SUITE_P(
+    Ranges, ScenarioFamilyBadTest,
+    ::testing::Values(
+        BadFamily{"MinAboveMax", "max: 3.5", "max: 2.0",
+                  "fam.yaml: family.parameters[0].max: must be >= min (2.5), got 2"},
+        BadFamily{"Infinite", "max: 3.5", "max: .inf", "parameters[0].max: expected a finite"},
+        BadFamily{"NaN", "min: 2.5", "min: .nan", "parameters[0].min: expected a finite number"},
+        BadFamily{"AboveTheLimit", "max: 1.2", "max: 20",
+                  "family.parameters[1].max: ped_speed=20 makes no valid scenario: "
+                  "agents[0].futures[0].speed: must lie in [0, 15] m/s (scenario limit)"},
+        BadFamily{"AChoiceAboveTheLimit", "choices: [1.2, 1.35, 1.5]", "choices: [1.2, 11]",
+                  "family.parameters[4].choices[1]: ego_speed=11.0 makes no valid "
+                  "scenario: ego.speed: must lie in [0, 10] m/s"},
+        BadFamily{"PriorAboveOne", "max: 0.4", "max: 1.5",
+                  "family.parameters[3].max: a probability must lie in [0, 1]"},
+        BadFamily{"StepZero", "step: 0.1", "step: 0", "family.parameters[2].step: must be > 0"}),
+    Label);
+
+// paths that name no field, or no number
+INSTANTIATE_TEST_SUITE_P(
+    Paths, ScenarioFamilyBadTest,
+    ::testing::Values(
+        BadFamily{"NoSuchKey", "[ego.speed]", "[ego.sped]",
+                  "family.parameters[4].fields[0]: names no field of the scenario: 'ego' has "
+                  "no 'sped'"},
+        BadFamily{"IndexOutOfRange", "agents[0].futures[*].speed", "agents[0].futures[2].speed",
+                  "'agents[0].futures' has 2 elements, no [2]"},
+        BadFamily{"AList", "[ego.speed]", "[ego.path]", "is a list, not a number"},
+        BadFamily{"Text", "[ego.speed]", "[\"agents[0].name\"]", "'ped', not a number"},
+        BadFamily{"EmptyKey", "[ego.speed]", "[\"ego..speed\"]", "is no field path"},
+        BadFamily{"BadIndex", "[ego.speed]", "[\"ego.path[x]\"]", "neither an index nor [*]"},
+        BadFamily{"PriorOfNoProbability", "agents[0].futures[1].probability", "ego.speed",
+                  "a prior names one future's probability"}),
+    Label);
+
+// the block's own keys
+INSTANTIATE_TEST_SUITE_P(
+    Keys, ScenarioFamilyBadTest,
+    ::testing::Values(
+        BadFamily{"Misspelt", "step: 0.05", "stepp: 0.05",
+                  "family.parameters[0].stepp: unknown key 'stepp' (did you mean 'step'?)"},
+        BadFamily{"Mode", "mode: offset", "mode: add",
+                  "family.parameters[2].mode: must be set, offset or prior"},
+        BadFamily{"NameTwice", "name: ego_speed", "name: ped_start", "is named twice"},
+        BadFamily{"FieldTwice", "[ego.speed]", "[\"agents[0].futures[0].path[0][0]\"]",
+                  "is parameter 'ped_start''s too"},
+        BadFamily{"ChoicesAndRange", "choices: [1.2, 1.35, 1.5]", "choices: [1.2]\n      min: 1.0",
+                  "not both"}),
+    Label);
+
+TEST(ScenarioFamily, AScenarioWithoutTheBlockIsNoFamily) {
   try {
     ScenarioFamily::Parse(testing::CrossingScenarioYaml("fam", "4.0", "crosses"), "fam.yaml",
                           ModelsDir());
@@ -205,7 +232,8 @@ TEST(ScenarioFamily, AVariantThatBreaksTheScenarioNamesItsValues) {
     } catch (const InputError& e) {
       failed = true;
       EXPECT_THAT(e.what(), HasSubstr("fam.yaml: variant " + std::to_string(i) + " (a="));
-      EXPECT_THAT(e.what(), HasSubstr("is no valid scenario: ego.goal: lies beyond the end of ego.path"));
+      EXPECT_THAT(e.what(),
+                  HasSubstr("is no valid scenario: ego.goal: lies beyond the end of ego.path"));
     }
   }
   EXPECT_TRUE(failed) << "some of 20 variants draw a=5.0, b=9.0";

@@ -18,8 +18,12 @@ TEST(VariantRandom, SplitMix64MatchesTheReferenceOutput) {
 TEST(VariantRandom, EachCoordinateChangesTheBits) {
   const std::uint64_t base = VariantBits(1, 2, 3);
   EXPECT_EQ(VariantBits(1, 2, 3), base);
-  std::set<std::uint64_t> seen = {base, VariantBits(2, 2, 3), VariantBits(1, 3, 3),
-                                  VariantBits(1, 2, 4), VariantBits(2, 1, 3), VariantBits(3, 2, 1)};
+  std::set<std::uint64_t> seen = {base,
+                                  VariantBits(2, 2, 3),
+                                  VariantBits(1, 3, 3),
+                                  VariantBits(1, 2, 4),
+                                  VariantBits(2, 1, 3),
+                                  VariantBits(3, 2, 1)};
   EXPECT_EQ(seen.size(), 6u);
 }
 
