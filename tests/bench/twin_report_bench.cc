@@ -4,7 +4,8 @@
 // report/in_process) and as the process pool runs them (a fork per run, the result sent back
 // as JSON, report/pool/jobs:J). runs_per_cpu_s counts the CPU time of the process and of
 // every child it reaped (getrusage), so it is runs per second per core whatever the machine's
-// other load; runs_per_s is wall time. pool/empty_job is the pool's cost alone: a fork, a
+// other load; runs_per_s is wall time; faults_per_run the minor page faults a run costs.
+// pool/empty_job is the pool's cost alone: a fork, a
 // pipe and a reap per job that only returns a result-sized string.
 //   build/bin/twin_bench --benchmark_filter='report/|pool/'
 
@@ -27,14 +28,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// CPU seconds (user + system) of this process and its reaped children.
-double CpuSeconds() {
-  double total = 0.0;
+// CPU seconds (user + system) and page faults served without I/O (a page first touched, a
+// copy-on-write page) of this process and its reaped children.
+struct Usage {
+  double cpu_s = 0.0;
+  double minor_faults = 0.0;
+};
+
+Usage UsageNow() {
+  Usage total;
   for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
     rusage u{};
     getrusage(who, &u);
-    total += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-             1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    total.cpu_s += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+                   1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    total.minor_faults += static_cast<double>(u.ru_minflt);
   }
   return total;
 }
@@ -57,18 +65,21 @@ const std::vector<ReportCase>& ShippedCases() {
 // Times `body` (which makes `runs` runs) per iteration, with the counters of the file comment.
 template <typename Body>
 void Measure(benchmark::State& state, size_t runs, const Body& body) {
-  double cpu = 0.0, wall = 0.0;
+  double cpu = 0.0, faults = 0.0, wall = 0.0;
   size_t made = 0;
   for (auto _ : state) {
-    const double cpu0 = CpuSeconds();
+    const Usage before = UsageNow();
     const auto wall0 = std::chrono::steady_clock::now();
     body();
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    cpu += CpuSeconds() - cpu0;
+    const Usage after = UsageNow();
+    cpu += after.cpu_s - before.cpu_s;
+    faults += after.minor_faults - before.minor_faults;
     made += runs;
   }
   state.counters["runs"] = static_cast<double>(made);
   state.counters["runs_per_cpu_s"] = static_cast<double>(made) / cpu;
+  state.counters["faults_per_run"] = faults / static_cast<double>(made);
   state.counters["runs_per_s"] = static_cast<double>(made) / wall;
 }
 
@@ -107,9 +118,34 @@ BENCHMARK(BM_ReportPool)
     ->Iterations(1)
     ->UseRealTime();
 
+// The cheap cut of the fork's cost, measured but not what the report does: a fork per worker
+// rather than per run, each worker running every J-th case in its process (as --jobs 1 runs
+// them all in one) and sending its results back together.
+void BM_ReportForkPerWorker(benchmark::State& state) {
+  const std::vector<ReportCase>& cases = ShippedCases();
+  const fs::path models = ModelsDir();
+  const auto jobs = static_cast<size_t>(state.range(0));
+  Measure(state, cases.size(), [&] {
+    benchmark::DoNotOptimize(RunJobs(jobs, static_cast<int>(jobs), [&](size_t worker) {
+      std::string results;
+      for (size_t i = worker; i < cases.size(); i += jobs) {
+        results += ToJson(RunReportCase(cases[i], models, "")).dump() + "\n";
+      }
+      return results;
+    }));
+  });
+}
+BENCHMARK(BM_ReportForkPerWorker)
+    ->Name("report/fork_per_worker")
+    ->ArgName("jobs")
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
 void BM_PoolEmptyJob(benchmark::State& state) {
   ShippedCases();  // the parent holds what a report's parent holds when it forks
-  const std::string result(static_cast<size_t>(state.range(0)), 'x');
+  std::string result(static_cast<size_t>(state.range(0)), 'x');  // copied into each job
   constexpr size_t kJobs = 64;
   Measure(state, kJobs,
           [&] { benchmark::DoNotOptimize(RunJobs(kJobs, 2, [&](size_t) { return result; })); });
