@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -303,7 +304,8 @@ ScenarioFamily ScenarioFamily::Parse(const std::string& text, const std::string&
   family.base_.remove("family");
   family.name_ = base.name;
   family.label_ = file_label;
-  family.source_ = std::filesystem::path(file_label).filename().string();
+  // one line whatever the file is called: it heads each variant as a comment
+  family.source_ = EscapeControl(std::filesystem::path(file_label).filename().string());
   family.models_dir_ = models_dir;
 
   // each field is one parameter's: two writing it would make one's range meaningless
