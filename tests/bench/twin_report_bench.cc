@@ -83,6 +83,14 @@ void Measure(benchmark::State& state, size_t runs, const Body& body) {
   state.counters["runs_per_s"] = static_cast<double>(made) / wall;
 }
 
+// The report benchmarks' settings: one pass over the 30 runs (a few seconds), timed by the
+// wall clock (the pool's work is in its children); `jobs` the pool's --jobs, where it has one.
+void OnePass(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+}
+
+void WithJobs(benchmark::internal::Benchmark* b) { OnePass(b->ArgName("jobs")->Arg(2)); }
+
 void BM_ReportInProcess(benchmark::State& state) {
   const std::vector<ReportCase>& cases = ShippedCases();
   const fs::path models = ModelsDir();
@@ -90,11 +98,7 @@ void BM_ReportInProcess(benchmark::State& state) {
     for (const ReportCase& c : cases) benchmark::DoNotOptimize(RunReportCase(c, models, ""));
   });
 }
-BENCHMARK(BM_ReportInProcess)
-    ->Name("report/in_process")
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1)
-    ->UseRealTime();
+BENCHMARK(BM_ReportInProcess)->Name("report/in_process")->Apply(OnePass);
 
 void BM_ReportPool(benchmark::State& state) {
   const std::vector<ReportCase>& cases = ShippedCases();
@@ -110,13 +114,7 @@ void BM_ReportPool(benchmark::State& state) {
   });
   state.counters["json_bytes_per_run"] = bytes / state.counters["runs"];
 }
-BENCHMARK(BM_ReportPool)
-    ->Name("report/pool")
-    ->ArgName("jobs")
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1)
-    ->UseRealTime();
+BENCHMARK(BM_ReportPool)->Name("report/pool")->Apply(WithJobs);
 
 // The cheap cut of the fork's cost, measured but not what the report does: a fork per worker
 // rather than per run, each worker running every J-th case in its process (as --jobs 1 runs
@@ -135,13 +133,7 @@ void BM_ReportForkPerWorker(benchmark::State& state) {
     }));
   });
 }
-BENCHMARK(BM_ReportForkPerWorker)
-    ->Name("report/fork_per_worker")
-    ->ArgName("jobs")
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1)
-    ->UseRealTime();
+BENCHMARK(BM_ReportForkPerWorker)->Name("report/fork_per_worker")->Apply(WithJobs);
 
 void BM_PoolEmptyJob(benchmark::State& state) {
   ShippedCases();  // the parent holds what a report's parent holds when it forks
