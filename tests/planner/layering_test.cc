@@ -30,8 +30,8 @@ const std::map<std::string, int> kStage = {{"core", 0},    {"geometry", 1}, {"pr
 
 // stage order inside twin/ (README "Layout")
 const std::map<std::string, int> kTwinStage = {
-    {"io", 0},      {"world", 1}, {"scenario", 2}, {"car", 3},     {"sense", 4}, {"episode", 5},
-    {"render", 6},  {"clip", 7},  {"sweep", 8},    {"report", 9},  {"cli", 10}};
+    {"io", 0},      {"world", 1},  {"scenario", 2}, {"car", 3},   {"calibrate", 4}, {"sense", 5},
+    {"episode", 6}, {"render", 7}, {"clip", 8},     {"sweep", 9}, {"report", 10},   {"cli", 11}};
 
 // stage order inside bridge/ (README "Layout")
 const std::map<std::string, int> kBridgeStage = {

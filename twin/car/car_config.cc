@@ -52,7 +52,10 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   const Field cal = root.Get("calibration");
   cal.CheckOnlyKeys({"speed_to_erpm_gain", "speed_to_erpm_offset", "steering_angle_to_servo_gain",
                      "steering_angle_to_servo_offset", "servo_min", "servo_max", "erpm_limit",
-                     "wheelbase", "max_steering_angle", "actuation_latency_s"});
+                     "wheelbase", "max_steering_angle", "actuation_latency_s",
+                     "actuation_latency_spread_s", "speed_loop_time_constant_s",
+                     "speed_loop_time_constant_spread_s", "speed_loop_overshoot",
+                     "speed_loop_overshoot_spread"});
   CarCalibration& k = c.calibration;
   k.speed_to_erpm_gain = MagnitudeInRange(cal.Get("speed_to_erpm_gain"), lim::kMinErpmGain,
                                           lim::kMaxErpmGain, "ERPM per m/s");
@@ -84,6 +87,19 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   // beyond half a second a 10 Hz planner's commands would act five cycles late: a car that
   // slow needs its controller fixed, not compensated
   c.actuation_latency_s = InRange(cal.Get("actuation_latency_s"), 0.0, 0.5, "s");
+  // the stand's other measurements (`twin calibrate`): optional, each within its range
+  const auto optional_in = [&cal](const char* key, double hi, const char* unit) {
+    const std::optional<Field> f = cal.Find(key);
+    return f ? std::optional<double>(InRange(*f, 0.0, hi, unit)) : std::nullopt;
+  };
+  c.actuation_latency_spread_s = optional_in("actuation_latency_spread_s", 0.5, "s");
+  c.speed_loop_time_constant_s =
+      optional_in("speed_loop_time_constant_s", lim::kMaxSpeedLoopTimeConstant, "s");
+  c.speed_loop_time_constant_spread_s =
+      optional_in("speed_loop_time_constant_spread_s", lim::kMaxSpeedLoopTimeConstant, "s");
+  c.speed_loop_overshoot = optional_in("speed_loop_overshoot", lim::kMaxSpeedLoopOvershoot, "");
+  c.speed_loop_overshoot_spread =
+      optional_in("speed_loop_overshoot_spread", lim::kMaxSpeedLoopOvershoot, "");
 
   const Field hw = root.Get("hardware");
   hw.CheckOnlyKeys({"motor_pole_pairs", "gear_ratio", "wheel_radius", "erpm_limit", "motor_kv",

@@ -49,6 +49,12 @@ inline constexpr double kMaxSteeringRate = 50.0;
 /// |rear_axle_to_centre| (0.1651).
 inline constexpr double kMinFootprint = 0.05;
 inline constexpr double kMaxFootprint = 2.0;
+/// s: calibration.speed_loop_time_constant_s and every spread of the stand's measurements
+/// (`twin calibrate`; 0.05 s): a speed loop slower than this is not one a planner can track.
+inline constexpr double kMaxSpeedLoopTimeConstant = 2.0;
+/// calibration.speed_loop_overshoot and its spread, a fraction of the step (0): past it the
+/// loop rings rather than settles.
+inline constexpr double kMaxSpeedLoopOvershoot = 2.0;
 /// The hardware's top speed (m/s; 5.04): erpm_limit through the motor, gear and wheel. The
 /// planner's own v_max range ends at 30 m/s (planner/core/problem_validation.h).
 inline constexpr double kMaxTopSpeed = 30.0;
@@ -96,6 +102,13 @@ struct CarConfig {
   /// calibration.actuation_latency_s: command to motion (s, in [0, 0.5]), measured on the
   /// stand (models/README.md). The stack plans for it; the twin's VESC emulates it by default.
   double actuation_latency_s = 0.0;
+  /// What the stand measured besides the latency (`twin calibrate` writes them; optional,
+  /// documented in models/README.md). No run reads them: they describe the car.
+  std::optional<double> actuation_latency_spread_s;         ///< s, over the repeated steps
+  std::optional<double> speed_loop_time_constant_s;         ///< s, the speed loop's first-order lag
+  std::optional<double> speed_loop_time_constant_spread_s;  ///< s
+  std::optional<double> speed_loop_overshoot;               ///< fraction of the step past the level
+  std::optional<double> speed_loop_overshoot_spread;        ///< fraction
   CarHardware hardware;
   CarGeometry geometry;
 };

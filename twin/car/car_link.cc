@@ -33,9 +33,11 @@ std::string BridgeSpec::ToString() const {
 }
 
 CarLink::CarLink(const BridgeSpec& spec, const CarConfig& car, World& world,
-                 bridge::VescLink::Clock clock, const VescEmulatorOptions& emulator)
+                 bridge::VescLink::Clock clock, const VescEmulatorOptions& emulator,
+                 std::optional<double> poll_period)
     : spec_(spec), world_(world), clock_(std::move(clock)) {
   bridge::VescLinkOptions lo;
+  if (poll_period) lo.poll_period = *poll_period;
   lo.erpm_at_rest = car.calibration.speed_to_erpm_offset;
   // odometry replies beyond what this car can do are rejected (bridge/link/vesc_link.h)
   bridge::BoundRepliesFor(car.calibration, lo);

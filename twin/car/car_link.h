@@ -54,9 +54,11 @@ class CarLink final {
   /// Opens the transports and the link; `clock` is the link's time (sim time in lock-step,
   /// a steady clock with --realtime). For memory and pty the emulator drives `world`, as its
   /// controller (World::SetController) until the link goes. Throws BridgeSetupError,
-  /// std::invalid_argument for a bad calibration.
+  /// std::invalid_argument for a bad calibration. `poll_period` (s): the GET_VALUES poll's
+  /// period, unset the link's 50 Hz (`twin calibrate` polls faster to time a step).
   CarLink(const BridgeSpec& spec, const CarConfig& car, World& world, bridge::VescLink::Clock clock,
-          const VescEmulatorOptions& emulator = {});
+          const VescEmulatorOptions& emulator = {},
+          std::optional<double> poll_period = std::nullopt);
   ~CarLink();
   CarLink(const CarLink&) = delete;
   CarLink& operator=(const CarLink&) = delete;
@@ -78,7 +80,11 @@ class CarLink final {
 
   /// Ends the drive now (a stop signal): the link goes down with `reason`, as a lost link
   /// does, so a ready controller gets SET_CURRENT_BRAKE; later Ticks throw LinkLostError.
-  void Stop(const std::string& reason) { link_->Stop(reason); }
+  /// The emulator reads the brake at the next physics step (over a pty, waiting for it).
+  void Stop(const std::string& reason) {
+    link_->Stop(reason);
+    sent_ = true;
+  }
 
   bridge::VescLink& link() { return *link_; }
   VescEmulator* emulator() { return emulator_.get(); }

@@ -10,6 +10,9 @@
 //   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
 //               [--noise L,..] [--shift S,..] [--speed K,..] [--latency S,..] [--margin M]
 //               [--no-plots]
+//   twin calibrate --bridge serial:DEVICE|pty [--out FILE] [--yes] [--steps V,..] [--repeats N]
+//                  [--hold S] [--max-speed V] [--poll-hz F] [--vesc-latency S]
+//                  [--vesc-firmware X.YY]
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or another
 // failure during the run; 2 bad input or usage (one line naming the file and field, the
 // option, or the --bridge that cannot be opened or does not answer), found before the run;
@@ -42,6 +45,7 @@
 #include "planner/io/cli_numbers.h"
 #include "planner/io/exit_status.h"
 #include "planner/qp/qp_registry.h"
+#include "twin/calibrate/calibrate_command.h"
 #include "twin/car/car_config.h"
 #include "twin/clip/clip_session.h"
 #include "twin/episode/collision_geometry.h"
@@ -501,6 +505,23 @@ CLI::App* AddReportCommand(CLI::App& app, twin::ReportRequest& r, std::string& s
   return report;
 }
 
+CLI::App* AddCalibrateCommand(CLI::App& app, twin::CalibrateRequest& c) {
+  CLI::App* cal = app.add_subcommand(
+      "calibrate", "measure the car's latency and speed loop on a stand (README, Calibrating)");
+  // --bridge is required; RunCalibrateCommand says so in one line naming it
+  cal->add_option("--bridge", c.bridge, "serial:DEVICE (the car on a stand) | pty (the emulator)");
+  cal->add_option("--out", c.out, "write the calibration block to FILE (default: print it)");
+  cal->add_flag("--yes", c.yes, "the wheels are off the ground: do not ask");
+  cal->add_option("--steps", c.steps, "speed levels in m/s, held in turn (0.5,0.75)");
+  cal->add_option("--repeats", c.repeats, "times through the levels, 1-50 (4)");
+  cal->add_option("--hold", c.hold, "seconds each level is held, [1, 10] (1)");
+  cal->add_option("--max-speed", c.max_speed, "m/s no level may exceed, at most 2 (1)");
+  cal->add_option("--poll-hz", c.poll_hz, "GET_VALUES polls per second, [20, 1000] (100)");
+  cal->add_option("--vesc-latency", c.vesc_latency, "emulated VESC's latency, s (car's)");
+  cal->add_option("--vesc-firmware", c.vesc_firmware, "emulated VESC's release (car.yaml's)");
+  return cal;
+}
+
 // The exit status and one line for the exception being handled (call only inside a catch).
 int ReportCurrentException() {
   const planner::ExitReport report = twin::ReportCommandException();
@@ -523,6 +544,8 @@ int Main(int argc, char** argv) {
   AddSweepCommand(app, sweep_args, solver);
   twin::ReportRequest report_req;
   const CLI::App* report = AddReportCommand(app, report_req, solver);
+  twin::CalibrateRequest calibrate_req;
+  const CLI::App* calibrate = AddCalibrateCommand(app, calibrate_req);
   for (int i = 0; i < argc; ++i) {
     report_req.command_line += (i ? " " : "") + std::string(i ? argv[i] : "twin");
   }
@@ -547,6 +570,12 @@ int Main(int argc, char** argv) {
     // "Outputs and signals"); `run` brakes and writes its outputs, the others clean up
     const twin::StopSignals stop_signals;
     if (*run) return Run(run_args, solver, stop_signals);
+    if (*calibrate) {
+      const twin::CalibrateOutcome c = twin::RunCalibrateCommand(
+          calibrate_req, [&stop_signals] { return stop_signals.StopReason(); }, std::cout,
+          std::cerr);
+      return c.stopped ? planner::kExitSignalBase + stop_signals.received() : c.status;
+    }
     if (*report) {
       report_req.solver = solver;
       return twin::RunReport(report_req, std::cout, std::cerr);

@@ -267,5 +267,51 @@ TEST_F(CarConfigTest, FirmwareIsASupportedReleaseOrTheDefault) {
   EXPECT_FALSE(ParseVescRelease("7.01").has_value());
 }
 
+// The stand's other measurements (`twin calibrate`): optional (the shipped file has none),
+// each read when given and bounded like every other field.
+TEST_F(CarConfigTest, StandMeasurementsAreOptionalAndBounded) {
+  const CarConfig shipped = Shipped();
+  EXPECT_FALSE(shipped.actuation_latency_spread_s.has_value());
+  EXPECT_FALSE(shipped.speed_loop_time_constant_s.has_value());
+  EXPECT_FALSE(shipped.speed_loop_overshoot.has_value());
+  const fs::path dir = fs::path(::testing::TempDir()) / "ddplan_car_config_stand";
+  fs::create_directories(dir);
+  std::ifstream in(ModelsDir() / "car.yaml");
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string line = "  actuation_latency_s: 0.1";
+  const size_t at = good.find(line);
+  ASSERT_NE(at, std::string::npos);
+  auto load_with = [&](const std::string& extra) {
+    std::string text = good;
+    text.insert(good.find('\n', at) + 1, extra);
+    const fs::path file = dir / "car.yaml";
+    std::ofstream(file) << text;
+    return LoadCarConfig(file);
+  };
+  const CarConfig c = load_with(
+      "  actuation_latency_spread_s: 0.004\n  speed_loop_time_constant_s: 0.05\n"
+      "  speed_loop_time_constant_spread_s: 0.002\n  speed_loop_overshoot: 0.1\n"
+      "  speed_loop_overshoot_spread: 0.01\n");
+  EXPECT_EQ(c.actuation_latency_spread_s, 0.004);
+  EXPECT_EQ(c.speed_loop_time_constant_s, 0.05);
+  EXPECT_EQ(c.speed_loop_time_constant_spread_s, 0.002);
+  EXPECT_EQ(c.speed_loop_overshoot, 0.1);
+  EXPECT_EQ(c.speed_loop_overshoot_spread, 0.01);
+  EXPECT_DOUBLE_EQ(c.actuation_latency_s, 0.1);  // the latency itself as before
+  for (const auto& [bad, why] : std::vector<std::pair<std::string, std::string>>{
+           {"  speed_loop_time_constant_s: -0.01\n",
+            "calibration.speed_loop_time_constant_s: must be in [0, 2] s"},
+           {"  speed_loop_overshoot: 3\n", "calibration.speed_loop_overshoot: must be in [0, 2]"},
+           {"  actuation_latency_spread_s: .inf\n",
+            "calibration.actuation_latency_spread_s: expected a finite number"}}) {
+    try {
+      load_with(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("car.yaml: " + why)) << bad;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ddp::twin
