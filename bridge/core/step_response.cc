@@ -22,8 +22,8 @@ double Model(double dt, double theta, double tau, double v0, double gain) {
 
 double SquaredError(const SpeedStep& step, double theta, double tau, double v0, double gain) {
   double sse = 0.0;
-  for (const SpeedSample& s : step.samples) {
-    const double e = s.speed - Model(s.t - step.t_step, theta, tau, v0, gain);
+  for (const Odometry& s : step.samples) {
+    const double e = s.speed - Model(s.stamp - step.t_step, theta, tau, v0, gain);
     sse += e * e;
   }
   return sse;
@@ -51,19 +51,19 @@ Spread SpreadOf(std::span<const StepResponse> responses, double StepResponse::*f
 }  // namespace
 
 std::optional<StepResponse> FitStepResponse(const SpeedStep& step) {
-  const std::vector<SpeedSample>& samples = step.samples;
+  const std::vector<Odometry>& samples = step.samples;
   if (samples.size() < kMinSamples) return std::nullopt;
   for (std::size_t i = 1; i < samples.size(); ++i) {
-    if (!(samples[i].t > samples[i - 1].t)) return std::nullopt;
+    if (!(samples[i].stamp > samples[i - 1].stamp)) return std::nullopt;
   }
-  const double span = samples.back().t - step.t_step;
+  const double span = samples.back().stamp - step.t_step;
   if (!(span > 0.0)) return std::nullopt;
   // the new level: the hold's last quarter, where the response has settled
-  const double settled_from = samples.back().t - span / 4.0;
+  const double settled_from = samples.back().stamp - span / 4.0;
   double sum = 0.0;
   int n = 0;
-  for (const SpeedSample& s : samples) {
-    if (s.t >= settled_from) {
+  for (const Odometry& s : samples) {
+    if (s.stamp >= settled_from) {
       sum += s.speed;
       ++n;
     }
@@ -110,7 +110,7 @@ std::optional<StepResponse> FitStepResponse(const SpeedStep& step) {
                              static_cast<double>(samples.size()));
   // overshoot: the farthest sample past the new level, in the step's direction
   double past = 0.0;
-  for (const SpeedSample& s : samples) {
+  for (const Odometry& s : samples) {
     past = std::max(past, (s.speed - r.final_speed) / gain);
   }
   r.overshoot = past;

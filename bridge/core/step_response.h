@@ -12,21 +12,18 @@
 #include <span>
 #include <vector>
 
-namespace ddp::bridge {
+#include "bridge/core/drive_command.h"
 
-/// One wheel speed sample: its time (s, the link's clock) and speed (m/s).
-struct SpeedSample {
-  double t = 0.0;
-  double speed = 0.0;
-};
+namespace ddp::bridge {
 
 /// A step in the commanded speed and what the car did after it.
 struct SpeedStep {
   double t_step = 0.0;  ///< s, when the new command went out
   /// The speed held before the step (m/s): the mean of the last samples of the hold before.
   double initial = 0.0;
-  /// Samples from t_step to the end of the hold at the new command, in time order.
-  std::vector<SpeedSample> samples;
+  /// The wheel odometry from t_step to the end of the hold at the new command, in time order
+  /// (its stamp and speed: GET_VALUES ERPM through the calibration).
+  std::vector<Odometry> samples;
 };
 
 /// The first-order-plus-dead-time model of one step, v(t) = v0 for t < t_step + θ and

@@ -42,18 +42,18 @@ std::vector<Segment> Segments(const CalibrationPlan& plan, double* end) {
 }
 
 // The samples in [from, to) of the link's clock.
-std::vector<bridge::SpeedSample> Window(const std::vector<bridge::SpeedSample>& samples,
-                                        double from, double to) {
-  std::vector<bridge::SpeedSample> out;
-  for (const bridge::SpeedSample& s : samples) {
-    if (s.t >= from && s.t < to) out.push_back(s);
+std::vector<bridge::Odometry> Window(const std::vector<bridge::Odometry>& samples, double from,
+                                     double to) {
+  std::vector<bridge::Odometry> out;
+  for (const bridge::Odometry& s : samples) {
+    if (s.stamp >= from && s.stamp < to) out.push_back(s);
   }
   return out;
 }
 
-double MeanSpeed(const std::vector<bridge::SpeedSample>& samples) {
+double MeanSpeed(const std::vector<bridge::Odometry>& samples) {
   double sum = 0.0;
-  for (const bridge::SpeedSample& s : samples) sum += s.speed;
+  for (const bridge::Odometry& s : samples) sum += s.speed;
   return samples.empty() ? 0.0 : sum / static_cast<double>(samples.size());
 }
 
@@ -96,7 +96,7 @@ CalibrationResult RunCalibration(const CarConfig& car, const std::filesystem::pa
   double end = 0.0;
   const std::vector<Segment> segments = Segments(plan, &end);
   std::vector<double> sent_at(segments.size(), -1.0);  // when each segment's command went out
-  std::vector<bridge::SpeedSample> samples;
+  std::vector<bridge::Odometry> samples;
   const double t0 = clock();
   const Clock::time_point wall0 = Clock::now();
   // the brake, then the emulator reads it (the physics steps) before anyone looks
@@ -125,7 +125,7 @@ CalibrationResult RunCalibration(const CarConfig& car, const std::filesystem::pa
       if (sent_at[seg] < 0.0) sent_at[seg] = now;
       try {
         link.Tick([&](const std::optional<bridge::Odometry>& odometry) {
-          if (odometry) samples.push_back({odometry->stamp, odometry->speed});
+          if (odometry) samples.push_back(*odometry);
           return bridge::DriveCommand{segments[seg].speed, 0.0};
         });
       } catch (const bridge::LinkLostError& e) {

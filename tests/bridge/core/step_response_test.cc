@@ -27,7 +27,7 @@ SpeedStep Synthetic(double v0, double v1, double theta, double tau, double perio
       v += ring * (v1 - v0) * std::exp(-dt / (3.0 * tau)) * std::sin(dt / tau);
     }
     v += ripple * std::sin(t * 377.0);
-    s.samples.push_back({t, v});
+    s.samples.push_back({.stamp = t, .speed = v});
   }
   return s;
 }
@@ -60,7 +60,7 @@ TEST(StepResponseTest, DownStepsAndSlowPollsAreFittedToo) {
 TEST(StepResponseTest, MeasuresTheOvershootOfARingingLoop) {
   const SpeedStep step = Synthetic(0.5, 1.0, 0.05, 0.05, 0.005, 1.0, 1.0);
   double peak = 0.0;
-  for (const SpeedSample& s : step.samples) peak = std::max(peak, s.speed);
+  for (const Odometry& s : step.samples) peak = std::max(peak, s.speed);
   const auto ringing = FitStepResponse(step);
   ASSERT_TRUE(ringing.has_value());
   EXPECT_GT(ringing->overshoot, 0.3);
@@ -82,7 +82,7 @@ TEST(StepResponseTest, RefusesWhatCannotBeFitted) {
   // no step: the wheels did not follow the command
   EXPECT_FALSE(FitStepResponse(Synthetic(0.5, 0.505, 0.08, 0.05, 0.01, 1.0)).has_value());
   SpeedStep backwards = Synthetic(0.5, 0.75, 0.08, 0.05, 0.01, 1.0);
-  backwards.samples[3].t = backwards.samples[2].t;  // times must increase
+  backwards.samples[3].stamp = backwards.samples[2].stamp;  // times must increase
   EXPECT_FALSE(FitStepResponse(backwards).has_value());
 }
 

@@ -2,26 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <chrono>
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <optional>
-#include <span>
 #include <stdexcept>
 #include <string>
-#include <thread>
-#include <variant>
 #include <vector>
 
 #include "bridge/core/step_response.h"
-#include "bridge/transport/pty_transport.h"
-#include "bridge/vesc/vesc_commands.h"
-#include "bridge/vesc/vesc_decoder.h"
 #include "bridge/vesc/vesc_firmware_model.h"
 #include "bridge/vesc/vesc_fw_version.h"
 #include "tests/twin/mujoco_test_fixture.h"
+#include "tests/twin/silent_vesc.h"
 
 namespace ddp::twin {
 namespace {
@@ -129,50 +120,17 @@ TEST_F(CalibrationRunTest, TheControllersKillSwitchEndsTheDrive) {
 // answers for 1.5 s and then goes silent. The drive ends within the link's deadline and the
 // controller received SET_CURRENT_BRAKE after the silence began.
 TEST_F(CalibrationRunTest, ALostLinkOnASerialDeviceBrakes) {
-  bridge::PtyTransport far_end;
-  std::atomic<bool> done{false};
-  std::atomic<double> silent_at{-1.0}, brake_at{-1.0};
-  const auto t0 = std::chrono::steady_clock::now();
-  auto seconds = [t0] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  std::thread vesc([&] {
-    bridge::VescFirmwareModel model(far_end);
-    bridge::VescValues v;
-    v.erpm = 2307;  // 0.5 m/s
-    v.input_voltage = 11.1;
-    model.SetValues(v);
-    bridge::VescDecoder decoder;
-    std::vector<std::uint8_t> bytes;
-    while (!done && seconds() < 10.0) {
-      far_end.WaitReadable(0.005);
-      if (seconds() < 1.5) {
-        model.Service(seconds());
-        continue;
-      }
-      if (silent_at < 0) silent_at = seconds();
-      bytes.clear();
-      far_end.Read(bytes);
-      decoder.Feed(bytes, seconds(), [&](std::span<const std::uint8_t> p) {
-        const auto c = bridge::DecodeCommand(p);
-        if (c && std::holds_alternative<bridge::VescSetCurrentBrake>(*c) && brake_at < 0) {
-          brake_at = seconds();
-        }
-      });
-    }
-  });
+  testing::SilentVesc vesc(1.5, 2307);  // 0.5 m/s
   CalibrationOptions o;
-  o.bridge = BridgeSpec::Parse("serial:" + far_end.slave_path());
+  o.bridge = BridgeSpec::Parse(vesc.bridge());
   const CalibrationResult r = RunCalibration(car_, Models(), o);
-  const double ended = seconds();
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  done = true;
-  vesc.join();
+  const double ended = vesc.Seconds();
+  vesc.Stop();
   ASSERT_TRUE(r.ended_early.has_value());
   EXPECT_EQ(r.controller_stop, bridge::ControllerStop::kNone);
-  ASSERT_GT(silent_at.load(), 0.0);
-  EXPECT_LT(ended - silent_at.load(), 1.0) << *r.ended_early;
-  EXPECT_GE(brake_at.load(), silent_at.load()) << "no SET_CURRENT_BRAKE after the silence";
+  ASSERT_GT(vesc.silent_at(), 0.0);
+  EXPECT_LT(ended - vesc.silent_at(), 1.0) << *r.ended_early;
+  EXPECT_GE(vesc.brake_at(), vesc.silent_at()) << "no SET_CURRENT_BRAKE after the silence";
   EXPECT_TRUE(r.steps.empty());  // it went silent during the launch
 }
 

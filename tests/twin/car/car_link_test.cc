@@ -2,29 +2,23 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "bridge/core/drive_command.h"
-#include "bridge/vesc/vesc_commands.h"
-#include "bridge/vesc/vesc_decoder.h"
 #include "bridge/vesc/vesc_firmware_model.h"
 #include "bridge/vesc/vesc_fw_version.h"
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/mujoco_test_fixture.h"
+#include "tests/twin/silent_vesc.h"
 #include "twin/episode/episode.h"
 #include "twin/scenario/scenario.h"
 
 namespace ddp::twin {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 TEST(BridgeSpec, ParsesTheThreeKinds) {
   EXPECT_EQ(BridgeSpec::Parse("memory").kind, BridgeSpec::Kind::kMemory);
@@ -195,52 +189,21 @@ TEST_F(CarLinkTest, StopBrakesTheCarAndEndsTheTicks) {
 // pty: the run ends with link_lost within a second of the last reply, and the car was told
 // to brake after the silence began.
 TEST_F(CarLinkTest, ALostLinkBrakesAndEndsTheRunWithinASecond) {
-  bridge::PtyTransport far_end;
-  std::atomic<bool> stop{false};
-  std::atomic<double> silent_at{-1.0}, brake_at{-1.0};
-  const auto t0 = Clock::now();
-  auto seconds = [t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  std::thread vesc([&] {
-    bridge::VescFirmwareModel model(far_end);
-    bridge::VescValues v;
-    v.erpm = 4614;  // rolling at 1 m/s
-    v.input_voltage = 11.1;
-    model.SetValues(v);
-    bridge::VescDecoder decoder;
-    std::vector<std::uint8_t> bytes;
-    while (!stop && seconds() < 10.0) {
-      far_end.WaitReadable(0.005);
-      if (seconds() < 0.5) {
-        model.Service(seconds());
-        continue;
-      }
-      if (silent_at < 0) silent_at = seconds();
-      bytes.clear();
-      far_end.Read(bytes);
-      decoder.Feed(bytes, seconds(), [&](std::span<const std::uint8_t> p) {
-        const auto c = bridge::DecodeCommand(p);
-        if (c && std::holds_alternative<bridge::VescSetCurrentBrake>(*c) && brake_at < 0) {
-          brake_at = seconds();
-        }
-      });
-    }
-  });
+  testing::SilentVesc vesc(0.5, 4614);  // rolling at 1 m/s
   Scenario sc = ParseScenario(testing::CrossingScenarioYaml("lost", "4.0", "walks_on"), "lost.yaml",
                               Models());
   EpisodeOptions opt;
   opt.realtime = true;
-  opt.bridge = BridgeSpec::Parse("serial:" + far_end.slave_path());
+  opt.bridge = BridgeSpec::Parse(vesc.bridge());
   const RunMetrics m = RunEpisode(sc, Models(), opt);
-  const double ended = seconds();
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  stop = true;
-  vesc.join();
+  const double ended = vesc.Seconds();
+  vesc.Stop();
   ASSERT_TRUE(m.link_lost.has_value());
-  EXPECT_EQ(m.bridge, "serial:" + far_end.slave_path());
-  ASSERT_GT(silent_at.load(), 0.0);
-  EXPECT_LT(ended - silent_at.load(), 1.0) << *m.link_lost;
-  EXPECT_GE(brake_at.load(), silent_at.load()) << "no SET_CURRENT_BRAKE after the silence";
-  EXPECT_LT(brake_at.load() - silent_at.load(), 1.0);
+  EXPECT_EQ(m.bridge, vesc.bridge());
+  ASSERT_GT(vesc.silent_at(), 0.0);
+  EXPECT_LT(ended - vesc.silent_at(), 1.0) << *m.link_lost;
+  EXPECT_GE(vesc.brake_at(), vesc.silent_at()) << "no SET_CURRENT_BRAKE after the silence";
+  EXPECT_LT(vesc.brake_at() - vesc.silent_at(), 1.0);
   EXPECT_GT(m.progress_m, 0.1);  // the car's own (odometry) progress while the link held
 }
 
