@@ -25,7 +25,8 @@ namespace ddp::twin::testing {
 
 class SilentVesc {
  public:
-  /// Answers for `answer_for` s (of its own clock, from now), reporting `erpm`, then reads and
+  /// Answers for `answer_for` s from the first bytes the link sends (so a slow start-up of the
+  /// run under load does not eat into the time it answers), reporting `erpm`, then reads and
   /// decodes only, for at most 10 s.
   SilentVesc(double answer_for, std::int32_t erpm)
       : t0_(std::chrono::steady_clock::now()),
@@ -59,9 +60,10 @@ class SilentVesc {
     model.SetValues(v);
     bridge::VescDecoder decoder;
     std::vector<std::uint8_t> bytes;
+    double first_bytes = -1.0;
     while (!done_ && Seconds() < 10.0) {
-      far_end_.WaitReadable(0.005);
-      if (Seconds() < answer_for) {
+      if (far_end_.WaitReadable(0.005) && first_bytes < 0) first_bytes = Seconds();
+      if (first_bytes < 0 || Seconds() < first_bytes + answer_for) {
         model.Service(Seconds());
         continue;
       }
