@@ -30,8 +30,8 @@ const std::map<std::string, int> kStage = {{"core", 0},    {"geometry", 1}, {"pr
 
 // stage order inside twin/ (README "Layout")
 const std::map<std::string, int> kTwinStage = {
-    {"io", 0},      {"world", 1}, {"scenario", 2}, {"car", 3},     {"sense", 4}, {"episode", 5},
-    {"render", 6},  {"clip", 7},  {"sweep", 8},    {"report", 9},  {"cli", 10}};
+    {"io", 0},      {"world", 1},  {"scenario", 2}, {"car", 3},   {"calibrate", 4}, {"sense", 5},
+    {"episode", 6}, {"render", 7}, {"clip", 8},     {"sweep", 9}, {"report", 10},   {"cli", 11}};
 
 // stage order inside bridge/ (README "Layout")
 const std::map<std::string, int> kBridgeStage = {
@@ -141,8 +141,8 @@ TEST(Layering, BridgeIncludesRunDownTheStages) {
 }
 
 TEST(Layering, StageOfKnowsFoldersFromFiles) {
-  EXPECT_EQ(StageOf("episode/episode.h", kTwinStage), 5);
-  EXPECT_EQ(StageOf("cli/twin_main.cc", kTwinStage), 10);
+  EXPECT_EQ(StageOf("episode/episode.h", kTwinStage), 6);
+  EXPECT_EQ(StageOf("cli/twin_main.cc", kTwinStage), 11);
   EXPECT_EQ(StageOf("episode.h", kTwinStage), -1);  // a file at the layer's top is in no stage
   EXPECT_EQ(StageOf("misc/x.h", kTwinStage), -1);
   EXPECT_EQ(StageOf("qp/qp_solver.h"), 4);
