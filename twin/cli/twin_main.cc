@@ -9,7 +9,9 @@
 //              [--margin M] [--vesc-firmware X.YY]
 //   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
 //               [--noise L,..] [--shift S,..] [--speed K,..] [--latency S,..] [--margin M]
-//               [--no-plots]
+//               [--no-plots] [--manifest]
+//   twin report merge --out DIR SHARD_DIR... [--allow-missing]
+//   twin sweep merge --json FILE SHARD.json... [--allow-missing]
 // Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or another
 // failure during the run; 2 bad input or usage (one line naming the file and field, the
 // option, or the --bridge that cannot be opened or does not answer), found before the run;
@@ -57,6 +59,7 @@
 #include "twin/render/mp4_encoder.h"
 #include "twin/report/command_exit.h"
 #include "twin/report/report_command.h"
+#include "twin/report/report_merge.h"
 #include "twin/scenario/scenario.h"
 #include "twin/scenario/scenario_limits.h"
 #include "twin/scenario/truth_text.h"
@@ -498,6 +501,7 @@ CLI::App* AddReportCommand(CLI::App& app, twin::ReportRequest& r, std::string& s
   report->add_option("--latency", r.latency, "VESC actuation latencies in s (0.1)");
   report->add_option("--margin", r.margin, "safety margin (m) around every agent");
   report->add_flag("--no-plots", r.no_plots, "write report.md without plots");
+  report->add_flag("--manifest", r.manifest, "print the runs with their ids; run nothing");
   return report;
 }
 
@@ -507,7 +511,43 @@ int ReportCurrentException() {
   return Report(report.message, report.status);
 }
 
+// `twin report merge` and `twin sweep merge` (twin/report/report_merge.h,
+// twin/sweep/sweep_merge.h): their own parser, since `report` and `sweep` require scenarios
+int Merge(const std::string& command, int argc, char** argv) {
+  CLI::App app{"twin " + command + " merge: merge the shards of one manifest"};
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "twin: " + twin::EscapeControl(e.what()) + "\n";
+  });
+  std::string out;
+  std::vector<std::string> shards;
+  bool allow_missing = false;
+  const bool report = command == "report";
+  app.add_option(report ? "--out" : "--json", out,
+                 report ? "directory for the merged report" : "the merged sweep's JSON file");
+  app.add_option(report ? "SHARD_DIR" : "SHARD_JSON", shards, "the shards' outputs")->required();
+  app.add_flag("--allow-missing", allow_missing, "write a partial result when runs are missing");
+  try {
+    app.parse(argc - 2, argv + 2);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  try {
+    const twin::StopSignals stop_signals;
+    if (report) return twin::RunReportMerge({out, shards, allow_missing}, std::cout, std::cerr);
+    throw twin::InputError("sweep merge: not built yet");
+  } catch (...) {
+    return ReportCurrentException();
+  }
+}
+
 int Main(int argc, char** argv) {
+  if (argc >= 3 && std::string(argv[2]) == "merge" &&
+      (std::string(argv[1]) == "report" || std::string(argv[1]) == "sweep")) {
+    return Merge(argv[1], argc, argv);
+  }
   CLI::App app{
       "The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
   app.require_subcommand(1);
@@ -525,6 +565,7 @@ int Main(int argc, char** argv) {
   const CLI::App* report = AddReportCommand(app, report_req, solver);
   for (int i = 0; i < argc; ++i) {
     report_req.command_line += (i ? " " : "") + std::string(i ? argv[i] : "twin");
+    report_req.argv.emplace_back(i ? argv[i] : "twin");
   }
 
   try {

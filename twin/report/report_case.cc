@@ -110,7 +110,7 @@ std::vector<ReportCase> EnumerateReport(const std::vector<Scenario>& scenarios, 
           const Scenario& sc = sweep[j].scenario;
           const std::uint64_t seed = sc.seed.value_or(0) + static_cast<std::uint64_t>(k);
           const bool trace = p.kind == PerturbationKind::kNone && k == 0;
-          cases.push_back({sc, sweep[j].planner, k, seed, p, trace, group});
+          cases.push_back({sc, sweep[j].planner, k, seed, p, trace, group, {}});
         }
       }
     }
@@ -174,6 +174,7 @@ CaseResult RunReportCase(const ReportCase& c, const std::filesystem::path& model
   run.metrics = RunEpisode(sc, models_dir, opt);
   run.seed_index = c.seed_index;
   run.seed = c.seed;
+  run.id = c.id;
   run.perturbation = c.perturbation;
   std::tie(run.truth_probability, run.likely_truth) = TruthProbability(c.scenario);
   run.a_min = sc.ego.limits.a_min;

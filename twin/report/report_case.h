@@ -30,6 +30,7 @@ struct ReportCase {
   Perturbation perturbation;
   bool trace = false;  ///< record the speed trace and the ST snapshot (for the plots)
   size_t group = 0;    ///< index of its (scenario, truth, seed, perturbation) group
+  std::string id;      ///< its run id (twin/sweep/run_id.h; AssignReportIds)
 };
 
 /// The unperturbed cases, then each perturbation's; within each: scenarios and truths in

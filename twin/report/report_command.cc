@@ -25,8 +25,11 @@
 #include "twin/report/command_exit.h"
 #include "twin/report/process_pool.h"
 #include "twin/report/report_case.h"
+#include "twin/report/report_manifest.h"
 #include "twin/report/report_markdown.h"
 #include "twin/report/report_plots.h"
+#include "twin/report/report_shard.h"
+#include "twin/report/report_writer.h"
 #include "twin/report/robustness.h"
 #include "twin/scenario/scenario.h"
 #include "twin/scenario/scenario_limits.h"
@@ -83,44 +86,6 @@ std::vector<double> Levels(const std::string& option, const std::string& text, d
   if (levels.empty() || text.back() == ',') Bad(option, text, "expected levels, or none");
   return levels;
 }
-
-// DIR names a directory or nothing yet, in an existing folder: checked only (CheckRequest),
-// made by MakeOut once every input is checked.
-void CheckOut(const std::string& out) {
-  if (out.empty()) throw ReportUsageError("--out: required; the directory for the report");
-  const fs::path dir(out);
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) Bad("--out", out, "exists and is not a directory");
-    if (::access(dir.c_str(), W_OK | X_OK) != 0) Bad("--out", out, "cannot write there");
-  } else if (!fs::is_directory(fs::absolute(dir).parent_path(), ec)) {
-    Bad("--out", out, "its parent directory does not exist");
-  }
-}
-
-// --out, made if missing; removed again (if still empty) when the report does not finish — a
-// failure or a stop signal unwinding it — so a report that wrote nothing leaves nothing.
-class OutFolder final {
- public:
-  explicit OutFolder(const std::string& out) : dir_(out) {
-    std::error_code ec;
-    if (fs::is_directory(dir_, ec)) return;
-    if (!fs::create_directory(dir_, ec) || ec) Bad("--out", out, "cannot create it");
-    made_ = true;
-  }
-  ~OutFolder() {
-    std::error_code ec;
-    if (made_ && !kept_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
-  }
-  OutFolder(const OutFolder&) = delete;
-  OutFolder& operator=(const OutFolder&) = delete;
-  void Keep() { kept_ = true; }
-
- private:
-  fs::path dir_;
-  bool made_ = false;
-  bool kept_ = false;
-};
 
 // Every plot's file names (twin/report/report_plots) fit in plots/ before anything is made:
 // one folder entry each (PathInside), within NAME_MAX, quotable for gnuplot.
@@ -188,8 +153,8 @@ ReportOptions CheckRequest(const ReportRequest& req) {
     }
     o.margin = v;
   }
-  CheckOut(req.out);
-  if (!req.no_plots) {
+  if (!req.manifest || !req.out.empty()) CheckReportOut(req.out);  // --manifest writes nothing
+  if (!req.no_plots && !req.manifest) {
     try {
       o.terminal = FindGnuplotTerminal();
     } catch (const GnuplotUnavailable& e) {
@@ -238,13 +203,12 @@ std::vector<CaseResult> RunCases(const std::vector<ReportCase>& cases, const fs:
 
 // How the report was made, for its Method section.
 ReportMethod MethodOf(const ReportRequest& req, const ReportOptions& o,
-                      const std::vector<Scenario>& scenarios, const std::vector<ReportRun>& runs) {
+                      const std::vector<Scenario>& scenarios) {
   ReportMethod method;
   method.command = req.command_line;
   for (const Scenario& s : scenarios) method.scenarios.push_back(s.name);
   method.seeds = o.seeds;
-  method.shard = req.shard;
-  method.runs = runs.size();
+  method.shard = req.shard;  // method.runs: StreamReport's
   method.perturbations = o.perturbations;
   return method;
 }
@@ -295,9 +259,9 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
   const fs::path dir(req.out);
   // every input before anything is made: the scenarios, their names (one each, usable as the
   // plots' file names), no output on an input nor --out holding one
-  std::optional<OutFolder> made;  // before outputs: removed after their temporaries are
+  std::optional<ReportOutFolder> made;  // before outputs: removed after their temporaries are
   OutputFiles outputs;
-  outputs.Container("--out", dir);
+  if (!dir.empty()) outputs.Container("--out", dir);
   const fs::path models = ModelsDir();
   for (const std::string& f : req.scenarios) outputs.AddInput("the scenario", f);
   outputs.AddInput("the car file", models / "car.yaml");
@@ -310,48 +274,50 @@ int RunReport(const ReportRequest& req, std::ostream& out, std::ostream& log) {
     outputs.AddInput("the scene file", scenarios.back().scene_file);
   }
   RequireDistinctNames(scenarios);
-  const std::vector<ReportCase> cases = ShardReport(
-      EnumerateReport(scenarios, o.seeds, o.perturbations), o.shard.index, o.shard.count);
+  std::vector<ReportCase> all_cases = EnumerateReport(scenarios, o.seeds, o.perturbations);
+  AssignReportIds(all_cases);
+  const std::string manifest = ReportManifestHash(all_cases, req.solver, !req.no_plots);
+  std::vector<std::string> ids;
+  for (const ReportCase& c : all_cases) ids.push_back(c.id);
+  const std::vector<ReportCase> cases =
+      ShardReport(std::move(all_cases), o.shard.index, o.shard.count);
+  if (req.manifest) {  // the runs, nothing run nor written
+    PrintReportManifest(cases, manifest, ids.size(), o.shard, out);
+    return 0;
+  }
   if (!req.no_plots) CheckPlotNames(dir / "plots", cases);
   // report.md, runs.json and plots/ all or nothing (twin/io/output_files), their temporaries
-  // made before any run; plots/ is drawn into a staging folder and replaces the old one whole
+  // made before any run; plots/ is drawn into a staging folder and replaces the old one whole;
+  // a shard adds what the merge needs (shard.json)
   made.emplace(req.out);
-  outputs.Add("--out (runs.json)", dir / "runs.json");
-  outputs.Add("--out (report.md)", dir / "report.md");
-  if (!req.no_plots) outputs.AddDirectory("--out (plots/)", dir / "plots");
+  AddReportOutputs(outputs, dir, !req.no_plots);
+  const bool sharded = !req.shard.empty();
+  if (sharded) outputs.Add("--out (shard.json)", dir / kReportShardFile);
   outputs.Begin();
 
   const std::vector<CaseResult> results = RunCases(cases, models, req.solver, o.jobs, log);
-  std::vector<ReportRun> runs;
-  nlohmann::json all = nlohmann::json::array();
-  for (const CaseResult& r : results) {
-    runs.push_back(r.run);
-    all.push_back(ToJson(r.run));
+  const WrittenReport written =
+      StreamReport(outputs, MethodOf(req, o, scenarios), results, o.terminal);
+  if (sharded) {
+    ReportShardRecord record{manifest, std::move(ids), o.shard, req.argv, {}, o.seeds,
+                             o.perturbations, !req.no_plots, results};
+    if (record.argv.empty()) {  // a caller that gave the line only: its words
+      std::stringstream words(req.command_line);
+      for (std::string w; words >> w;) record.argv.push_back(w);
+    }
+    for (const Scenario& s : scenarios) record.scenarios.push_back(s.name);
+    outputs.Stream("--out (shard.json)") << ToJson(record).dump() << "\n";
   }
-  const ReportMethod method = MethodOf(req, o, scenarios, runs);
-  const ClaimsReport claims = ComputeClaims(runs, method.claim_options);
-  const std::vector<RobustnessRow> robustness = ComputeRobustness(runs);
-  std::vector<PlotFiles> plots;
-  if (!req.no_plots) {
-    // WritePlots draws into <folder>/plots: the staging folder holding plots/'s temporary
-    plots = WritePlots(outputs.TemporaryOf("--out (plots/)").parent_path(), results, o.terminal);
-  }
-  outputs.Stream("--out (runs.json)") << all.dump(1) << "\n";
-  outputs.Stream("--out (report.md)") << ReportMarkdown(method, claims, robustness, plots);
   StopSignals::ThrowIfReceived();  // a signal while drawing: nothing committed
   outputs.Commit();
   made->Keep();
 
-  for (const ClaimRow& r : claims.claims) {
-    out << r.id << "  " << ToString(r.verdict) << "  " << r.claim << ": " << r.why << "\n";
-  }
+  PrintVerdicts(written.claims, out);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  size_t pictures = 0;
-  for (const PlotFiles& p : plots) pictures += 1 + (p.st_png ? 1 : 0);
   out << "wrote " << (dir / "report.md").string() << ", " << (dir / "runs.json").string() << " ("
-      << runs.size() << " runs) and " << pictures << " plot(s) in " << wall << " s wall time, "
-      << o.jobs << " job(s)\n";
+      << written.runs << " runs) and " << written.pictures << " plot(s) in " << wall
+      << " s wall time, " << o.jobs << " job(s)\n";
   return 0;
 }
 

@@ -39,7 +39,12 @@ struct ReportRequest {
   std::string latency = "0.1";
   std::string margin;  ///< one safety margin (m) for every agent; empty: the scenarios' own
   bool no_plots = false;
+  /// Print the manifest (the runs, with their ids) instead of running them.
+  bool manifest = false;
   std::string command_line;  ///< written into the report
+  /// The command line word by word (command_line is them joined by spaces), recorded in a
+  /// shard's shard.json so that the merge can quote the unsharded command; empty: command_line.
+  std::vector<std::string> argv;
 };
 
 /// Validates the request (ReportUsageError), finds gnuplot unless no_plots (a missing one is

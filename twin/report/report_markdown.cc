@@ -53,6 +53,10 @@ void WriteMethod(std::ostream& md, const ReportMethod& m) {
        << ": only the scenario × truth × seed groups g with g mod N = I; the numbers cover "
           "this shard alone)";
   }
+  if (m.missing > 0) {
+    md << " (**partial**: merged from shards that lacked " << m.missing << " of the manifest's "
+       << m.runs + m.missing << " runs; the numbers cover the runs present)";
+  }
   md << "; every run's metrics are in `runs.json`.\n"
      << "- Means carry 95 % confidence intervals from Student's t over the samples (paired "
         "differences where two planners are compared); rates carry 95 % Wilson score "

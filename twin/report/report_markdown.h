@@ -23,6 +23,8 @@ struct ReportMethod {
   int seeds = 0;
   std::string shard;  ///< "I/N" or empty
   size_t runs = 0;
+  /// A partial merge (`twin report merge --allow-missing`): the manifest's runs no shard had.
+  size_t missing = 0;
   std::vector<Perturbation> perturbations;
   ClaimOptions claim_options;
 };

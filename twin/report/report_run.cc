@@ -85,6 +85,7 @@ nlohmann::json ToJson(const ReportRun& run) {
                  {"a_min", run.a_min},
                  {"reveal_s", OrNull(run.reveal_s)},
                  {"speed_at_reveal_mps", OrNull(run.speed_at_reveal_mps)}};
+  if (!run.id.empty()) j["report"]["id"] = run.id;
   return j;
 }
 
@@ -103,6 +104,7 @@ ReportRun ReportRunFromJson(const nlohmann::json& j) {
   run.a_min = Field(r, "a_min").get<double>();
   run.reveal_s = Optional<double>(r, "reveal_s");
   run.speed_at_reveal_mps = Optional<double>(r, "speed_at_reveal_mps");
+  if (r.contains("id")) run.id = r.at("id").get<std::string>();
   return run;
 }
 

@@ -33,6 +33,8 @@ struct ReportRun {
   /// the run never had two futures or never revealed.
   std::optional<double> reveal_s;
   std::optional<double> speed_at_reveal_mps;
+  /// Its run id (twin/sweep/run_id.h); empty in a runs.json written before ids existed.
+  std::string id;
 
   /// Whether `kind` made this run.
   bool By(planner::PlannerKind kind) const { return metrics.planner == planner::ToString(kind); }
