@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds and runs every test: the Release build (tests, benchmarks built but not timed), the
-# car's build without Ipopt, clang-tidy, and one clang build with ASan + UBSan and libFuzzer's
+# Builds and runs every test: the Release build (tests, benchmarks built but not timed), a
+# sharded report through a one-node Slurm (scripts/slurm/test_local_cluster.sh), the car's
+# build without Ipopt, clang-tidy, and one clang build with ASan + UBSan and libFuzzer's
 # coverage that runs the same tests again and bounded libFuzzer runs of the VESC decoder, the
 # problem parser + planner and the scenario parser (FUZZ_SECONDS each, default 30; 0 skips
 # them). Prints where the time went at the end.
@@ -60,6 +61,12 @@ fi
 stage "Release tests"
 ctest --test-dir build --output-on-failure -j"$jobs"
 [ "$mode" = quick ] && exit 0
+
+# a sharded report on a real one-node Slurm (slurm-wlm + munge, installed if absent, daemons
+# stopped by pid on exit): 3 array tasks + the merge through scripts/slurm/submit.sh, checked
+# against a local run; as root only (CI is), skipped otherwise
+stage "Slurm: a 3-task report array and its merge on a one-node cluster"
+scripts/slurm/test_local_cluster.sh build
 
 # the car's build: planner and bridge without Ipopt/MUMPS (tree_ipm alone); its objects are the
 # Release build's (ccache), so this is mostly linking
