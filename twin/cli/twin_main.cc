@@ -6,7 +6,7 @@
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
-//              [--margin M] [--vesc-firmware X.YY]
+//              [--margin M] [--vesc-firmware X.YY] [--manifest]
 //   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
 //               [--noise L,..] [--shift S,..] [--speed K,..] [--latency S,..] [--margin M]
 //               [--no-plots] [--manifest]
@@ -60,11 +60,14 @@
 #include "twin/report/command_exit.h"
 #include "twin/report/report_command.h"
 #include "twin/report/report_merge.h"
+#include "twin/report/sweep_merge.h"
 #include "twin/scenario/scenario.h"
 #include "twin/scenario/scenario_limits.h"
 #include "twin/scenario/truth_text.h"
 #include "twin/sweep/sweep.h"
+#include "twin/sweep/sweep_manifest.h"
 #include "twin/sweep/sweep_media.h"
+#include "twin/sweep/sweep_table.h"
 
 namespace {
 
@@ -98,6 +101,7 @@ struct SweepArgs {
   std::vector<std::string> files;
   std::string json_out, shard, media_dir, margin, vesc_firmware;
   const CLI::Option* margin_opt = nullptr;
+  bool manifest = false;  // --manifest: print the runs, run nothing
 };
 
 // --vesc-firmware: the emulated VESC's release, or nothing (car.yaml's) when not given
@@ -344,8 +348,26 @@ int Sweep(const SweepArgs& args, const std::string& solver, const twin::StopSign
   // the scenarios as written, then the perturbed runs of robustness expectations
   std::vector<twin::SweepCase> all_cases = twin::EnumerateSweep(scenarios);
   for (twin::SweepCase& c : twin::EnumerateRobustness(scenarios)) all_cases.push_back(std::move(c));
+  // the manifest: every case's id (twin/sweep/sweep_manifest.h)
+  const std::vector<std::string> all_ids = twin::SweepIds(all_cases);
+  const std::string manifest = twin::SweepManifestHash(all_ids, solver, args.vesc_firmware);
   const std::vector<twin::SweepCase> cases =
       twin::Shard(std::move(all_cases), shard.index, shard.count);
+  const std::vector<std::string> ids = twin::SweepIds(cases);
+  if (args.manifest) {
+    twin::PrintSweepManifest(cases, ids, manifest, all_ids.size(), shard, std::cout);
+    return 0;
+  }
+  // a sharded --json: its record beside it, what `twin sweep merge` needs
+  std::optional<twin::SweepShardRecord> record;
+  if (!args.shard.empty() && !json_out.empty()) {
+    record = twin::SweepShardRecord{manifest, all_ids, shard, {}, margin, solver,
+                                    args.vesc_firmware};
+    for (const std::string& f : args.files) {
+      record->scenarios.push_back(std::filesystem::absolute(f).lexically_normal().string());
+    }
+    outputs.Add("--json (shard record)", twin::SweepShardRecordPath(json_out));
+  }
   std::unique_ptr<twin::SweepMedia> media;
   if (!media_dir.empty()) media = MakeSweepMedia(media_dir);
   outputs.Begin();
@@ -369,61 +391,10 @@ int Sweep(const SweepArgs& args, const std::string& solver, const twin::StopSign
     twin::StopSignals::ThrowIfReceived();
     if (record) media->End(c, *clip);
   }
-  nlohmann::json all = nlohmann::json::array();
-  int failed = 0, unchecked = 0;
-  // a run's truth, and the perturbation it was made under
-  const auto truth_text = [](const twin::SweepCase& c) {
-    return twin::TruthText(c.scenario.TruthMap()) +
-           (c.perturbation.Any() ? " @ " + c.perturbation.Describe() : "");
-  };
-  // the truth column is as wide as the widest truth of this sweep
-  size_t truth_w = 6;
-  for (const twin::SweepCase& c : cases) truth_w = std::max(truth_w, truth_text(c).size() + 2);
-  const int tw = static_cast<int>(truth_w);
-  std::cout << std::left << std::setw(24) << "scenario" << std::setw(14) << "planner"
-            << std::setw(tw) << "truth" << std::setw(9) << "collided" << std::setw(9) << "at_fault"
-            << std::setw(8) << "goal" << std::setw(10) << "clear_m" << std::setw(8) << "ttc_s"
-            << std::setw(9) << "t_goal" << std::setw(8) << "v_min" << std::setw(8) << "brake"
-            << "result\n";
-  for (size_t i = 0; i < cases.size(); ++i) {
-    const twin::RunMetrics& m = runs[i];
-    const twin::RunPerturbation& p = cases[i].perturbation;
-    // a relative expectation compares with runs made under the same perturbation
-    std::vector<twin::RunMetrics> peers;
-    for (size_t k = 0; k < cases.size(); ++k) {
-      if (cases[k].perturbation == p) peers.push_back(runs[k]);
-    }
-    const twin::ExpectationReport check = twin::CheckExpectations(cases[i].scenario, m, peers, p);
-    const std::vector<std::string>& why = check.failed;
-    failed += !why.empty();
-    unchecked += !check.unchecked.empty();
-    nlohmann::json j = twin::ToJson(m);
-    if (p.Any()) j["perturbation"] = p.Describe();
-    j["expectations_failed"] = why;
-    j["expectations_unchecked"] = check.unchecked;
-    all.push_back(j);
-    std::cout << std::left << std::setw(24) << m.scenario << std::setw(14) << m.planner
-              << std::setw(tw) << truth_text(cases[i]) << std::setw(9)
-              << (m.collided ? "YES" : "no") << std::setw(9) << (m.at_fault_collided ? "YES" : "no")
-              << std::setw(8) << (m.reached_goal ? "yes" : "no") << std::setw(10)
-              << twin::FormatFixed(m.min_clearance_m) << std::setw(8)
-              << (m.min_time_to_collision_s ? twin::FormatFixed(*m.min_time_to_collision_s)
-                                            : std::string("-"))
-              << std::setw(9)
-              << (m.time_to_goal_s ? twin::FormatFixed(*m.time_to_goal_s) : std::string("-"))
-              << std::setw(8) << twin::FormatFixed(m.min_speed_mps) << std::setw(8)
-              << twin::FormatFixed(m.max_brake_decel_mps2)
-              << (why.empty() ? "ok" : "FAIL: " + why.front()) << "\n";
-    for (size_t k = 1; k < why.size(); ++k)
-      std::cout << std::setw(tw + 107) << "" << why[k] << "\n";
-  }
-  std::cout << cases.size() - failed << " passed, " << failed << " failed";
-  if (unchecked > 0) {
-    std::cout << " (" << unchecked << " with relative expectations unchecked: their other run "
-              << "is in another shard)";
-  }
-  std::cout << "\n";
-  if (!json_out.empty()) outputs.Stream("--json") << all.dump(2) << "\n";
+  const twin::SweepVerdicts verdicts = twin::JudgeSweep(cases, runs, ids, std::cout);
+  const int failed = verdicts.failed;
+  if (!json_out.empty()) outputs.Stream("--json") << verdicts.runs.dump(2) << "\n";
+  if (record) outputs.Stream("--json (shard record)") << twin::ToJson(*record).dump(1) << "\n";
   twin::StopSignals::ThrowIfReceived();  // a signal during the table: nothing committed
   outputs.Commit();
   return failed ? 1 : 0;
@@ -478,6 +449,7 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepArgs& a, std::string& solver) {
   sweep->add_option("--media", a.media_dir, "write a clip and sheet per case, comparison sheets");
   a.margin_opt = sweep->add_option("--margin", a.margin,
                                    "safety margin (m) around every agent of every scenario");
+  sweep->add_flag("--manifest", a.manifest, "print the runs with their ids; run nothing");
   sweep->add_option("--vesc-firmware", a.vesc_firmware,
                     "firmware release of the emulated VESC, 3.60 to 7.00 (default: car.yaml's)");
   return sweep;
@@ -537,7 +509,7 @@ int Merge(const std::string& command, int argc, char** argv) {
   try {
     const twin::StopSignals stop_signals;
     if (report) return twin::RunReportMerge({out, shards, allow_missing}, std::cout, std::cerr);
-    throw twin::InputError("sweep merge: not built yet");
+    return twin::RunSweepMerge({out, shards, allow_missing}, std::cout, std::cerr);
   } catch (...) {
     return ReportCurrentException();
   }

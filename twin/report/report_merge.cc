@@ -14,6 +14,7 @@
 #include "twin/report/report_plots.h"
 #include "twin/report/report_shard.h"
 #include "twin/report/report_writer.h"
+#include "twin/report/shard_merge.h"
 
 namespace ddp::twin {
 
@@ -36,8 +37,7 @@ ReportShardRecord ReadShard(const fs::path& file) {
 // a result as the merge compares it: the wall-clock fields (the only ones a rerun changes) out
 nlohmann::json Comparable(const CaseResult& r) {
   nlohmann::json j = ToJson(r);
-  j["run"].erase("wall_time_s");
-  j["run"].erase("plan_ms");
+  j["run"] = WithoutWallClock(j["run"]);
   return j;
 }
 
@@ -76,61 +76,27 @@ int RunReportMerge(const ReportMergeRequest& req, std::ostream& out, std::ostrea
   outputs.Container("--out", dir);  // no shard inside the merged report's folder
 
   std::vector<ReportShardRecord> shards;
-  std::vector<fs::path> files;
+  std::vector<ShardRuns> runs;
   for (const std::string& s : req.shards) {
-    files.push_back(fs::path(s) / kReportShardFile);
-    outputs.AddInput("the shard", files.back());
-    shards.push_back(ReadShard(files.back()));
-    const ReportShardRecord& first = shards.front();
-    if (shards.back().manifest != first.manifest) {
-      throw InputError(files.back().string() + ": a shard of manifest " + shards.back().manifest +
-                       ", not of " + first.manifest + " (" + files.front().string() +
-                       "): another command, scenario file or solver");
+    const fs::path file = fs::path(s) / kReportShardFile;
+    outputs.AddInput("the shard", file);
+    shards.push_back(ReadShard(file));
+    RequireSameManifest(file, shards.back().manifest, runs.empty() ? file : runs.front().file,
+                        shards.front().manifest);
+    ShardRuns shard{file, {}, {}};
+    for (const CaseResult& r : shards.back().results) {
+      shard.ids.push_back(r.run.id);
+      shard.result.push_back(Comparable(r));
     }
+    runs.push_back(std::move(shard));
   }
   const ReportShardRecord& first = shards.front();
-  std::map<std::string, size_t> index;  // id → its place in the manifest
-  for (size_t i = 0; i < first.ids.size(); ++i) index.emplace(first.ids[i], i);
-  std::vector<std::optional<CaseResult>> merged(first.ids.size());
-  std::vector<size_t> from(first.ids.size());  // which shard delivered it
-  size_t duplicates = 0;
-  for (size_t s = 0; s < shards.size(); ++s) {
-    for (CaseResult& r : shards[s].results) {
-      const auto it = index.find(r.run.id);
-      if (it == index.end()) {
-        throw InputError(files[s].string() + ": run '" + r.run.id + "' is not in the manifest");
-      }
-      std::optional<CaseResult>& slot = merged[it->second];
-      if (!slot) {
-        slot = std::move(r);
-        from[it->second] = s;
-      } else if (Comparable(*slot) != Comparable(r)) {
-        throw InputError("run " + r.run.id + ": " + files[from[it->second]].string() + " and " +
-                         files[s].string() + " hold different results");
-      } else {
-        ++duplicates;
-      }
-    }
-  }
-  std::vector<std::string> missing;
+  const MergedRuns merged = MergeById(first.ids, runs);
+  ReportMissing("report", merged, req.allow_missing, log);
+  if (!merged.missing.empty() && !req.allow_missing) return 1;
   std::vector<CaseResult> results;
-  for (size_t i = 0; i < merged.size(); ++i) {
-    if (merged[i]) {
-      results.push_back(std::move(*merged[i]));
-    } else {
-      missing.push_back(first.ids[i]);
-    }
-  }
-  if (!missing.empty()) {
-    log << "twin report merge: " << missing.size() << " of the manifest's " << merged.size()
-        << " runs are in no shard:";
-    for (size_t i = 0; i < missing.size() && i < kMissingIdsListed; ++i) log << " " << missing[i];
-    if (missing.size() > kMissingIdsListed) {
-      log << " and " << missing.size() - kMissingIdsListed << " more";
-    }
-    log << (req.allow_missing ? "; writing a partial report (--allow-missing)\n"
-                              : "; nothing written (--allow-missing writes a partial report)\n");
-    if (!req.allow_missing) return 1;
+  for (const std::optional<MergedRuns::From>& f : merged.from) {
+    if (f) results.push_back(shards[f->shard].results[f->run]);
   }
 
   std::string terminal;
@@ -147,7 +113,7 @@ int RunReportMerge(const ReportMergeRequest& req, std::ostream& out, std::ostrea
   method.scenarios = first.scenarios;
   method.seeds = first.seeds;
   method.perturbations = first.perturbations;
-  method.missing = missing.size();
+  method.missing = merged.missing.size();
   made.emplace(req.out);
   AddReportOutputs(outputs, dir, first.plots);
   outputs.Begin();
@@ -156,9 +122,10 @@ int RunReportMerge(const ReportMergeRequest& req, std::ostream& out, std::ostrea
   outputs.Commit();
   made->Keep();
   PrintVerdicts(written.claims, out);
-  out << "merged " << shards.size() << " shard(s) (" << duplicates << " duplicate run(s) dropped)"
+  out << "merged " << shards.size() << " shard(s) (" << merged.duplicates
+      << " duplicate run(s) dropped)"
       << " into " << (dir / "report.md").string() << ", " << (dir / "runs.json").string() << " ("
-      << written.runs << " runs" << (missing.empty() ? "" : ", partial") << ") and "
+      << written.runs << " runs" << (merged.missing.empty() ? "" : ", partial") << ") and "
       << written.pictures << " plot(s)\n";
   return 0;
 }

@@ -21,9 +21,6 @@ struct ReportMergeRequest {
   bool allow_missing = false;
 };
 
-/// How many missing ids the merge names (then a count of the rest).
-inline constexpr std::size_t kMissingIdsListed = 10;
-
 /// Merges. Returns 0 once the report is written (marked partial when runs were missing and
 /// allowed), 1 when runs of the manifest are missing and not allowed — their ids (the first
 /// kMissingIdsListed and how many more) on `log`, nothing written. Throws ReportUsageError
