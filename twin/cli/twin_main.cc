@@ -361,8 +361,8 @@ int Sweep(const SweepArgs& args, const std::string& solver, const twin::StopSign
   // a sharded --json: its record beside it, what `twin sweep merge` needs
   std::optional<twin::SweepShardRecord> record;
   if (!args.shard.empty() && !json_out.empty()) {
-    record = twin::SweepShardRecord{manifest, all_ids, shard, {}, margin, solver,
-                                    args.vesc_firmware};
+    record =
+        twin::SweepShardRecord{manifest, all_ids, shard, {}, margin, solver, args.vesc_firmware};
     for (const std::string& f : args.files) {
       record->scenarios.push_back(std::filesystem::absolute(f).lexically_normal().string());
     }
@@ -483,13 +483,32 @@ int ReportCurrentException() {
   return Report(report.message, report.status);
 }
 
+// A usage error is one line, like every other bad input (CLI11 adds "Run with --help").
+void OneLineFailures(CLI::App& app) {
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "twin: " + twin::EscapeControl(e.what()) + "\n";
+  });
+}
+
+// Parses the command line; the status to exit with when that ends the command (--help: 0, a
+// usage error: 2).
+std::optional<int> ParseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  return std::nullopt;
+}
+
 // `twin report merge` and `twin sweep merge` (twin/report/report_merge.h,
 // twin/sweep/sweep_merge.h): their own parser, since `report` and `sweep` require scenarios
 int Merge(const std::string& command, int argc, char** argv) {
   CLI::App app{"twin " + command + " merge: merge the shards of one manifest"};
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "twin: " + twin::EscapeControl(e.what()) + "\n";
-  });
+  OneLineFailures(app);
   std::string out;
   std::vector<std::string> shards;
   bool allow_missing = false;
@@ -498,14 +517,7 @@ int Merge(const std::string& command, int argc, char** argv) {
                  report ? "directory for the merged report" : "the merged sweep's JSON file");
   app.add_option(report ? "SHARD_DIR" : "SHARD_JSON", shards, "the shards' outputs")->required();
   app.add_flag("--allow-missing", allow_missing, "write a partial result when runs are missing");
-  try {
-    app.parse(argc - 2, argv + 2);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  }
+  if (const std::optional<int> status = ParseCommandLine(app, argc - 2, argv + 2)) return *status;
   try {
     const twin::StopSignals stop_signals;
     if (report) return twin::RunReportMerge({out, shards, allow_missing}, std::cout, std::cerr);
@@ -523,10 +535,7 @@ int Main(int argc, char** argv) {
   CLI::App app{
       "The MuJoCo twin of the 1/10-scale car: runs scenarios with the planner in the loop."};
   app.require_subcommand(1);
-  // a usage error is one line, like every other bad input (CLI11 adds "Run with --help")
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "twin: " + twin::EscapeControl(e.what()) + "\n";
-  });
+  OneLineFailures(app);
   std::string solver;
   app.add_option("--solver", solver, "QP backend (default: the first of the built-in list)");
   RunArgs run_args;
@@ -540,14 +549,7 @@ int Main(int argc, char** argv) {
     report_req.argv.emplace_back(i ? argv[i] : "twin");
   }
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  }
+  if (const std::optional<int> status = ParseCommandLine(app, argc, argv)) return *status;
   try {
     if (!solver.empty()) {
       try {

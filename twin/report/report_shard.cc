@@ -3,18 +3,13 @@
 #include <optional>
 #include <stdexcept>
 
+#include "twin/io/json_field.h"
+
 namespace ddp::twin {
 
 namespace {
 
 constexpr const char* kFormat = "ddplan report shard 1";
-
-const nlohmann::json& Field(const nlohmann::json& j, const char* name) {
-  if (!j.is_object() || !j.contains(name)) {
-    throw std::invalid_argument(std::string("missing field ") + name);
-  }
-  return j.at(name);
-}
 
 }  // namespace
 
@@ -25,7 +20,7 @@ nlohmann::json ToJson(const ReportShardRecord& r) {
   }
   for (const CaseResult& c : r.results) results.push_back(ToJson(c));
   return {{"format", kFormat}, {"manifest", r.manifest},
-          {"ids", r.ids},      {"shard", {{"index", r.shard.index}, {"count", r.shard.count}}},
+          {"ids", r.ids},      {"shard", ToJson(r.shard)},
           {"argv", r.argv},    {"scenarios", r.scenarios},
           {"seeds", r.seeds},  {"perturbations", perturbations},
           {"plots", r.plots},  {"results", results}};
@@ -33,28 +28,23 @@ nlohmann::json ToJson(const ReportShardRecord& r) {
 
 ReportShardRecord ReportShardRecordFromJson(const nlohmann::json& j) {
   try {
-    if (Field(j, "format") != kFormat) {
-      throw std::invalid_argument(std::string("format: expected '") + kFormat + "'");
-    }
+    RequireJsonFormat(j, kFormat);
     ReportShardRecord r;
-    r.manifest = Field(j, "manifest").get<std::string>();
-    r.ids = Field(j, "ids").get<std::vector<std::string>>();
-    const nlohmann::json& shard = Field(j, "shard");
-    r.shard = {Field(shard, "index").get<int>(), Field(shard, "count").get<int>()};
-    if (r.shard.count < 1 || r.shard.index < 0 || r.shard.index >= r.shard.count) {
-      throw std::invalid_argument("shard: expected 0 <= index < count");
-    }
-    r.argv = Field(j, "argv").get<std::vector<std::string>>();
-    r.scenarios = Field(j, "scenarios").get<std::vector<std::string>>();
-    r.seeds = Field(j, "seeds").get<int>();
-    for (const nlohmann::json& p : Field(j, "perturbations")) {
-      const std::string kind = Field(p, "kind").get<std::string>();
+    r.manifest = JsonField(j, "manifest").get<std::string>();
+    r.ids = JsonField(j, "ids").get<std::vector<std::string>>();
+    r.shard = ShardSpecFromJson(JsonField(j, "shard"));
+    r.argv = JsonField(j, "argv").get<std::vector<std::string>>();
+    r.scenarios = JsonField(j, "scenarios").get<std::vector<std::string>>();
+    r.seeds = JsonField(j, "seeds").get<int>();
+    for (const nlohmann::json& p : JsonField(j, "perturbations")) {
+      const std::string kind = JsonField(p, "kind").get<std::string>();
       const std::optional<PerturbationKind> k = PerturbationKindFromString(kind);
       if (!k) throw std::invalid_argument("perturbations: unknown kind " + kind);
-      r.perturbations.push_back({*k, Field(p, "level").get<double>()});
+      r.perturbations.push_back({*k, JsonField(p, "level").get<double>()});
     }
-    r.plots = Field(j, "plots").get<bool>();
-    for (const nlohmann::json& c : Field(j, "results")) r.results.push_back(CaseResultFromJson(c));
+    r.plots = JsonField(j, "plots").get<bool>();
+    for (const nlohmann::json& c : JsonField(j, "results"))
+      r.results.push_back(CaseResultFromJson(c));
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(e.what());

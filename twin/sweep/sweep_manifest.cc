@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "twin/io/fnv_hash.h"
+#include "twin/io/json_field.h"
 #include "twin/scenario/truth_text.h"
 #include "twin/sweep/run_id.h"
 
@@ -12,13 +13,6 @@ namespace ddp::twin {
 namespace {
 
 constexpr const char* kFormat = "ddplan sweep shard 1";
-
-const nlohmann::json& Field(const nlohmann::json& j, const char* name) {
-  if (!j.is_object() || !j.contains(name)) {
-    throw std::invalid_argument(std::string("missing field ") + name);
-  }
-  return j.at(name);
-}
 
 }  // namespace
 
@@ -65,7 +59,7 @@ nlohmann::json ToJson(const SweepShardRecord& r) {
   return {{"format", kFormat},
           {"manifest", r.manifest},
           {"ids", r.ids},
-          {"shard", {{"index", r.shard.index}, {"count", r.shard.count}}},
+          {"shard", ToJson(r.shard)},
           {"scenarios", r.scenarios},
           {"margin", r.margin ? nlohmann::json(*r.margin) : nlohmann::json(nullptr)},
           {"solver", r.solver},
@@ -74,21 +68,15 @@ nlohmann::json ToJson(const SweepShardRecord& r) {
 
 SweepShardRecord SweepShardRecordFromJson(const nlohmann::json& j) {
   try {
-    if (Field(j, "format") != kFormat) {
-      throw std::invalid_argument(std::string("format: expected '") + kFormat + "'");
-    }
+    RequireJsonFormat(j, kFormat);
     SweepShardRecord r;
-    r.manifest = Field(j, "manifest").get<std::string>();
-    r.ids = Field(j, "ids").get<std::vector<std::string>>();
-    const nlohmann::json& shard = Field(j, "shard");
-    r.shard = {Field(shard, "index").get<int>(), Field(shard, "count").get<int>()};
-    if (r.shard.count < 1 || r.shard.index < 0 || r.shard.index >= r.shard.count) {
-      throw std::invalid_argument("shard: expected 0 <= index < count");
-    }
-    r.scenarios = Field(j, "scenarios").get<std::vector<std::string>>();
-    if (!Field(j, "margin").is_null()) r.margin = Field(j, "margin").get<double>();
-    r.solver = Field(j, "solver").get<std::string>();
-    r.vesc_firmware = Field(j, "vesc_firmware").get<std::string>();
+    r.manifest = JsonField(j, "manifest").get<std::string>();
+    r.ids = JsonField(j, "ids").get<std::vector<std::string>>();
+    r.shard = ShardSpecFromJson(JsonField(j, "shard"));
+    r.scenarios = JsonField(j, "scenarios").get<std::vector<std::string>>();
+    if (!JsonField(j, "margin").is_null()) r.margin = JsonField(j, "margin").get<double>();
+    r.solver = JsonField(j, "solver").get<std::string>();
+    r.vesc_firmware = JsonField(j, "vesc_firmware").get<std::string>();
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(e.what());

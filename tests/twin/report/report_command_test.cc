@@ -46,6 +46,7 @@ json Deterministic(json m) {
   m.erase("wall_time_s");
   m.erase("plan_ms");
   m.erase("report");
+  m.erase("id");  // a sweep run's id (the report's is in "report"): compared by the test
   // the sweep's verdicts on the run (expectations_failed, expectations_unchecked, ...)
   for (auto it = m.begin(); it != m.end();) {
     it = it.key().rfind("expectations_", 0) == 0 ? m.erase(it) : std::next(it);
@@ -126,6 +127,10 @@ TEST_F(ReportCommandTest, TheReportsRunsAndNumbersAreTheSweepsAndRunsOwn) {
     ASSERT_NE(it, independent.end()) << key(run);
     EXPECT_EQ(Deterministic(run), Deterministic(it->second)) << key(run);
     EXPECT_EQ(run["report"]["seed"], run["seed"]);
+    // seed 0 is the sweep's run, and so named alike (twin/sweep/run_id.h)
+    if (it->second.contains("id")) {
+      EXPECT_EQ(run["report"]["id"], it->second["id"]) << key(run);
+    }
   }
 
   // the report's numbers, recomputed from the independent runs

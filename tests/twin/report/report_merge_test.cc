@@ -7,7 +7,6 @@
 #include "twin/report/report_merge.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "tests/twin/crossing_scenario.h"
+#include "tests/twin/shard_test_support.h"
 #include "tests/twin/twin_cli_runner.h"
 
 namespace ddp::twin {
@@ -24,22 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using testing::CliRun;
-using testing::Quote;
-using testing::ReadAll;
-using testing::RunTwin;
+using testing::CliRun, testing::Quote, testing::ReadAll, testing::RunTwin;
 
 // 2 truths × 3 planners × 2 seeds: 12 runs in 4 groups
 const std::string kArgs = "--seeds 2 --noise none --shift none --speed none --latency none";
-
-// runs.json without the wall-clock fields
-json Deterministic(json runs) {
-  for (json& r : runs) {
-    r.erase("wall_time_s");
-    r.erase("plan_ms");
-  }
-  return runs;
-}
 
 // report.md from its command's closing fence on (the command quotes its own --out)
 std::string AfterCommand(const std::string& md) { return md.substr(md.find("```\n", 10)); }
@@ -47,11 +35,7 @@ std::string AfterCommand(const std::string& md) { return md.substr(md.find("```\
 class ReportMergeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("twin_merge_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::FreshTestDir("twin_merge");
     scenario_ = dir_ / "merge_crossing.yaml";
     std::ofstream(scenario_) << testing::CrossingScenarioYaml("merge_crossing", "3.0", "walks_on")
                              << "observation_noise: {position: 0.02, heading: 0.02}\nseed: 3\n";
@@ -75,13 +59,11 @@ class ReportMergeTest : public ::testing::Test {
   }
   CliRun Merge(const fs::path& out, const std::vector<fs::path>& shards,
                const std::string& extra = "") {
-    std::string args = "report merge --out " + Quote(out) + " " + extra;
-    for (const fs::path& s : shards) args += " " + Quote(s);
-    return RunTwin(args, dir_);
+    return RunTwin(testing::MergeArgs("report merge --out ", out, shards, extra), dir_);
   }
   void ExpectSameReport(const fs::path& a, const fs::path& b, bool plots) {
-    EXPECT_EQ(Deterministic(json::parse(ReadAll(a / "runs.json"))),
-              Deterministic(json::parse(ReadAll(b / "runs.json"))));
+    EXPECT_EQ(testing::RunsWithoutWallClock(json::parse(ReadAll(a / "runs.json"))),
+              testing::RunsWithoutWallClock(json::parse(ReadAll(b / "runs.json"))));
     EXPECT_EQ(AfterCommand(ReadAll(a / "report.md")), AfterCommand(ReadAll(b / "report.md")));
     ASSERT_EQ(fs::exists(b / "plots"), plots);
     if (!plots) return;
@@ -147,14 +129,9 @@ TEST_F(ReportMergeTest, AMissingShardExits1NamingTheMissingIdsUnlessAllowed) {
   const CliRun manifest = Report("--manifest --shard 1/3");
   ASSERT_EQ(manifest.status, 0) << manifest.err;
   EXPECT_NE(r.err.find("3 of the manifest's 12 runs are in no shard"), std::string::npos) << r.err;
-  size_t listed = 0;
-  std::istringstream lines(manifest.out);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.empty() || line[0] == '#' || line.rfind("id\t", 0) == 0) continue;
-    ++listed;
-    EXPECT_NE(r.err.find(line.substr(0, 16)), std::string::npos) << line;
-  }
-  EXPECT_EQ(listed, 3u);
+  const std::vector<std::string> ids = testing::ManifestIds(manifest.out);
+  EXPECT_EQ(ids.size(), 3u);
+  for (const std::string& id : ids) EXPECT_NE(r.err.find(id), std::string::npos) << id;
 
   const CliRun partial = Merge(dir_ / "partial", shards, "--allow-missing");
   ASSERT_EQ(partial.status, 0) << partial.err;

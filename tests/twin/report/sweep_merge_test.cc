@@ -7,7 +7,6 @@
 #include "twin/report/sweep_merge.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "tests/twin/crossing_scenario.h"
+#include "tests/twin/shard_test_support.h"
 #include "tests/twin/twin_cli_runner.h"
 
 namespace ddp::twin {
@@ -24,10 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using testing::CliRun;
-using testing::Quote;
-using testing::ReadAll;
-using testing::RunTwin;
+using testing::CliRun, testing::Quote, testing::ReadAll, testing::RunTwin;
 
 // multi against conservative twice as fast: fails; most_likely at most twice as slow: holds.
 // Cases 0-2 are walks_on's multi, most_likely, conservative: shards of 3 part all three.
@@ -40,22 +37,10 @@ const std::string kExpectations = R"(expectations:
     time_to_goal_vs: {planner: conservative, at_most_ratio: 2.0}
 )";
 
-json WithoutWallClock(json runs) {
-  for (json& r : runs) {
-    r.erase("wall_time_s");
-    r.erase("plan_ms");
-  }
-  return runs;
-}
-
 class SweepMergeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("twin_sweep_merge_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::FreshTestDir("twin_sweep_merge");
     scenario_ = dir_ / "merge_sweep.yaml";
     std::ofstream(scenario_) << testing::CrossingScenarioYaml("merge_sweep", "8.0", "walks_on")
                              << kExpectations;
@@ -80,9 +65,7 @@ class SweepMergeTest : public ::testing::Test {
   }
   CliRun Merge(const fs::path& out, const std::vector<fs::path>& shards,
                const std::string& extra = "") {
-    std::string args = "sweep merge --json " + Quote(out) + " " + extra;
-    for (const fs::path& s : shards) args += " " + Quote(s);
-    return RunTwin(args, dir_);
+    return RunTwin(testing::MergeArgs("sweep merge --json ", out, shards, extra), dir_);
   }
 
   fs::path dir_, scenario_;
@@ -101,7 +84,7 @@ TEST_F(SweepMergeTest, TheMergeIsTheWholeSweepWithItsRelativeExpectationsChecked
   const json a = json::parse(ReadAll(dir_ / "whole.json"));
   const json b = json::parse(ReadAll(dir_ / "merged.json"));
   ASSERT_EQ(a.size(), 6u);
-  EXPECT_EQ(WithoutWallClock(a), WithoutWallClock(b));
+  EXPECT_EQ(testing::RunsWithoutWallClock(a), testing::RunsWithoutWallClock(b));
   for (const json& run : b) EXPECT_TRUE(run["expectations_unchecked"].empty()) << run;
 
   // the same runs named alike by --manifest
@@ -119,8 +102,8 @@ TEST_F(SweepMergeTest, AShardGivenTwiceIsMergedOnce) {
   const CliRun r = Merge(dir_ / "twice.json", {shards[0], shards[1], shards[2], shards[1]});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("(2 duplicate run(s) dropped)"), std::string::npos) << r.out;
-  EXPECT_EQ(WithoutWallClock(json::parse(ReadAll(dir_ / "once.json"))),
-            WithoutWallClock(json::parse(ReadAll(dir_ / "twice.json"))));
+  EXPECT_EQ(testing::RunsWithoutWallClock(json::parse(ReadAll(dir_ / "once.json"))),
+            testing::RunsWithoutWallClock(json::parse(ReadAll(dir_ / "twice.json"))));
 }
 
 TEST_F(SweepMergeTest, AMissingShardExits1NamingItsRuns) {
@@ -130,14 +113,9 @@ TEST_F(SweepMergeTest, AMissingShardExits1NamingItsRuns) {
   EXPECT_FALSE(fs::exists(dir_ / "merged.json"));
   EXPECT_NE(r.err.find("2 of the manifest's 6 runs are in no shard"), std::string::npos) << r.err;
   const CliRun manifest = Sweep("--manifest --shard 1/3");
-  std::istringstream lines(manifest.out);
-  size_t listed = 0;
-  for (std::string line; std::getline(lines, line);) {
-    if (line.empty() || line[0] == '#' || line.rfind("id\t", 0) == 0) continue;
-    ++listed;
-    EXPECT_NE(r.err.find(line.substr(0, 16)), std::string::npos) << line;
-  }
-  EXPECT_EQ(listed, 2u);
+  const std::vector<std::string> ids = testing::ManifestIds(manifest.out);
+  EXPECT_EQ(ids.size(), 2u);
+  for (const std::string& id : ids) EXPECT_NE(r.err.find(id), std::string::npos) << id;
   const CliRun partial = Merge(dir_ / "partial.json", shards, "--allow-missing");
   EXPECT_EQ(partial.status, 1);  // a sweep with runs missing did not pass
   EXPECT_EQ(json::parse(ReadAll(dir_ / "partial.json")).size(), 4u);
