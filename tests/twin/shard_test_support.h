@@ -17,7 +17,7 @@ namespace ddp::twin::testing {
 /// TempDir()/PREFIX_TEST_PID, made empty.
 inline std::filesystem::path FreshTestDir(const std::string& prefix) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir =
+  std::filesystem::path dir =
       std::filesystem::path(::testing::TempDir()) /
       (prefix + "_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);

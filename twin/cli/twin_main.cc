@@ -507,7 +507,7 @@ std::optional<int> ParseCommandLine(CLI::App& app, int argc, char** argv) {
 // `twin report merge` and `twin sweep merge` (twin/report/report_merge.h,
 // twin/sweep/sweep_merge.h): their own parser, since `report` and `sweep` require scenarios
 int Merge(const std::string& command, int argc, char** argv) {
-  CLI::App app{"twin " + command + " merge: merge the shards of one manifest"};
+  CLI::App app{"merge the shards of one manifest", "twin " + command + " merge"};
   OneLineFailures(app);
   std::string out;
   std::vector<std::string> shards;

@@ -49,8 +49,9 @@ int RunSweepMerge(const SweepMergeRequest& req, std::ostream& out, std::ostream&
     const fs::path record_file = SweepShardRecordPath(s);
     outputs.AddInput("the shard", s);
     outputs.AddInput("the shard record", record_file);
+    const nlohmann::json record = ReadJson(record_file, "a sweep shard record");
     try {
-      records.push_back(SweepShardRecordFromJson(ReadJson(record_file, "a sweep shard record")));
+      records.push_back(SweepShardRecordFromJson(record));
     } catch (const std::invalid_argument& e) {
       throw InputError(record_file.string() + ": not a sweep shard record: " + e.what());
     }
