@@ -33,20 +33,9 @@ ReportShardRecord Record() {
 TEST(ReportShardTest, ARecordRoundTrips) {
   const ReportShardRecord r = Record();
   const ReportShardRecord back = ReportShardRecordFromJson(ToJson(r));
-  EXPECT_EQ(back.manifest, r.manifest);
-  EXPECT_EQ(back.ids, r.ids);
-  EXPECT_EQ(back.shard.index, 2);
-  EXPECT_EQ(back.shard.count, 3);
-  EXPECT_EQ(back.argv, r.argv);
-  EXPECT_EQ(back.scenarios, r.scenarios);
-  EXPECT_EQ(back.seeds, 2);
-  ASSERT_EQ(back.perturbations.size(), 2u);
-  EXPECT_EQ(back.perturbations[1].kind, PerturbationKind::kShift);
-  EXPECT_EQ(back.perturbations[1].level, -0.5);
-  EXPECT_FALSE(back.plots);
-  ASSERT_EQ(back.results.size(), 1u);
-  EXPECT_EQ(ToJson(back.results[0]), ToJson(r.results[0]));
-  EXPECT_EQ(back.results[0].run.id, "c");
+  EXPECT_EQ(ToJson(back), ToJson(r));  // every field, results and traces included
+  EXPECT_EQ(back.results.at(0).run.id, "c");
+  EXPECT_EQ(back.perturbations.at(1).kind, PerturbationKind::kShift);
 }
 
 TEST(ReportShardTest, ABadRecordIsNamed) {

@@ -23,13 +23,8 @@ TEST(SweepManifestTest, TheHashFollowsTheIdsAndWhatChangesTheRuns) {
 TEST(SweepManifestTest, TheShardRecordRoundTrips) {
   const SweepShardRecord r{"0123456789abcdef", {"a", "b"}, {1, 3}, {"/x/s.yaml"}, 0.25, "", "6.05"};
   const SweepShardRecord back = SweepShardRecordFromJson(ToJson(r));
-  EXPECT_EQ(back.manifest, r.manifest);
-  EXPECT_EQ(back.ids, r.ids);
-  EXPECT_EQ(back.shard.index, 1);
-  EXPECT_EQ(back.shard.count, 3);
-  EXPECT_EQ(back.scenarios, r.scenarios);
-  EXPECT_EQ(back.margin, r.margin);
-  EXPECT_EQ(back.vesc_firmware, "6.05");
+  EXPECT_EQ(ToJson(back), ToJson(r));  // every field
+  EXPECT_EQ(back.margin, 0.25);
   EXPECT_EQ(SweepShardRecordPath("out/s.json"), "out/s.json.shard.json");
 
   nlohmann::json bad = ToJson(r);
