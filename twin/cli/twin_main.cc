@@ -24,6 +24,7 @@
 // the car was told to brake, the metrics are still written; `sweep`, `report`: temporaries
 // removed, child processes stopped, nothing written). Outputs are written all or nothing and
 // never onto an input (twin/io/output_files.h); `report` gives the same status with any --jobs.
+// `report merge` and `sweep merge` exit 1 also when runs of the manifest are missing.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
