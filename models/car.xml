@@ -62,7 +62,16 @@
       <!-- footprint 0.58 x 0.31 centred on the wheelbase (overhangs 0.1249), 0.03–0.15 above
            the ground -->
       <geom name="chassis" type="box" pos="0.1651 0 0.04" size="0.29 0.155 0.06"
-            contype="4" conaffinity="9" rgba="0.15 0.35 0.8 0.6"/>
+            contype="4" conaffinity="9" rgba="0.15 0.35 0.8 1"/>
+      <!-- looks only (no contact, no mass; the inertial above is the body's): a cabin with a
+           windscreen facing forward and a vivid blue roof disc, so the
+           ego reads as the ego in a clip: blue is its own, no agent or future is blue -->
+      <geom name="ego_cabin" type="box" pos="0.13 0 0.125" size="0.12 0.11 0.025" contype="0"
+            conaffinity="0" group="1" mass="0" rgba="0.1 0.22 0.55 1"/>
+      <geom name="ego_windscreen" type="box" pos="0.252 0 0.122" size="0.004 0.1 0.02"
+            contype="0" conaffinity="0" group="1" mass="0" rgba="0.75 0.9 1 1"/>
+      <geom name="ego_marker" type="cylinder" pos="0.12 0 0.153" size="0.06 0.003" contype="0"
+            conaffinity="0" group="1" mass="0" rgba="0.1 0.25 1 1"/>
 
       <body name="rl_wheel" pos="0 0.12 0">
         <joint name="rl_spin" class="wheel"/>

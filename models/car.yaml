@@ -36,3 +36,4 @@ geometry:
   footprint_width: 0.31        # m, outside of the tyres
   rear_axle_to_centre: 0.1651  # m, from the rear axle forward to the footprint centre
   track: 0.24                  # m, wheel centre to wheel centre across an axle
+  world_scale: 0.1             # a 1/10 model: the twin draws its agents to this scale (a pedestrian 0.17 m tall)

@@ -128,7 +128,8 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
   }
 
   const Field geo = root.Get("geometry");
-  geo.CheckOnlyKeys({"footprint_length", "footprint_width", "rear_axle_to_centre", "track"});
+  geo.CheckOnlyKeys(
+      {"footprint_length", "footprint_width", "rear_axle_to_centre", "track", "world_scale"});
   CarGeometry& g = c.geometry;
   g.footprint_length =
       InRange(geo.Get("footprint_length"), lim::kMinFootprint, lim::kMaxFootprint, "m");
@@ -146,6 +147,7 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
     track.Fail("must be <= footprint_width (" + Fmt(g.footprint_width) + " m), got " +
                Fmt(g.track));
   }
+  g.world_scale = InRange(geo.Get("world_scale"), lim::kMinWorldScale, lim::kMaxWorldScale, "");
   return c;
 }
 

@@ -49,6 +49,10 @@ inline constexpr double kMaxSteeringRate = 50.0;
 /// |rear_axle_to_centre| (0.1651).
 inline constexpr double kMinFootprint = 0.05;
 inline constexpr double kMaxFootprint = 2.0;
+/// geometry.world_scale (0.1): a model is never larger than the real car; 1/1000 is below any
+/// model kit.
+inline constexpr double kMinWorldScale = 0.001;
+inline constexpr double kMaxWorldScale = 1.0;
 /// The hardware's top speed (m/s; 5.04): erpm_limit through the motor, gear and wheel. The
 /// planner's own v_max range ends at 30 m/s (planner/core/problem_validation.h).
 inline constexpr double kMaxTopSpeed = 30.0;
@@ -88,6 +92,9 @@ struct CarGeometry {
   double footprint_width = 0.0;      ///< m
   double rear_axle_to_centre = 0.0;  ///< m, rear axle forward to the footprint centre
   double track = 0.0;                ///< m
+  /// The car's scale to a full-size one (0.1 for a 1/10 model): the world's agents are drawn
+  /// to it (a pedestrian 1.7 m × scale tall). In (0, 1].
+  double world_scale = 1.0;
 };
 
 /// All of models/car.yaml.

@@ -113,7 +113,9 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
                       const EpisodeOptions& opt) {
   const auto wall_start = Clock::now();
   const CarConfig car = LoadCarConfig(models_dir / "car.yaml");
-  World world(models_dir, sc.scene_file, sc.Bodies());
+  WorldOptions world_options;
+  world_options.world_scale = car.geometry.world_scale;
+  World world(models_dir, sc.scene_file, sc.Bodies(), world_options);
   const int steps_per_track = StepsPerTrack(opt.rates.track_rate_hz, world.timestep());
 
   // the world: agents on their true scripts from t = 0 (the first observation sees them

@@ -14,4 +14,8 @@ std::optional<AgentKind> ParseKind(const std::string& name) {
 
 double BodyHeight(AgentKind kind) { return kind == AgentKind::kPedestrian ? 1.7 : 0.2; }
 
+double FullSizeHeight(AgentKind kind) { return kind == AgentKind::kPedestrian ? 1.7 : 1.5; }
+
+double VisualHeight(AgentKind kind, double scale) { return FullSizeHeight(kind) * scale; }
+
 }  // namespace ddp::twin

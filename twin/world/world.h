@@ -27,6 +27,9 @@ namespace ddp::twin {
 struct WorldOptions {
   /// Overrides the timestep of models/car.xml (s); for timestep studies.
   std::optional<double> timestep;
+  /// The scale the agents are drawn to (car.yaml `geometry.world_scale`; 1: full size). Only
+  /// what is drawn depends on it (ComposeWorldXml), never the physics.
+  double world_scale = 1.0;
 };
 
 /// The ego car's true state, read from the physics.

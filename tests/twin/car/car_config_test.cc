@@ -32,6 +32,7 @@ TEST_F(CarConfigTest, ShippedCalibrationLoads) {
   EXPECT_DOUBLE_EQ(c.actuation_latency_s, 0.1);
   EXPECT_EQ(c.hardware.motor_pole_pairs, 2);
   EXPECT_DOUBLE_EQ(c.geometry.footprint_length, 0.58);
+  EXPECT_DOUBLE_EQ(c.geometry.world_scale, 0.1);
 }
 
 // the bridge's calibration must invert what the hardware does, or the car goes where the
@@ -204,6 +205,7 @@ TEST_F(CarConfigTest, EveryFieldIsBoundedAndTheMessageNamesFileAndField) {
       {"geometry", "footprint_width", "9", "must be in [0.05, 2] m"},
       {"geometry", "rear_axle_to_centre", "-3", "must be in [-2, 2] m"},
       {"geometry", "track", "0.01", "must be in [0.05, 2] m"},
+      {"geometry", "world_scale", "2", "must be in [0.001, 1]"},
   };
   for (const Case& c : cases) {
     const std::string err = error_with(std::string(c.block) + "." + c.key, c.bad);
@@ -228,7 +230,7 @@ TEST_F(CarConfigTest, EveryFieldIsBoundedAndTheMessageNamesFileAndField) {
       {"track", "0.24\n  colour: red",
        name + "geometry.colour: unknown key 'colour' (expected one of"},
       {"track", "0.24\n  track: 0.25", name + "geometry.track: key 'track' given twice"},
-      {"track", "0.24\nnotes: x", name + "notes: unknown key 'notes'"},
+      {"world_scale", "0.1\nnotes: x", name + "notes: unknown key 'notes'"},
   };
   for (const auto& [key, to, why] : more) EXPECT_THAT(error_with(key, to), HasSubstr(why)) << key;
   // and the shipped file passes

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 
+#include "twin/car/car_config.h"
 #include "twin/io/model_paths.h"
 #include "twin/render/overlay_frame.h"
 #include "twin/world/world.h"
@@ -16,10 +17,13 @@ namespace ddp::twin::render::testing {
 
 inline std::unique_ptr<World> MakeTestWorld() {
   const std::filesystem::path models = ModelsDir();
+  WorldOptions options;
+  options.world_scale = LoadCarConfig(models / "car.yaml").geometry.world_scale;
   auto world =
       std::make_unique<World>(models, ScenePath(models, "street"),
                               std::vector<AgentBody>{{"ped", AgentKind::kPedestrian, 0.3, 0.3},
-                                                     {"car", AgentKind::kCar, 0.58, 0.31}});
+                                                     {"car", AgentKind::kCar, 0.58, 0.31}},
+                              options);
   world->Reset({-2.0, -0.3, 0.0}, 2.0);
   world->SetAgentPose(0, {1.5, 0.75, -1.5707963});
   world->SetAgentPose(1, {6.0, 0.3, 3.14159265});

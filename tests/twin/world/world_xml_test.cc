@@ -2,11 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <string>
 
 #include "tests/twin/mujoco_test_fixture.h"
+#include "twin/car/car_config.h"
 
 namespace ddp::twin {
 namespace {
@@ -32,7 +37,8 @@ class WorldXmlTest : public testing::MujocoTest {
 TEST_F(WorldXmlTest, AgentsBecomeMocapBoxesOfTheirFootprint) {
   const std::string xml = ComposeWorldXml(
       Models() / "car.xml", Scene("street"),
-      {{"ped", AgentKind::kPedestrian, 0.3, 0.4}, {"car", AgentKind::kCar, 0.58, 0.31}});
+      {{"ped", AgentKind::kPedestrian, 0.3, 0.4}, {"car", AgentKind::kCar, 0.58, 0.31}},
+      0.1);
   std::string error;
   mjModel* m = Load(xml, &error);
   ASSERT_NE(m, nullptr) << error;
@@ -66,10 +72,88 @@ TEST_F(WorldXmlTest, AgentsBecomeMocapBoxesOfTheirFootprint) {
   mj_deleteModel(m);
 }
 
+// The lowest and highest z of a body's visual geoms (every group but the hidden collision
+// group 3), from their world poses after mj_forward: the height a viewer sees.
+std::array<double, 2> VisualZExtent(const mjModel* m, const mjData* d, int body) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body || m->geom_group[g] == 3) continue;
+    const mjtNum* r = d->geom_xmat + 9 * g;  // row 2: the world z of each local axis
+    const mjtNum* sz = m->geom_size + 3 * g;
+    double half = 0.0;
+    switch (m->geom_type[g]) {
+      case mjGEOM_SPHERE:
+        half = sz[0];
+        break;
+      case mjGEOM_CAPSULE:  // local z is the axis
+        half = sz[0] + sz[1] * std::abs(r[8]);
+        break;
+      case mjGEOM_CYLINDER:
+        half = sz[0] * std::sqrt(std::max(0.0, 1.0 - r[8] * r[8])) + sz[1] * std::abs(r[8]);
+        break;
+      case mjGEOM_BOX:
+        half = sz[0] * std::abs(r[6]) + sz[1] * std::abs(r[7]) + sz[2] * std::abs(r[8]);
+        break;
+      default:
+        ADD_FAILURE() << "unexpected geom type " << m->geom_type[g];
+    }
+    lo = std::min(lo, d->geom_xpos[3 * g + 2] - half);
+    hi = std::max(hi, d->geom_xpos[3 * g + 2] + half);
+  }
+  return {lo, hi};
+}
+
+TEST_F(WorldXmlTest, AgentsAreDrawnToTheWorldsScaleAndNeverCollideWithTheirLooks) {
+  const double scale = LoadCarConfig(Models() / "car.yaml").geometry.world_scale;
+  const std::string xml = ComposeWorldXml(
+      Models() / "car.xml", Scene("street"),
+      {{"ped", AgentKind::kPedestrian, 0.3, 0.3}, {"car", AgentKind::kCar, 0.58, 0.31}}, scale);
+  std::string error;
+  mjModel* m = Load(xml, &error);
+  ASSERT_NE(m, nullptr) << error;
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  // a standing adult 1.7 m and a passenger car 1.5 m tall, at the car's scale (±20 %)
+  const double expected[2] = {1.7 * scale, 1.5 * scale};
+  for (int i = 0; i < 2; ++i) {
+    const int body = mj_name2id(m, mjOBJ_BODY, AgentBodyName(i).c_str());
+    ASSERT_GE(body, 0);
+    const std::array<double, 2> z = VisualZExtent(m, d, body);
+    EXPECT_NEAR(z[0], 0.0, 1e-9) << "agent " << i << " stands on the ground";
+    EXPECT_NEAR(z[1] - z[0], expected[i], 0.2 * expected[i]) << "agent " << i;
+    int shapes = 0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != body || m->geom_group[g] == 3) continue;
+      ++shapes;
+      EXPECT_EQ(m->geom_contype[g], 0);
+      EXPECT_EQ(m->geom_conaffinity[g], 0);
+    }
+    EXPECT_GE(shapes, i == 0 ? 2 : 6);  // a body and a head; a body, cabin, glass, 4 wheels
+  }
+  // a pedestrian's body is a capsule with a sphere head; a car has four cylinder wheels
+  const int ped_head = mj_name2id(m, mjOBJ_GEOM, "agent0_head");
+  ASSERT_GE(ped_head, 0);
+  EXPECT_EQ(m->geom_type[ped_head], mjGEOM_SPHERE);
+  EXPECT_EQ(m->geom_type[mj_name2id(m, mjOBJ_GEOM, "agent0_paint")], mjGEOM_CAPSULE);
+  for (int w = 0; w < 4; ++w) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, ("agent1_wheel" + std::to_string(w)).c_str());
+    ASSERT_GE(g, 0);
+    EXPECT_EQ(m->geom_type[g], mjGEOM_CYLINDER);
+  }
+  // the collision box alone weighs: the looks add nothing to a body's mass
+  const int box = mj_name2id(m, mjOBJ_GEOM, AgentBodyName(0).c_str());
+  EXPECT_DOUBLE_EQ(m->body_mass[m->geom_bodyid[box]],
+                   1000.0 * 8.0 * m->geom_size[3 * box] * m->geom_size[3 * box + 1] *
+                       m->geom_size[3 * box + 2]);
+  EXPECT_EQ(m->geom_group[box], 3);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
 TEST_F(WorldXmlTest, OnlyTheGroundOfEachSceneCollides) {
   for (const char* scene : {"street", "intersection"}) {
     std::string error;
-    mjModel* m = Load(ComposeWorldXml(Models() / "car.xml", Scene(scene), {}), &error);
+    mjModel* m = Load(ComposeWorldXml(Models() / "car.xml", Scene(scene), {}, 0.1), &error);
     ASSERT_NE(m, nullptr) << error;
     int colliding_static = 0;
     for (int g = 0; g < m->ngeom; ++g) {
@@ -91,7 +175,7 @@ TEST_F(WorldXmlTest, PathsWithXmlSpecialCharactersAreEscaped) {
   fs::copy_file(Scene("street"), dir / "scenes" / "street.xml",
                 fs::copy_options::overwrite_existing);
   std::string error;
-  mjModel* m = Load(ComposeWorldXml(dir / "car.xml", dir / "scenes" / "street.xml", {}), &error);
+  mjModel* m = Load(ComposeWorldXml(dir / "car.xml", dir / "scenes" / "street.xml", {}, 0.1), &error);
   EXPECT_NE(m, nullptr) << error;
   if (m) mj_deleteModel(m);
 }
