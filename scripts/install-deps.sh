@@ -13,6 +13,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl1-mesa-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpng-dev ffmpeg
+  libfreetype-dev fonts-dejavu-core
   gnuplot-nox
   clang-tidy python3
   clang libclang-rt-dev

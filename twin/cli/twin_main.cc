@@ -55,6 +55,7 @@
 #include "twin/io/yaml_fields.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
+#include "twin/render/text.h"
 #include "twin/report/command_exit.h"
 #include "twin/report/report_command.h"
 #include "twin/scenario/scenario.h"
@@ -174,6 +175,8 @@ void PreflightClip(const twin::render::ClipOptions& options) {
     throw twin::InputError(std::string("--clip: ") + e.what());
   } catch (const twin::render::GlUnavailable& e) {
     throw twin::InputError(std::string("--gl: ") + e.what());
+  } catch (const twin::render::FontUnavailable& e) {
+    throw twin::InputError(std::string("--clip: ") + e.what());
   }
 }
 
@@ -186,8 +189,9 @@ std::unique_ptr<twin::SweepMedia> MakeSweepMedia(const std::string& dir) {
   const twin::render::ClipOptions base = twin::ParseClipRequest({});
   try {
     twin::render::CheckFfmpeg();
+    twin::render::CheckFonts();
     twin::render::ProbeGl(base.gl);
-  } catch (const std::runtime_error& e) {  // FfmpegUnavailable, GlUnavailable
+  } catch (const std::runtime_error& e) {  // FfmpegUnavailable, FontUnavailable, GlUnavailable
     throw twin::InputError(std::string("--media: ") + e.what());
   }
   return std::make_unique<twin::SweepMedia>(dir, base);

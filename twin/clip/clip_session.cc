@@ -14,6 +14,7 @@
 #include "twin/render/frame_clock.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
+#include "twin/render/text.h"
 
 namespace ddp::twin {
 
@@ -95,6 +96,7 @@ void PreflightClip(const render::ClipOptions& o) {
                      ": not empty (frames never replace files: give a new or an empty folder)");
   }
   if (!o.mp4.empty()) render::CheckFfmpeg();
+  render::CheckFonts();
   render::ProbeGl(o.gl);
 }
 

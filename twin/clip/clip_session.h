@@ -43,9 +43,10 @@ render::ClipOptions ParseClipRequest(const ClipRequest& request);
 
 /// What must hold before a run with a clip starts: the output directories exist, ffmpeg
 /// with libx264 runs (for an MP4), --frames is a new or an empty folder (frames never replace
-/// files of an earlier run) and a GL context of the backend can be made. Throws
-/// InputError (a missing directory, naming the option), render::FfmpegUnavailable
-/// or render::GlUnavailable, each with one line. Writes nothing.
+/// files of an earlier run), the fonts open and a GL context of the backend can be made.
+/// Throws InputError (a missing directory, naming the option), render::FfmpegUnavailable,
+/// render::FontUnavailable (naming the file) or render::GlUnavailable, each with one line.
+/// Writes nothing.
 void PreflightClip(const render::ClipOptions& options);
 
 /// Records one episode. Attach before RunEpisode, Finish after it; not copyable.

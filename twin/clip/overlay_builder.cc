@@ -1,10 +1,13 @@
 #include "twin/clip/overlay_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "twin/world/world_xml.h"
 
 namespace ddp::twin {
 
@@ -12,12 +15,6 @@ namespace {
 
 // the trunk is the ego's own colour family (the ego body is blue), brighter
 constexpr render::Rgba kTrunk{0.35f, 0.75f, 1.0f, 1.0f};
-
-std::string Percent(double p) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * p);
-  return buf;
-}
 
 render::StatusLevel Level(planner::PlanStatus status) {
   switch (status) {
@@ -91,20 +88,22 @@ void OverlayBuilder::OnPlan(const planner::AutonomyStack& stack) {
   hud.status = planner::ToString(plan.status);
   hud.status_level = Level(plan.status);
   hud.notes.clear();
-  if (!plan.branches.empty()) {
-    const planner::PlanBranch& f = plan.branches[w.followed_branch];
-    hud.notes.push_back("follows: " + f.future + " " + Percent(f.probability));
-  }
+  hud.followed_future.reset();
+  if (!plan.branches.empty()) hud.followed_future = w.followed_branch;
 
   frame_.paths.clear();
   // each agent's prediction per hypothesis from its last observation, shaded by posterior
   const std::vector<planner::AgentBelief>& beliefs = stack.beliefs();
   int colour_index = 0;
-  for (const planner::AgentBelief& belief : beliefs) {
+  frame_.tints.clear();
+  for (int a = 0; a < static_cast<int>(beliefs.size()); ++a) {
+    const planner::AgentBelief& belief = beliefs[a];
     const std::vector<double>& p = belief.probabilities();
-    std::string note = belief.agent() + ":";
+    // the body wears its most likely hypothesis' colour (the first of equals), as its path
+    const int likely = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+    frame_.tints.push_back(
+        {AgentBodyName(a), kAgentPaintGroup, FutureColour(colour_index + likely)});
     for (int i = 0; i < static_cast<int>(belief.hypotheses().size()); ++i, ++colour_index) {
-      note += " " + belief.hypotheses()[i].name + " " + Percent(p[i]);
       if (!belief.last_observation()) continue;  // nothing seen yet: nothing to predict from
       render::Polyline line;
       line.colour = render::WithProbability(FutureColour(colour_index), p[i]);
@@ -114,7 +113,6 @@ void OverlayBuilder::OnPlan(const planner::AutonomyStack& stack) {
       }
       frame_.paths.push_back(std::move(line));
     }
-    hud.notes.push_back(std::move(note));
   }
 
   // ST inset: every future's obstacles in its colour

@@ -8,15 +8,18 @@
 find_package(PNG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# text: FreeType rasterises DejaVu (fonts-dejavu-core) into the frames (twin/render/text.h)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
 add_library(ddplan_render STATIC
-  bitmap_font.cc camera_rig.cc clip_recorder.cc contact_sheet.cc frame_clock.cc
+  camera_rig.cc clip_recorder.cc contact_sheet.cc frame_clock.cc
   gl_context.cc hud.cc image.cc inset_figure.cc mp4_encoder.cc overlay_frame.cc png_io.cc
-  render_options.cc scene_markers.cc scene_renderer.cc speed_trace.cc st_inset.cc subprocess.cc)
+  render_options.cc scene_markers.cc scene_renderer.cc speed_trace.cc st_inset.cc subprocess.cc
+  text.cc text_layer.cc)
 target_include_directories(ddplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ddplan_render
   PUBLIC mujoco::mujoco
-  PRIVATE PNG::PNG ${CMAKE_DL_LIBS} ddplan_warnings)
+  PRIVATE PNG::PNG PkgConfig::FREETYPE ${CMAKE_DL_LIBS} ddplan_warnings)
 # the build tree's plugin folder, for binaries that do not sit in <prefix>/bin; on the one file
 # that reads it, so the other objects do not depend on where the build lies (ccache shares them
 # between clones)

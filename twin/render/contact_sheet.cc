@@ -4,19 +4,20 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "twin/render/bitmap_font.h"
+#include "twin/render/text.h"
+#include "twin/render/text_layer.h"
 
 namespace ddp::twin::render {
 namespace {
 
 constexpr std::uint8_t kBackground = 28;
-constexpr std::uint8_t kText[3] = {235, 235, 235};
+constexpr Rgba kText{0.92f, 0.92f, 0.92f, 1.0f};
 
 struct Tile {
-  int width, height, scale, strip;
+  int width, height, px, strip;
 };
 
-Tile TileOf(const std::vector<const SheetFrame*>& frames, const SheetOptions& o) {
+Tile TileOf(const std::vector<const SheetFrame*>& frames, const SheetOptions& o, Font* font) {
   if (frames.empty()) throw std::invalid_argument("contact sheet: no frames");
   if (o.downscale < 1 || o.columns < 1 || o.gap < 0) {
     throw std::invalid_argument("contact sheet: downscale and columns must be >= 1, gap >= 0");
@@ -30,8 +31,8 @@ Tile TileOf(const std::vector<const SheetFrame*>& frames, const SheetOptions& o)
   Tile t;
   t.width = first.width / o.downscale;
   t.height = first.height / o.downscale;
-  t.scale = std::max(1, t.width / 160);  // 14 px captions on 320 px tiles
-  t.strip = TextHeight(t.scale) + 4 * t.scale;
+  t.px = TextPixels(t.height);  // as a frame of the tile's height labels itself
+  t.strip = font->LineHeight(t.px) + t.px / 2;
   return t;
 }
 
@@ -42,9 +43,10 @@ std::string Caption(const SheetFrame& f) {
 }
 
 // the tile and its caption strip below, top-left corner at (x, y)
-void PlaceTile(const SheetFrame& f, const Tile& t, int downscale, int x, int y, Image* sheet) {
+void PlaceTile(const SheetFrame& f, const Tile& t, int downscale, int x, int y, Font* font,
+               Image* sheet) {
   Blit(Downscale(f.image, downscale), x, y, sheet);
-  DrawText(Caption(f), x + 2 * t.scale, y + t.height + 2 * t.scale, t.scale, kText, sheet);
+  font->Draw(Caption(f), x + t.px / 4, y + t.height + t.px / 4, t.px, kText, sheet);
 }
 
 }  // namespace
@@ -52,14 +54,15 @@ void PlaceTile(const SheetFrame& f, const Tile& t, int downscale, int x, int y, 
 Image ComposeContactSheet(const std::vector<SheetFrame>& frames, const SheetOptions& o) {
   std::vector<const SheetFrame*> all;
   for (const SheetFrame& f : frames) all.push_back(&f);
-  const Tile t = TileOf(all, o);
+  Font font(SansFontPath());
+  const Tile t = TileOf(all, o, &font);
   const int n = static_cast<int>(frames.size());
   const int cols = std::min(o.columns, n), rows = (n + cols - 1) / cols;
   Image sheet(o.gap + cols * (t.width + o.gap), o.gap + rows * (t.height + t.strip + o.gap),
               kBackground, kBackground, kBackground);
   for (int i = 0; i < n; ++i) {
     PlaceTile(frames[i], t, o.downscale, o.gap + (i % cols) * (t.width + o.gap),
-              o.gap + (i / cols) * (t.height + t.strip + o.gap), &sheet);
+              o.gap + (i / cols) * (t.height + t.strip + o.gap), &font, &sheet);
   }
   return sheet;
 }
@@ -71,20 +74,20 @@ Image ComposeComparisonSheet(const std::vector<SheetRow>& rows, const SheetOptio
     for (const SheetFrame& f : r.frames) all.push_back(&f);
     cols = std::max(cols, r.frames.size());
   }
-  const Tile t = TileOf(all, o);
+  Font font(SansFontPath());
+  const Tile t = TileOf(all, o, &font);
   int title_width = 0;
-  for (const SheetRow& r : rows) title_width = std::max(title_width, TextWidth(r.title, t.scale));
+  for (const SheetRow& r : rows) title_width = std::max(title_width, font.Width(r.title, t.px));
   const int left = o.gap + title_width + (title_width > 0 ? o.gap : 0);
   Image sheet(left + static_cast<int>(cols) * (t.width + o.gap),
               o.gap + static_cast<int>(rows.size()) * (t.height + t.strip + o.gap), kBackground,
               kBackground, kBackground);
   for (size_t r = 0; r < rows.size(); ++r) {
     const int y = o.gap + static_cast<int>(r) * (t.height + t.strip + o.gap);
-    DrawText(rows[r].title, o.gap, y + (t.height - TextHeight(t.scale)) / 2, t.scale, kText,
-             &sheet);
+    font.Draw(rows[r].title, o.gap, y + (t.height - font.LineHeight(t.px)) / 2, t.px, kText, &sheet);
     for (size_t c = 0; c < rows[r].frames.size(); ++c) {
       PlaceTile(rows[r].frames[c], t, o.downscale, left + static_cast<int>(c) * (t.width + o.gap),
-                y, &sheet);
+                y, &font, &sheet);
     }
   }
   return sheet;

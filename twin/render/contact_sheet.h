@@ -3,7 +3,8 @@
 /// @file
 /// Contact sheets: key frames of a clip tiled into one image with their times and labels,
 /// and comparison sheets (one row per planner, the same times in every column), so a run or
-/// a regression is reviewed at a glance. Pure image code: no GL.
+/// a regression is reviewed at a glance. Pure image code: no GL; labels in DejaVu Sans
+/// (FreeType, twin/render/text.h), sized as a frame of the tile's height sizes its HUD.
 
 #include <string>
 #include <vector>
@@ -27,7 +28,8 @@ struct SheetOptions {
 };
 
 /// The frames in the order given, `columns` per row, each with "t=4.30s label" below it.
-/// Throws std::invalid_argument when frames is empty or their sizes differ.
+/// Throws std::invalid_argument when frames is empty or their sizes differ, FontUnavailable
+/// when the font file is missing.
 Image ComposeContactSheet(const std::vector<SheetFrame>& frames, const SheetOptions& options = {});
 
 /// One row of a comparison sheet: a title (e.g. the planner) and its frames.

@@ -1,6 +1,7 @@
 #include "twin/render/image.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -20,6 +21,20 @@ void Blit(const Image& src, int x, int y, Image* dst) {
   if (x1 <= x0) return;
   for (int row = std::max(0, y); row < std::min(dst->height, y + src.height); ++row) {
     std::memcpy(dst->At(x0, row), src.At(x0 - x, row - y), 3 * static_cast<size_t>(x1 - x0));
+  }
+}
+
+void FillRect(int x, int y, int w, int h, const Rgba& colour, Image* image) {
+  const float a = std::clamp(colour.a, 0.0f, 1.0f);
+  const float ink[3] = {255.0f * colour.r, 255.0f * colour.g, 255.0f * colour.b};
+  const int x0 = std::max(0, x), x1 = std::min(image->width, x + w);
+  for (int row = std::max(0, y); row < std::min(image->height, y + h); ++row) {
+    for (int col = x0; col < x1; ++col) {
+      std::uint8_t* p = image->At(col, row);
+      for (int k = 0; k < 3; ++k) {
+        p[k] = static_cast<std::uint8_t>(std::lround(a * ink[k] + (1.0f - a) * p[k]));
+      }
+    }
   }
 }
 

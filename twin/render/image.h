@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "twin/render/overlay_frame.h"
+
 namespace ddp::twin::render {
 
 /// Width × height RGB pixels, row-major from the top-left corner.
@@ -29,6 +31,9 @@ struct Image {
 
 /// Copies `src` into `dst` with its top-left corner at (x, y), clipped to dst.
 void Blit(const Image& src, int x, int y, Image* dst);
+
+/// Blends colour (at its alpha) over the w × h rectangle with top-left corner (x, y), clipped.
+void FillRect(int x, int y, int w, int h, const Rgba& colour, Image* image);
 
 /// `src` shrunk by an integer factor (box filter); factor 1 copies.
 Image Downscale(const Image& src, int factor);

@@ -1,6 +1,7 @@
 #include "twin/render/inset_figure.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace ddp::twin::render {
 
@@ -9,15 +10,15 @@ std::unique_ptr<mjvFigure> MakeInsetFigure() {
   mjv_defaultFigure(f.get());
   f->flg_legend = 0;
   f->flg_extend = 0;
-  f->flg_ticklabel[0] = 1;
-  f->flg_ticklabel[1] = 1;
+  f->flg_ticklabel[0] = 0;
+  f->flg_ticklabel[1] = 0;
   f->linewidth = 2.0f;
   f->gridwidth = 1.0f;
   f->gridsize[0] = 6;
   f->gridsize[1] = 5;
   const float grid[3] = {0.45f, 0.45f, 0.5f};
   std::copy(grid, grid + 3, f->gridrgb);
-  const float figure[4] = {0.05f, 0.05f, 0.08f, 0.7f};
+  const float figure[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   std::copy(figure, figure + 4, f->figurergba);
   const float pane[4] = {0.1f, 0.1f, 0.14f, 0.6f};
   std::copy(pane, pane + 4, f->panergba);
@@ -69,6 +70,75 @@ double FigureAxes::X(double x) const {
 double FigureAxes::Y(double y) const {
   const double span = y_data[1] - y_data[0];
   return y_pixel[0] + (span > 0 ? (y - y_data[0]) / span : 0.0) * (y_pixel[1] - y_pixel[0]);
+}
+
+namespace {
+
+constexpr Rgba kInsetText{0.95f, 0.95f, 0.95f, 1.0f};
+constexpr Rgba kInsetBackground{0.05f, 0.05f, 0.08f, 0.7f};
+
+std::string Tick(const char* format, float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, static_cast<double>(v));
+  return buf;
+}
+
+}  // namespace
+
+InsetFrame::InsetFrame(mjrRect viewport, int frame_height, bool legend)
+    : viewport_(viewport),
+      frame_height_(frame_height),
+      px_(std::max(9, TextPixels(frame_height) * 4 / 5)),
+      line_(px_ * 5 / 4) {
+  mjr_rectangle(viewport, kInsetBackground.r, kInsetBackground.g, kInsetBackground.b,
+                kInsetBackground.a);
+  const int left = 3 * px_, bottom = line_ + px_ / 2, top = (legend ? 2 : 1) * line_ + px_ / 4;
+  plot_ = {viewport.left + left, viewport.bottom + bottom,
+           std::max(1, viewport.width - left - px_ / 2),
+           std::max(1, viewport.height - bottom - top)};
+}
+
+void InsetFrame::Labels(const mjvFigure& f, const std::string& title, const std::string& ylabel,
+                        const std::string& xlabel, std::vector<TextLabel>* out) const {
+  // GL rows count from the bottom, the image's from the top
+  const int top = frame_height_ - (viewport_.bottom + viewport_.height);
+  const int x = viewport_.left + px_ / 3;
+  out->push_back({title + "   " + ylabel, x, top + px_ / 8, px_, kInsetText, Align::kLeft, false});
+  const int right = viewport_.left + viewport_.width - px_ / 3;
+  const int bottom = frame_height_ - viewport_.bottom - line_;
+  out->push_back({xlabel, right, bottom, px_, kInsetText, Align::kRight, false});
+  const FigureAxes axes(f);
+  const int tick_px = std::max(8, px_ * 9 / 10);
+  const int nx = std::max(2, f.gridsize[0]), ny = std::max(2, f.gridsize[1]);
+  for (int k = 0; k < nx; ++k) {
+    const float v = axes.x_data[0] + (axes.x_data[1] - axes.x_data[0]) * k / (nx - 1);
+    const int px = static_cast<int>(axes.X(v));
+    // the last tick would meet the x axis' label: skipped
+    if (k == nx - 1) break;
+    out->push_back({Tick(f.xformat, v), px, frame_height_ - axes.y_pixel[0] + px_ / 8, tick_px,
+                    kInsetText, k == 0 ? Align::kLeft : Align::kCentre, true});
+  }
+  for (int k = 0; k < ny; ++k) {
+    const float v = axes.y_data[0] + (axes.y_data[1] - axes.y_data[0]) * k / (ny - 1);
+    const int py = frame_height_ - static_cast<int>(axes.Y(v)) - tick_px / 2;
+    out->push_back({Tick(f.yformat, v), axes.x_pixel[0] - px_ / 4, py, tick_px, kInsetText,
+                    Align::kRight, true});
+  }
+}
+
+void InsetFrame::Legend(const std::vector<StFuture>& futures, Fonts* fonts,
+                        std::vector<TextLabel>* out) const {
+  const int y = frame_height_ - (viewport_.bottom + viewport_.height) + line_;
+  int x = viewport_.left + px_ / 3;
+  const int right = viewport_.left + viewport_.width - px_ / 3;
+  for (const StFuture& f : futures) {
+    // a long name is cut to what is left of the row; nothing fits after "…"
+    const std::string name = fonts->sans.Fit(f.name, px_, right - x);
+    out->push_back(
+        {name, x, y, px_, {f.colour.r, f.colour.g, f.colour.b, 1.0f}, Align::kLeft, false});
+    x += fonts->sans.Width(name, px_) + px_;
+    if (x >= right || name != f.name) break;
+  }
 }
 
 }  // namespace ddp::twin::render

@@ -32,6 +32,16 @@ struct HudFields {
   std::string status = "ok";              ///< the plan status as a word (ok, fallback, ...)
   StatusLevel status_level = StatusLevel::kOk;
   std::vector<std::string> notes;  ///< extra "label: value" lines, shown as given
+  /// The future the ego follows (an index of StInset::futures), marked in the HUD's legend.
+  std::optional<int> followed_future;
+};
+
+/// A body drawn in a colour: its geoms of `group` take `colour` (an agent in the colour of
+/// its most likely hypothesis, as its predicted paths).
+struct BodyTint {
+  std::string body;  ///< MJCF body name
+  int group = 2;     ///< geom group painted (twin/world/world_xml.h kAgentPaintGroup)
+  Rgba colour;
 };
 
 /// A line strip in the world plane, drawn as screen-space lines a little above the ground.
@@ -92,6 +102,7 @@ struct OverlayFrame {
   std::vector<Polyline> paths;  ///< agents' predictions, the ego plan (trunk, branches)
   StInset st;
   SpeedTrace speed;
+  std::vector<BodyTint> tints;  ///< drawn whenever the overlay is given, whatever --overlay says
 };
 
 /// The i-th colour of a fixed palette for futures and hypotheses (cycles after 8).

@@ -11,13 +11,23 @@
 namespace ddp::twin::render {
 namespace {
 
-// legible text: 100 % at 480 rows (rendering.md), 150 % at 720; 50 % keeps small frames clear
-int FontScale(int height) {
-  if (height < 360) return mjFONTSCALE_50;
-  if (height < 600) return mjFONTSCALE_100;
-  if (height < 900) return mjFONTSCALE_150;
-  return mjFONTSCALE_200;
+// paints the geoms of `group` of each tinted body in the model's copy (its rgba is the
+// renderer's own: the physics' model is never touched)
+void ApplyTints(const std::vector<BodyTint>& tints, mjModel* m) {
+  for (const BodyTint& tint : tints) {
+    const int body = mj_name2id(m, mjOBJ_BODY, tint.body.c_str());
+    if (body < 0) continue;  // not in this model: nothing to paint
+    for (int g = m->body_geomadr[body]; g >= 0 && g < m->body_geomadr[body] + m->body_geomnum[body];
+         ++g) {
+      if (m->geom_group[g] != tint.group) continue;
+      float* rgba = m->geom_rgba + 4 * g;
+      rgba[0] = tint.colour.r;
+      rgba[1] = tint.colour.g;
+      rgba[2] = tint.colour.b;
+    }
+  }
 }
+
 
 }  // namespace
 
@@ -46,7 +56,8 @@ SceneRenderer::SceneRenderer(GlContext& gl, const mjModel& model, const RenderOp
   scene_.flags[mjRND_SHADOW] = pretty;
   scene_.flags[mjRND_REFLECTION] = pretty;
   mjr_defaultContext(&context_);
-  mjr_makeContext(model_, &context_, FontScale(h));
+  // MuJoCo draws no text here (FreeType does, text_layer.h): its smallest font is enough
+  mjr_makeContext(model_, &context_, mjFONTSCALE_50);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < w || context_.offHeight < h) {
     mjr_freeContext(&context_);
@@ -56,6 +67,7 @@ SceneRenderer::SceneRenderer(GlContext& gl, const mjModel& model, const RenderOp
                         std::to_string(w) + "x" + std::to_string(h) + " off-screen buffer");
   }
   width_scale_ = static_cast<float>(h) / 480.0f;
+  fonts_ = std::make_unique<Fonts>();
   st_ = std::make_unique<StInsetPainter>();
   speed_ = std::make_unique<SpeedTracePainter>();
   bottom_up_.resize(3 * static_cast<size_t>(w) * h);
@@ -79,6 +91,7 @@ const Image& SceneRenderer::Render(const mjData& data, double t, const OverlayFr
   const mjtNum* r = data.xmat + 9 * follow_body_;  // row-major: column 0 = body x axis
   rig_.Update(p[0], p[1], p[2], std::atan2(r[3], r[0]), t);
   rig_.Apply(&camera_);
+  if (overlay != nullptr) ApplyTints(overlay->tints, model_);
   // mjv_updateScene takes mjData* but only reads it (rendering.md)
   mjv_updateScene(model_, const_cast<mjData*>(&data), &vis_, nullptr, &camera_, mjCAT_ALL, &scene_);
   const OverlaySet& on = options_.overlays;
@@ -90,16 +103,16 @@ const Image& SceneRenderer::Render(const mjData& data, double t, const OverlayFr
   const mjrRect viewport = {0, 0, w, h};
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjr_render(viewport, &scene_, &context_);
+  labels_.clear();
   if (overlay != nullptr) {
     if (on.st) {
       const int iw = static_cast<int>(0.40 * w), ih = static_cast<int>(0.40 * h);
-      st_->Draw(overlay->st, {w - iw - 4, 4, iw, ih}, &context_);
+      st_->Draw(overlay->st, {w - iw - 4, 4, iw, ih}, h, fonts_.get(), &context_, &labels_);
     }
     if (on.speed) {
       const int iw = static_cast<int>(0.30 * w), ih = static_cast<int>(0.24 * h);
-      speed_->Draw(overlay->speed, t, {4, 4, iw, ih}, &context_);
+      speed_->Draw(overlay->speed, t, {4, 4, iw, ih}, h, &context_, &labels_);
     }
-    if (on.hud) DrawHud(overlay->hud, t, viewport, &context_);
   }
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
   // MuJoCo reads rows bottom-up; images are top-down
@@ -107,6 +120,9 @@ const Image& SceneRenderer::Render(const mjData& data, double t, const OverlayFr
   for (int y = 0; y < h; ++y) {
     std::memcpy(image_.rgb.data() + row * y, bottom_up_.data() + row * (h - 1 - y), row);
   }
+  // text and the HUD on the image: FreeType's, not GL's
+  DrawLabels(labels_, fonts_.get(), &image_);
+  if (overlay != nullptr && on.hud) DrawHud(overlay->hud, overlay->st.futures, t, fonts_.get(), &image_);
   return image_;
 }
 

@@ -21,6 +21,8 @@
 #include "twin/render/render_options.h"
 #include "twin/render/speed_trace.h"
 #include "twin/render/st_inset.h"
+#include "twin/render/text.h"
+#include "twin/render/text_layer.h"
 
 namespace ddp::twin::render {
 
@@ -29,7 +31,8 @@ class SceneRenderer final {
  public:
   /// Copies `model` and makes the GL resources in `gl`, which must outlive the renderer.
   /// Throws std::invalid_argument when options.follow_body is not a body of the model,
-  /// GlUnavailable when the off-screen buffer cannot be made.
+  /// GlUnavailable when the off-screen buffer cannot be made, FontUnavailable when a font
+  /// file is missing.
   SceneRenderer(GlContext& gl, const mjModel& model, const RenderOptions& options);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
@@ -37,8 +40,9 @@ class SceneRenderer final {
 
   /// Renders `data` (a state of a model with the same structure as the one given to the
   /// constructor; positions computed, as after mj_step1 or mj_forward) at sim time t, with
-  /// the overlays the options enable (none if overlay is null). The camera advances to the
-  /// followed body's pose at t (CameraRig). The image stays valid until the next Render.
+  /// the overlays the options enable (none if overlay is null) and the overlay's body tints.
+  /// The camera advances to the followed body's pose at t (CameraRig). The image stays valid
+  /// until the next Render.
   const Image& Render(const mjData& data, double t, const OverlayFrame* overlay = nullptr);
 
   /// The pixel (x from the left, y from the top, pixel centres at +0.5) where a world point
@@ -63,6 +67,8 @@ class SceneRenderer final {
   float width_scale_ = 1.0f;
   std::unique_ptr<StInsetPainter> st_;
   std::unique_ptr<SpeedTracePainter> speed_;
+  std::unique_ptr<Fonts> fonts_;
+  std::vector<TextLabel> labels_;  // the insets' text, drawn after read-back (reused)
   std::vector<unsigned char> bottom_up_;
   Image image_;
   long long dropped_geoms_ = 0;

@@ -7,8 +7,10 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <vector>
 
 #include "twin/render/overlay_frame.h"
+#include "twin/render/text_layer.h"
 
 namespace ddp::twin::render {
 
@@ -21,8 +23,9 @@ class SpeedTracePainter final {
   SpeedTracePainter& operator=(const SpeedTracePainter&) = delete;
 
   /// Draws the samples with t <= now inside [now - window, now] into viewport; nothing with
-  /// fewer than two samples.
-  void Draw(const SpeedTrace& trace, double now, mjrRect viewport, const mjrContext* context);
+  /// fewer than two samples; its labels go to `labels` (a frame_height tall image).
+  void Draw(const SpeedTrace& trace, double now, mjrRect viewport, int frame_height,
+            const mjrContext* context, std::vector<TextLabel>* labels);
 
  private:
   std::unique_ptr<mjvFigure> figure_;

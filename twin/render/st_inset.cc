@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include "twin/render/inset_figure.h"
 
@@ -43,13 +44,22 @@ std::array<double, 2> SRange(const StInset& st) {
   return {lo >= 0.0 ? std::max(0.0, lo - pad) : lo - pad, hi + pad};
 }
 
+std::string Fixed1(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
 }  // namespace
 
 StInsetPainter::StInsetPainter() : figure_(MakeInsetFigure()) {}
 StInsetPainter::~StInsetPainter() = default;
 
-void StInsetPainter::Draw(const StInset& st, mjrRect viewport, const mjrContext* context) {
+void StInsetPainter::Draw(const StInset& st, mjrRect inset, int frame_height, Fonts* fonts,
+                          const mjrContext* context, std::vector<TextLabel>* labels) {
   if (IsEmpty(st)) return;
+  const InsetFrame frame(inset, frame_height, true);
+  const mjrRect viewport = frame.plot();
   mjvFigure* f = figure_.get();
   const std::array<double, 2> s = SRange(st);
   f->range[0][0] = 0.0f;
@@ -58,16 +68,9 @@ void StInsetPainter::Draw(const StInset& st, mjrRect viewport, const mjrContext*
   f->range[1][1] = static_cast<float>(s[1]);
   std::snprintf(f->xformat, sizeof f->xformat, "%%.0f");
   std::snprintf(f->yformat, sizeof f->yformat, "%%.0f");
-  // one space between words: two or more mark subplots in a figure title
-  if (st.decision_time_s && st.reveal_time_s) {
-    std::snprintf(f->title, sizeof f->title, "ST t_d=%.1fs reveal=%.1fs", *st.decision_time_s,
-                  *st.reveal_time_s);
-  } else if (st.decision_time_s) {
-    std::snprintf(f->title, sizeof f->title, "ST t_d=%.1fs", *st.decision_time_s);
-  } else {
-    std::snprintf(f->title, sizeof f->title, "ST");
-  }
-  std::snprintf(f->xlabel, sizeof f->xlabel, "t (s)");
+  std::string title = "ST";
+  if (st.decision_time_s) title += "  t_d " + Fixed1(*st.decision_time_s) + " s";
+  if (st.reveal_time_s) title += "  reveal " + Fixed1(*st.reveal_time_s) + " s";
 
   // pass 1: background, grid and ticks; it also fixes the axes' pixels for the bands
   ClearLines(f);
@@ -114,6 +117,8 @@ void StInsetPainter::Draw(const StInset& st, mjrRect viewport, const mjrContext*
   mjr_figure(viewport, f, context);
   f->figurergba[3] = figure_alpha;
   f->panergba[3] = pane_alpha;
+  frame.Labels(*f, title, "s (m)", "t (s)", labels);
+  frame.Legend(st.futures, fonts, labels);
 }
 
 }  // namespace ddp::twin::render

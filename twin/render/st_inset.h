@@ -9,8 +9,10 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <vector>
 
 #include "twin/render/overlay_frame.h"
+#include "twin/render/text_layer.h"
 
 namespace ddp::twin::render {
 
@@ -23,8 +25,11 @@ class StInsetPainter final {
   StInsetPainter(const StInsetPainter&) = delete;
   StInsetPainter& operator=(const StInsetPainter&) = delete;
 
-  /// Draws `inset` into `viewport` (pixels of the current buffer); nothing if it is empty.
-  void Draw(const StInset& inset, mjrRect viewport, const mjrContext* context);
+  /// Draws `inset` into `viewport` (pixels of the current buffer, a frame_height tall
+  /// image); nothing if it is empty. Its title, axis labels, ticks and the futures' legend
+  /// go to `labels`, for the read-back image.
+  void Draw(const StInset& inset, mjrRect viewport, int frame_height, Fonts* fonts,
+            const mjrContext* context, std::vector<TextLabel>* labels);
 
  private:
   std::unique_ptr<mjvFigure> figure_;

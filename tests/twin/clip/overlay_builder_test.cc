@@ -7,11 +7,13 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/mujoco_test_fixture.h"
 #include "twin/episode/episode.h"
 #include "twin/scenario/scenario.h"
+#include "twin/world/world_xml.h"
 
 namespace ddp::twin {
 namespace {
@@ -27,6 +29,7 @@ TEST_F(OverlayBuilderTest, FillsPathsStInsetHudAndSpeedFromThePlan) {
   // what the last tick's overlay must show, read from the same stack
   size_t futures = 0, branches = 0, hypotheses = 0;
   double t_d = -1.0, last_s = 0.0;
+  int followed = -1, likely = -1;
   opt.on_stack = [&](const planner::AutonomyStack& stack, double t) {
     builder.OnStack(stack, t);
     ++ticks;
@@ -36,6 +39,9 @@ TEST_F(OverlayBuilderTest, FillsPathsStInsetHudAndSpeedFromThePlan) {
     hypotheses = stack.config().agents[0].hypotheses.size();
     t_d = w.plan.decision_step * stack.horizon().dt;
     last_s = w.plan.branches[w.followed_branch].trajectory.s[w.plan.decision_step];
+    followed = w.followed_branch;
+    const std::vector<double>& p = stack.beliefs()[0].probabilities();
+    likely = p[1] > p[0] ? 1 : 0;
   };
   RunEpisode(sc, Models(), opt);
   const render::OverlayFrame& f = builder.frame();
@@ -71,6 +77,18 @@ TEST_F(OverlayBuilderTest, FillsPathsStInsetHudAndSpeedFromThePlan) {
   bool any_obstacle = false;
   for (const render::StFuture& fu : f.st.futures) any_obstacle |= !fu.obstacles.empty();
   EXPECT_TRUE(any_obstacle) << "the crossing future puts the pedestrian on the path";
+
+  // the legend marks the followed future; the agent's body wears the colour of its most
+  // likely hypothesis, the colour of that hypothesis' predicted path
+  ASSERT_TRUE(f.hud.followed_future.has_value());
+  EXPECT_EQ(*f.hud.followed_future, followed);
+  ASSERT_EQ(f.tints.size(), 1u);
+  EXPECT_EQ(f.tints[0].body, AgentBodyName(0));
+  EXPECT_EQ(f.tints[0].group, kAgentPaintGroup);
+  const render::Rgba body = f.tints[0].colour, path = FutureColour(likely);
+  EXPECT_EQ(body.r, path.r);
+  EXPECT_EQ(body.g, path.g);
+  EXPECT_EQ(body.b, path.b);
 }
 
 TEST(OverlayBuilderColours, FuturesHaveDistinctColours) {

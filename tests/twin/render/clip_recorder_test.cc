@@ -9,6 +9,8 @@
 #include <map>
 #include <string>
 
+#include "twin/render/text.h"
+#include "twin/render/text_layer.h"
 #include "gl_test_support.h"
 #include "render_test_world.h"
 #include "twin/render/mp4_encoder.h"
@@ -117,7 +119,8 @@ TEST_F(ClipRecorderTest, ClipFramesAndDurationAreSimTimeTimesFps) {
   EXPECT_EQ(pngs, 60);
   const Image sheet = ReadPng(o.sheet);
   EXPECT_EQ(sheet.width, 6 + 3 * (160 + 6));  // three tiles, half size
-  EXPECT_EQ(sheet.height, 6 + 120 + 11 + 6);
+  Font font(SansFontPath());  // the caption strip: a line of the tile's text size, a margin
+  EXPECT_EQ(sheet.height, 6 + 120 + font.LineHeight(TextPixels(120)) + TextPixels(120) / 2 + 6);
   // nothing but the outputs in the folder: no temporary or log files left
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++entries;

@@ -5,8 +5,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "twin/render/bitmap_font.h"
 #include "twin/render/png_io.h"
+#include "twin/render/text.h"
+#include "twin/render/text_layer.h"
 
 namespace ddp::twin::render {
 namespace {
@@ -17,13 +18,19 @@ SheetFrame Frame(double t, std::uint8_t shade, const std::string& label = "") {
   return {Image(640, 480, shade, shade, shade), t, label};
 }
 
-// pixels of the caption colour inside a rectangle
-int TextPixels(const Image& img, int x0, int y0, int x1, int y1) {
+// pixels of text inside a rectangle: lighter than the sheet's background (28), anti-aliased
+int InkPixels(const Image& img, int x0, int y0, int x1, int y1) {
   int n = 0;
   for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) n += img.At(x, y)[0] == 235;
+    for (int x = x0; x < x1; ++x) n += img.At(x, y)[0] > 120;
   }
   return n;
+}
+
+// the caption strip under a tile h pixels tall: a line of the tile's text size and a margin
+int Strip(int h) {
+  Font font(SansFontPath());
+  return font.LineHeight(TextPixels(h)) + TextPixels(h) / 2;
 }
 
 TEST(ContactSheetTest, TilesFramesWithTimeLabels) {
@@ -31,12 +38,12 @@ TEST(ContactSheetTest, TilesFramesWithTimeLabels) {
                                           Frame(5.1, 150), Frame(9.0, 200, "end"), Frame(9.5, 250)};
   const Image sheet = ComposeContactSheet(frames);  // 4 columns, half size
   EXPECT_EQ(sheet.width, 6 + 4 * (320 + 6));
-  EXPECT_EQ(sheet.height, 6 + 2 * (240 + 2 * 7 + 4 * 2 + 6));
+  EXPECT_EQ(sheet.height, 6 + 2 * (240 + Strip(240) + 6));
   // tile 2 (row 0, column 1) holds frame 1's pixels, row 1 column 0 holds frame 4's
   EXPECT_EQ(sheet.At(6 + 326 + 10, 6 + 10)[0], 100);
-  EXPECT_EQ(sheet.At(6 + 10, 6 + 268 + 10)[0], 250);
+  EXPECT_EQ(sheet.At(6 + 10, 6 + 240 + Strip(240) + 6 + 10)[0], 250);
   // each caption strip has text in it
-  EXPECT_GT(TextPixels(sheet, 6, 6 + 240, 6 + 320, 6 + 240 + 22), 50);
+  EXPECT_GT(InkPixels(sheet, 6, 6 + 240, 6 + 320, 6 + 240 + Strip(240)), 50);
 }
 
 TEST(ContactSheetTest, ComparisonSheetHasOneRowPerTitle) {
@@ -47,10 +54,11 @@ TEST(ContactSheetTest, ComparisonSheetHasOneRowPerTitle) {
   SheetOptions o;
   o.downscale = 4;
   const Image sheet = ComposeComparisonSheet(rows, o);
-  const int title = TextWidth("conservative", 1);  // the longest title
+  Font font(SansFontPath());
+  const int title = font.Width("conservative", TextPixels(120));  // the longest title
   EXPECT_EQ(sheet.width, 6 + title + 6 + 3 * (160 + 6));
-  EXPECT_EQ(sheet.height, 6 + 3 * (120 + 11 + 6));
-  EXPECT_GT(TextPixels(sheet, 0, 0, 6 + title, sheet.height), 100);  // the titles
+  EXPECT_EQ(sheet.height, 6 + 3 * (120 + Strip(120) + 6));
+  EXPECT_GT(InkPixels(sheet, 0, 0, 6 + title, sheet.height), 100);  // the titles
 }
 
 TEST(ContactSheetTest, RejectsNoFramesAndMixedSizes) {

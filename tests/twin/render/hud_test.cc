@@ -3,167 +3,125 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
-#include <initializer_list>
 #include <string>
-#include <tuple>
-#include <utility>
+#include <vector>
 
-#include "gl_canvas.h"
-#include "gl_test_support.h"
 #include "image_probe.h"
+#include "twin/render/text_layer.h"
 
 namespace ddp::twin::render {
 namespace {
 
-constexpr float kGrey = 0.3f;  // the canvas under the HUD
-
-// a colour of alpha a over the grey canvas, in bytes
-int Over(float c, float a) {
-  return static_cast<int>(std::lround(255.0f * (a * c + (1 - a) * kGrey)));
-}
+constexpr std::uint8_t kGrey = 77;  // the canvas under the HUD
 
 HudFields Fields(StatusLevel level = StatusLevel::kOk, const std::string& status = "ok") {
   HudFields hud;
-  hud.scenario = "crossing";
   hud.planner = "multi";
   hud.speed_mps = 1.5;
   hud.decision_time_s = 1.0;
+  hud.reveal_time_s = 1.2;
   hud.status = status;
   hud.status_level = level;
   return hud;
 }
 
+std::vector<StFuture> Futures(int n) {
+  std::vector<StFuture> f;
+  for (int j = 0; j < n; ++j)
+    f.push_back({"future_" + std::to_string(j), 1.0 / n, PaletteColour(j), {}});
+  return f;
+}
+
 class HudTest : public ::testing::Test {
  protected:
-  // the HUD at time t on a fresh grey w x h canvas
-  Image Drawn(GlContext& gl, const HudFields& hud, double t = 2.5, int w = 640, int h = 480) {
-    testing::GlCanvas canvas(gl, w, h, {kGrey, kGrey, kGrey, 1.0f});
-    DrawHud(hud, t, canvas.viewport(), canvas.context());
-    return canvas.Read();
+  Image Drawn(const HudFields& hud, const std::vector<StFuture>& futures = {}, int w = 640,
+              int h = 480, double t = 2.5) {
+    Image image(w, h, kGrey, kGrey, kGrey);
+    DrawHud(hud, futures, t, &fonts_, &image);
+    return image;
   }
-  Image Blank(GlContext& gl, int w = 640, int h = 480) {
-    testing::GlCanvas canvas(gl, w, h, {kGrey, kGrey, kGrey, 1.0f});
-    return canvas.Read();
-  }
+  Fonts fonts_;
 };
 
-TEST_F(HudTest, FieldsAreTopLeftTheBadgeTopRightAndTheRestUntouched) {
-  DDPLAN_REQUIRE_EGL(gl);
-  const Image blank = Blank(*gl), hud = Drawn(*gl, Fields());
-  // at 640 x 480 the badge is 128 x 34 pixels, 6 from the top and right edges
-  const testing::Box fields = testing::ChangedBox(hud, blank);
-  EXPECT_LT(fields.x0, 10);
-  EXPECT_LT(fields.y0, 10);
-  EXPECT_EQ(fields.x1, 634);
-  EXPECT_GT(testing::ChangedPixels(hud, blank, 0, 0, 150, 60), 150 * 60 / 2);
-  EXPECT_EQ(testing::ChangedPixels(hud, blank, 506, 6, 634, 40), 128 * 34);
-  EXPECT_EQ(testing::ChangedPixels(hud, blank, 505, 0, 506, 480), 0);  // left of the badge
-  EXPECT_EQ(testing::ChangedPixels(hud, blank, 300, 40, 640, 480), 0);
-  EXPECT_EQ(testing::ChangedPixels(hud, blank, 0, 200, 640, 480), 0);
+TEST_F(HudTest, OneTranslucentBlockTopLeftAndTheRestUntouched) {
+  const Image blank(640, 480, kGrey, kGrey, kGrey);
+  const Image hud = Drawn(Fields(), Futures(2));
+  const testing::Box box = testing::ChangedBox(hud, blank);
+  EXPECT_LT(box.x0, 10);
+  EXPECT_LT(box.y0, 10);
+  EXPECT_LT(box.x1, 320);
+  EXPECT_LT(box.y1, 240);
+  // the block's corner is the background blended over the canvas: the scene shows through
+  const std::uint8_t* corner = hud.At(box.x0 + 1, box.y0 + 1);
+  EXPECT_LT(corner[0], kGrey);
+  EXPECT_GT(corner[0], 20);
 }
 
 TEST_F(HudTest, TheBadgeHasTheColourOfTheStatusLevel) {
-  DDPLAN_REQUIRE_EGL(gl);
-  // a corner of the badge, clear of its text
-  const Image ok = Drawn(*gl, Fields());
-  EXPECT_TRUE(
-      testing::Near(ok.At(508, 8), Over(0.1f, 0.75f), Over(0.45f, 0.75f), Over(0.15f, 0.75f)));
-  const Image fallback = Drawn(*gl, Fields(StatusLevel::kFallback, "fallback"));
-  EXPECT_TRUE(
-      testing::Near(fallback.At(508, 8), Over(1.0f, 0.95f), Over(0.6f, 0.95f), Over(0.0f, 0.95f)));
-  const Image emergency = Drawn(*gl, Fields(StatusLevel::kEmergency, "emergency"));
-  EXPECT_TRUE(
-      testing::Near(emergency.At(508, 8), Over(0.9f, 0.95f), Over(0.0f, 0.95f), Over(0.0f, 0.95f)));
-}
-
-TEST_F(HudTest, OnlyAnEmergencyFramesThePictureInRedThickerInLargerFrames) {
-  DDPLAN_REQUIRE_EGL(gl);
-  // the frame is max(3, height / 60) pixels wide
-  for (const auto& [w, h, thickness] : std::initializer_list<std::tuple<int, int, int>>{
-           {640, 480, 8}, {320, 120, 3}, {1280, 720, 12}}) {
-    const Image e = Drawn(*gl, Fields(StatusLevel::kEmergency, "emergency"), 2.5, w, h);
-    for (const auto& [x, y] : std::initializer_list<std::pair<int, int>>{{w / 2, 0},
-                                                                         {w / 2, h - 1},
-                                                                         {0, h / 2},
-                                                                         {w - 1, h / 2},
-                                                                         {w / 2, h - thickness},
-                                                                         {thickness - 1, h / 2}}) {
-      EXPECT_TRUE(testing::Near(e.At(x, y), 230, 0, 0)) << w << "x" << h << " at " << x << "," << y;
-    }
-    // just inside the frame, clear of the fields and the badge: the canvas
-    EXPECT_TRUE(testing::Near(e.At(w - 1 - thickness, h / 2), 77, 77, 77)) << w << "x" << h;
-    EXPECT_TRUE(testing::Near(e.At(w * 3 / 4, h - thickness - 1), 77, 77, 77)) << w << "x" << h;
-  }
-  for (const StatusLevel level : {StatusLevel::kOk, StatusLevel::kFallback}) {
-    const Image image = Drawn(*gl, Fields(level, "x"));
-    EXPECT_EQ(testing::ChangedPixels(image, Blank(*gl), 0, 200, 640, 480), 0);
-  }
-}
-
-TEST_F(HudTest, TheBadgeScalesWithTheFrameButNotBelowItsMinimum) {
-  DDPLAN_REQUIRE_EGL(gl);
-  // 1280 x 720: 256 x 51, 9 from the edges; 320 x 240: the minimum 90 x 18, 4 from the edges
-  for (const auto& [w, h, bw, bh, margin] :
-       std::initializer_list<std::tuple<int, int, int, int, int>>{{1280, 720, 256, 51, 9},
-                                                                  {320, 240, 90, 18, 4}}) {
-    HudFields hud;
-    hud.status = "";  // keep the text short: the badge alone is tested
-    const Image image = Drawn(*gl, hud, 0.0, w, h), blank = Blank(*gl, w, h);
-    const int x0 = w - margin - bw;
-    EXPECT_EQ(testing::ChangedPixels(image, blank, x0, margin, w - margin, margin + bh), bw * bh)
-        << w;
-    EXPECT_EQ(testing::ChangedPixels(image, blank, x0 - 1, 0, x0, h), 0) << w;
-    EXPECT_EQ(testing::ChangedPixels(image, blank, w - margin, 0, w, h), 0) << w;
-    EXPECT_EQ(testing::ChangedPixels(image, blank, x0, margin + bh, w, h), 0) << w;
-  }
-}
-
-TEST_F(HudTest, EachFieldIsALineAndEmptyNamesAreLeftOut) {
-  DDPLAN_REQUIRE_EGL(gl);
-  const Image blank = Blank(*gl);
-  const auto text_bottom = [&](const HudFields& hud) {
-    const Image image = Drawn(*gl, hud);
-    return testing::BoxWhere(
-               300, 300,
-               [&](int x, int y) { return std::memcmp(image.At(x, y), blank.At(x, y), 3) != 0; })
-        .y1;
+  // the badge is the only strongly coloured area: find its mean colour per level
+  const auto mean_badge = [&](StatusLevel level, const char* status) {
+    const Image image = Drawn(Fields(level, status));
+    const testing::Box badge = testing::BoxOf(image, [](const std::uint8_t* p) {
+      return std::abs(p[0] - p[1]) > 60 || std::abs(p[1] - p[2]) > 60;
+    });
+    return badge;
   };
-  HudFields base = Fields();
-  const int five = text_bottom(base);  // scenario, planner, time, speed, t_d
-  HudFields more = base;
-  more.truth = "ped=crosses";
-  more.reveal_time_s = 1.2;
-  more.notes = {"cells: 4", "no colon here"};
-  const int nine = text_bottom(more);
-  HudFields fewer = base;
-  fewer.scenario.clear();
-  fewer.planner.clear();
-  const int three = text_bottom(fewer);
-  EXPECT_GT(nine, five);
-  EXPECT_LT(three, five);
-  // lines of one height: four more lines add twice what two fewer take away
-  EXPECT_NEAR(nine - five, 2.0 * (five - three), 2.0);
+  const Image ok = Drawn(Fields());
+  const testing::Box green = mean_badge(StatusLevel::kOk, "ok");
+  ASSERT_GT(green.count, 50);
+  const std::uint8_t* g = ok.At(green.x0 + 1, green.y0 + 1);
+  EXPECT_GT(g[1], g[0] + 40);  // green
+  const Image fallback = Drawn(Fields(StatusLevel::kFallback, "fallback"));
+  const testing::Box amber = mean_badge(StatusLevel::kFallback, "fallback");
+  const std::uint8_t* a = fallback.At(amber.x0 + 1, amber.y0 + 1);
+  EXPECT_GT(a[0], 200);
+  EXPECT_GT(a[1], 120);
+  EXPECT_LT(a[2], 60);
+  EXPECT_GT(amber.x1 - amber.x0, green.x1 - green.x0);  // "FALLBACK" is longer than "OK"
 }
 
-TEST_F(HudTest, TheStatusReadsInCapitalsAndAnEmptyOneAsOk) {
-  DDPLAN_REQUIRE_EGL(gl);
-  const Image lower = Drawn(*gl, Fields(StatusLevel::kFallback, "fallback"));
-  EXPECT_EQ(lower.rgb, Drawn(*gl, Fields(StatusLevel::kFallback, "FALLBACK")).rgb);
-  EXPECT_EQ(Drawn(*gl, Fields(StatusLevel::kOk, "")).rgb,
-            Drawn(*gl, Fields(StatusLevel::kOk, "OK")).rgb);
-  // and the word is drawn: another word, other pixels, in the badge alone
-  const Image other = Drawn(*gl, Fields(StatusLevel::kFallback, "held"));
-  EXPECT_GT(testing::ChangedPixels(lower, other, 506, 6, 634, 40), 0);
-  EXPECT_EQ(testing::ChangedPixels(lower, other, 0, 0, 506, 480), 0);
+TEST_F(HudTest, OnlyAnEmergencyFramesThePictureInRed) {
+  for (const StatusLevel level :
+       {StatusLevel::kOk, StatusLevel::kFallback, StatusLevel::kEmergency}) {
+    const Image image = Drawn(Fields(level, "x"));
+    const std::uint8_t* p = image.At(320, 478);  // bottom edge, far from the block
+    const bool red = p[0] > 200 && p[1] < 30 && p[2] < 30;
+    EXPECT_EQ(red, level == StatusLevel::kEmergency);
+  }
 }
 
-TEST_F(HudTest, TheTimeShownIsTheFramesOwn) {
-  DDPLAN_REQUIRE_EGL(gl);
-  const Image a = Drawn(*gl, Fields(), 2.5), b = Drawn(*gl, Fields(), 7.25);
-  EXPECT_GT(testing::ChangedPixels(a, b, 0, 0, 300, 200), 0);
-  EXPECT_EQ(testing::ChangedPixels(a, b, 300, 0, 640, 480), 0);
-  EXPECT_EQ(a.rgb, Drawn(*gl, Fields(), 2.5).rgb);
+TEST_F(HudTest, TextGrowsWithTheFrameAndStaysReadableInSmallOnes) {
+  EXPECT_GE(TextPixels(240), 10);
+  EXPECT_EQ(TextPixels(480), 15);
+  const auto block = [&](int w, int h) {
+    return testing::ChangedBox(Drawn(Fields(), Futures(2), w, h), Image(w, h, kGrey, kGrey, kGrey));
+  };
+  const testing::Box small = block(320, 240), mid = block(640, 480), large = block(1920, 1080);
+  EXPECT_LT(small.y1 - small.y0, mid.y1 - mid.y0);
+  EXPECT_LT(mid.y1 - mid.y0, large.y1 - large.y0);
+  // readable at 320 x 240, not dominant at 1920 x 1080: under a quarter and a tenth
+  EXPECT_LT((small.x1 - small.x0) * (small.y1 - small.y0), 320 * 240 / 4);
+  EXPECT_LT((large.x1 - large.x0) * (large.y1 - large.y0), 1920 * 1080 / 10);
+}
+
+TEST_F(HudTest, TheLegendShowsEachFutureUpToItsLimit) {
+  const auto height = [&](int futures) {
+    const testing::Box b = testing::ChangedBox(Drawn(Fields(), Futures(futures)),
+                                               Image(640, 480, kGrey, kGrey, kGrey));
+    return b.y1 - b.y0;
+  };
+  const int line = fonts_.sans.LineHeight(TextPixels(480));
+  EXPECT_EQ(height(1) - height(0), line);
+  EXPECT_EQ(height(3) - height(1), 2 * line);
+  // past the limit one "+N more" row stands for the rest
+  EXPECT_EQ(height(kHudLegendRows + 3), height(kHudLegendRows + 1));
+  EXPECT_EQ(height(kHudLegendRows + 1) - height(kHudLegendRows), line);
+}
+
+TEST_F(HudTest, TheTimeShownIsTheFramesOwnAndDrawingIsDeterministic) {
+  const Image a = Drawn(Fields(), Futures(2), 640, 480, 2.5);
+  EXPECT_EQ(a.rgb, Drawn(Fields(), Futures(2), 640, 480, 2.5).rgb);
+  EXPECT_NE(a.rgb, Drawn(Fields(), Futures(2), 640, 480, 2.6).rgb);
 }
 
 }  // namespace

@@ -19,12 +19,11 @@ TEST(InsetFigureTest, ANewFigureHasNoLinesAndTheInsetsStyle) {
   const std::unique_ptr<mjvFigure> f = MakeInsetFigure();
   for (int i = 0; i < mjMAXLINE; ++i) ASSERT_EQ(f->linepnt[i], 0) << i;
   EXPECT_EQ(f->flg_legend, 0);
-  EXPECT_EQ(f->flg_ticklabel[0], 1);
-  EXPECT_EQ(f->flg_ticklabel[1], 1);
-  // a dark, translucent background under light text
-  EXPECT_LT(f->figurergba[0] + f->figurergba[1] + f->figurergba[2], 0.5f);
-  EXPECT_GT(f->figurergba[3], 0.0f);
-  EXPECT_LT(f->figurergba[3], 1.0f);
+  // no text of MuJoCo's and no background of the figure's: InsetFrame draws both
+  EXPECT_EQ(f->flg_ticklabel[0], 0);
+  EXPECT_EQ(f->flg_ticklabel[1], 0);
+  EXPECT_EQ(f->figurergba[3], 0.0f);
+  EXPECT_GT(f->panergba[3], 0.0f);
   EXPECT_LT(f->panergba[3], 1.0f);
   for (int c = 0; c < 3; ++c) EXPECT_GT(f->textrgb[c], 0.9f) << c;
 }

@@ -35,7 +35,7 @@ inline std::unique_ptr<World> MakeTestWorld() {
 inline OverlayFrame MakeTestOverlay(double car_x) {
   OverlayFrame o;
   o.hud = {"pedestrian_may_cross", "multi", "ped=crosses", 2.1, 1.0, 1.2, "ok",
-           StatusLevel::kOk,       {}};
+           StatusLevel::kOk,       {},           0};
   const double probs[2] = {0.8, 0.2};
   for (int h = 0; h < 2; ++h) {
     Polyline p;

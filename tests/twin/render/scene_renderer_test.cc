@@ -4,15 +4,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
+#include <string>
 
 #include "gl_test_support.h"
+#include "image_probe.h"
 #include "render_test_world.h"
+#include "twin/render/hud.h"
 
 namespace ddp::twin::render {
 namespace {
 
-// the ego chassis (rgba 0.15 0.35 0.8, alpha 0.6) over road: blue, and darker than the sky
+// the ego (chassis rgba 0.15 0.35 0.8, cabin and roof disc in blues) over road: blue, and
+// darker than the sky
 bool IsCarColour(const std::uint8_t* p) {
   return p[2] > p[0] + 50 && p[2] > p[1] + 25 && p[0] < 110;
 }
@@ -185,23 +190,29 @@ TEST_F(SceneRendererTest, StatusBadgeStandsOut) {
   RenderOptions options;
   options.overlays = ParseOverlays("hud");
   SceneRenderer renderer(*gl, world_->model(), options);
-  // the badge's centre: red for an emergency, amber for a fallback, and a red frame edge
+  // the badge, in the HUD's block top left: red for an emergency, amber for a fallback, and
+  // a red frame edge
+  const auto count = [](const Image& image, auto match) {
+    int n = 0;
+    for (int y = 0; y < 60; ++y) {
+      for (int x = 0; x < 320; ++x) n += match(image.At(x, y));
+    }
+    return n;
+  };
+  const auto red = [](const std::uint8_t* p) { return p[0] > 180 && p[1] < 60 && p[2] < 60; };
+  const auto amber = [](const std::uint8_t* p) { return p[0] > 200 && p[1] > 110 && p[2] < 60; };
   overlay.hud.status = "emergency";
   overlay.hud.status_level = StatusLevel::kEmergency;
   const Image emergency = renderer.Render(world_->data(), world_->time(), &overlay);
-  const std::uint8_t* e = emergency.At(640 - 6 - 64, 6 + 2);
-  EXPECT_GT(e[0], 180);
-  EXPECT_LT(e[1], 60);
+  EXPECT_GT(count(emergency, red), 300);
   const std::uint8_t* edge = emergency.At(320, 479);
   EXPECT_GT(edge[0], 180);
   EXPECT_LT(edge[1], 60);
   overlay.hud.status = "fallback";
   overlay.hud.status_level = StatusLevel::kFallback;
   const Image fallback = renderer.Render(world_->data(), world_->time(), &overlay);
-  const std::uint8_t* f = fallback.At(640 - 6 - 64, 6 + 2);
-  EXPECT_GT(f[0], 200);
-  EXPECT_GT(f[1], 110);
-  EXPECT_LT(f[2], 60);
+  EXPECT_GT(count(fallback, amber), 300);
+  EXPECT_LT(count(fallback, red), 20);
 }
 
 TEST_F(SceneRendererTest, PrettyQualityRenders) {
@@ -221,6 +232,43 @@ TEST_F(SceneRendererTest, UnknownFollowBodyIsAnError) {
   RenderOptions options;
   options.follow_body = "no_such_body";
   EXPECT_THROW(SceneRenderer(*gl, world_->model(), options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ddp::twin::render
+
+namespace ddp::twin::render {
+namespace {
+
+// The HUD's share of a rendered frame: the same state rendered with only the HUD and with
+// nothing on top, and the bounding box of every pixel that differs. The box, not the count:
+// the block is translucent, so a viewer loses the scene under all of it, text or not; the
+// box also holds the legend at its longest (kHudLegendRows futures and a "+N more" row).
+TEST_F(SceneRendererTest, TheHudCoversAtMostFifteenPercentOfTheFrame) {
+  DDPLAN_REQUIRE_EGL(gl);
+  OverlayFrame overlay = testing::MakeTestOverlay(world_->Ego().pose.x);
+  overlay.hud.notes.clear();
+  for (int j = static_cast<int>(overlay.st.futures.size()); j < kHudLegendRows + 2; ++j) {
+    overlay.st.futures.push_back({"pedestrian=crosses_late", 0.05, PaletteColour(j), {}});
+  }
+  for (const FrameSize size : {FrameSize{640, 480}, FrameSize{1280, 720}}) {
+    RenderOptions hud_only;
+    hud_only.size = size;
+    hud_only.overlays = ParseOverlays("hud");
+    RenderOptions bare = hud_only;
+    bare.overlays = ParseOverlays("none");
+    SceneRenderer with(*gl, world_->model(), hud_only), without(*gl, world_->model(), bare);
+    const Image a = with.Render(world_->data(), world_->time(), &overlay);
+    const Image b = without.Render(world_->data(), world_->time(), &overlay);
+    const testing::Box box = testing::ChangedBox(a, b);
+    ASSERT_GT(box.count, 0) << size.width;
+    const double share = static_cast<double>(box.x1 - box.x0) * (box.y1 - box.y0) /
+                         (static_cast<double>(size.width) * size.height);
+    EXPECT_LE(share, 0.15) << size.width << "x" << size.height;
+    RecordProperty("hud_share_" + std::to_string(size.width), std::to_string(share));
+    std::printf("HUD box at %dx%d: %dx%d px, %.1f %% of the frame\n", size.width, size.height,
+                box.x1 - box.x0, box.y1 - box.y0, 100.0 * share);
+  }
 }
 
 }  // namespace

@@ -31,11 +31,13 @@ class SpeedTraceTest : public ::testing::Test {
  protected:
   Image Drawn(GlContext& gl, const SpeedTrace& trace, double now) {
     testing::GlCanvas canvas(gl, 320, 240);
-    painter_.Draw(trace, now, kViewport, canvas.context());
+    labels_.clear();
+    painter_.Draw(trace, now, kViewport, 240, canvas.context(), &labels_);
     return canvas.Read();
   }
   Image Blank(GlContext& gl) { return testing::GlCanvas(gl, 320, 240).Read(); }
   SpeedTracePainter painter_;
+  std::vector<TextLabel> labels_;
 };
 
 TEST_F(SpeedTraceTest, NothingIsDrawnWithFewerThanTwoSamplesInTheWindow) {

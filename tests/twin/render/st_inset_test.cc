@@ -44,11 +44,14 @@ class StInsetTest : public ::testing::Test {
  protected:
   Image Drawn(GlContext& gl, const StInset& st) {
     testing::GlCanvas canvas(gl, 320, 240);
-    painter_.Draw(st, kViewport, canvas.context());
+    labels_.clear();
+    painter_.Draw(st, kViewport, 240, &fonts_, canvas.context(), &labels_);
     return canvas.Read();
   }
   Image Blank(GlContext& gl) { return testing::GlCanvas(gl, 320, 240).Read(); }
   StInsetPainter painter_;
+  Fonts fonts_;
+  std::vector<TextLabel> labels_;
 };
 
 // the pixel column of time t and the pane's rows, from where a reveal line at t is drawn
