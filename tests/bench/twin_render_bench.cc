@@ -15,8 +15,10 @@
 #include "render_test_world.h"
 #include "twin/render/clip_recorder.h"
 #include "twin/render/gl_context.h"
+#include "twin/render/hud.h"
 #include "twin/render/mp4_encoder.h"
 #include "twin/render/scene_renderer.h"
+#include "twin/render/text.h"
 
 namespace ddp::twin::render {
 namespace {
@@ -61,6 +63,22 @@ BENCHMARK(BM_RenderReadBack)
     ->Args({1280, 720})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// the HUD alone (CPU: FreeType's cached glyphs blended into a frame), with a two-future legend
+void BM_Hud(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  Fonts fonts;
+  const OverlayFrame overlay = testing::MakeTestOverlay(0.0);
+  Image image(w, h, 77, 77, 77);
+  double t = 0.0;
+  for (auto _ : state) {
+    DrawHud(overlay.hud, overlay.st.futures, t, &fonts, &image);
+    benchmark::DoNotOptimize(image.rgb.data());
+    t += 1.0 / 30;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Hud)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMicrosecond);
 
 // physics for one 30 fps frame + render + read-back + encode, every overlay
 void BM_FrameEndToEnd(benchmark::State& state) {
