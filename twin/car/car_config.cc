@@ -39,11 +39,9 @@ double MagnitudeInRange(const Field& f, double lo, double hi, const char* unit) 
   return v;
 }
 
-}  // namespace
-
-CarConfig LoadCarConfig(const std::filesystem::path& file) {
+// the checks of LoadCarConfig and ParseCarConfig, on the parsed document
+CarConfig CarConfigOf(const Field& root) {
   namespace lim = car_limits;
-  const Field root = Field::Load(file);
   if (!root.IsMap()) root.Fail("expected a mapping of keys to values at the top level");
   // every key of the car file has a meaning: an unknown one is refused, not ignored
   root.CheckOnlyKeys({"calibration", "hardware", "geometry"});
@@ -147,6 +145,16 @@ CarConfig LoadCarConfig(const std::filesystem::path& file) {
                Fmt(g.track));
   }
   return c;
+}
+
+}  // namespace
+
+CarConfig LoadCarConfig(const std::filesystem::path& file) {
+  return CarConfigOf(Field::Load(file));
+}
+
+CarConfig ParseCarConfig(const std::string& text, const std::string& file_label) {
+  return CarConfigOf(Field::Parse(text, file_label));
 }
 
 std::optional<bridge::VescRelease> ParseVescRelease(const std::string& text) {

@@ -105,6 +105,9 @@ struct CarConfig {
 /// calibration's erpm_limit <= the hardware's, the top speed, the rear axle inside the
 /// footprint, the track within its width); InputError names the file as given and the field.
 CarConfig LoadCarConfig(const std::filesystem::path& file);
+/// The same checks on car YAML text (a record's copy of car.yaml); file_label names it in
+/// errors.
+CarConfig ParseCarConfig(const std::string& text, const std::string& file_label);
 
 /// VESC speed loop set point: the wheel surface speed (m/s) a SET_RPM command asks for, with
 /// |ERPM| clamped to the firmware limit.
