@@ -64,7 +64,8 @@ CarLink::CarLink(const BridgeSpec& spec, const CarConfig& car, World& world,
   if (emulator_end_ != nullptr) {
     emulator_ = std::make_unique<VescEmulator>(car, *emulator_end_, world, emulator);
   }
-  link_ = std::make_unique<bridge::VescLink>(*car_end, clock_, lo);
+  tap_ = std::make_unique<bridge::TransportTap>(*car_end);
+  link_ = std::make_unique<bridge::VescLink>(*tap_, clock_, lo);
   bridge_ = std::make_unique<bridge::ActuatorBridge>(car.calibration, *link_);
   if (emulator_) world_.SetController([this](double now) { StepEmulator(now); });
 }

@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "bridge/core/drive_command.h"
 #include "bridge/link/actuator_bridge.h"
@@ -22,6 +23,7 @@
 #include "bridge/transport/memory_pipe.h"
 #include "bridge/transport/pty_transport.h"
 #include "bridge/transport/serial_transport.h"
+#include "bridge/transport/transport_tap.h"
 #include "twin/car/car_config.h"
 #include "twin/car/vesc_emulator.h"
 #include "twin/io/input_error.h"
@@ -80,6 +82,12 @@ class CarLink final {
   /// does, so a ready controller gets SET_CURRENT_BRAKE; later Ticks throw LinkLostError.
   void Stop(const std::string& reason) { link_->Stop(reason); }
 
+  /// Shows every byte the link writes to and reads from the controller (`--record`); empty
+  /// clears it. The bytes pass through unchanged either way.
+  void SetFrameTap(bridge::TransportTap::Observer observer) {
+    tap_->SetObserver(std::move(observer));
+  }
+
   bridge::VescLink& link() { return *link_; }
   VescEmulator* emulator() { return emulator_.get(); }
   const BridgeSpec& spec() const { return spec_; }
@@ -95,6 +103,7 @@ class CarLink final {
   std::unique_ptr<bridge::MemoryPipe> pipe_;
   std::unique_ptr<bridge::PtyTransport> pty_;        // the emulator's end (pty master)
   std::unique_ptr<bridge::SerialTransport> serial_;  // the car's end (device or pty slave)
+  std::unique_ptr<bridge::TransportTap> tap_;  // the car's end as the link sees it
   std::unique_ptr<bridge::VescLink> link_;
   std::unique_ptr<bridge::ActuatorBridge> bridge_;
   std::unique_ptr<VescEmulator> emulator_;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -21,6 +22,7 @@
 #include "twin/car/car_link.h"
 #include "twin/episode/ego_source.h"
 #include "twin/episode/metrics_recorder.h"
+#include "twin/episode/stack_setup.h"
 #include "twin/sense/agent_sensor.h"
 #include "twin/world/world.h"
 
@@ -50,38 +52,6 @@ std::int64_t TrackTicks(double duration, double rate_hz) {
                                 std::to_string(rate_hz) + " Hz: not a countable number of ticks");
   }
   return static_cast<std::int64_t>(ticks);
-}
-
-// The stack's configuration for this scenario and car: what the car knows before the run.
-planner::StackConfig MakeStackConfig(const Scenario& sc, const CarConfig& car,
-                                     const EpisodeOptions& opt) {
-  planner::StackConfig c(sc.ego.path);
-  c.ego_footprint = {car.geometry.footprint_length, car.geometry.footprint_width,
-                     car.geometry.rear_axle_to_centre};
-  for (const ScenarioAgent& a : sc.agents) {
-    planner::AgentModel model{a.name, {}, {a.length, a.width, 0.0}, a.margin};
-    for (const AgentFuture& f : a.futures) {
-      model.hypotheses.push_back({f.name, f.probability, f.Motion()});
-    }
-    c.agents.push_back(std::move(model));
-  }
-  c.limits = sc.ego.limits;
-  c.weights = sc.ego.weights;
-  c.planner = opt.planner;
-  c.planner_options.solver = opt.solver;
-  c.prediction = sc.prediction;
-  c.prediction.observation_noise = sc.observation_noise.position;
-  c.tracking.wheelbase = car.calibration.wheelbase;
-  c.tracking.max_steering = car.calibration.max_steering_angle;
-  c.rates = opt.rates;
-  // the calibrated latency, whatever the emulated VESC is set to (a robustness level is a
-  // world the stack does not know)
-  c.actuation_latency = car.actuation_latency_s;
-  const planner::Point2 p0 = sc.ego.path.PointAt(0.0);
-  c.start.pose = {p0.x(), p0.y(), sc.ego.path.HeadingAt(0.0)};
-  c.start.speed = sc.ego.speed;
-  c.start.localised = true;
-  return c;
 }
 
 // What identifies a run in its metrics: scenario, planner, truth, seed, bridge and estimate.
@@ -132,6 +102,12 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   // the real car is always paced: lock-step would burst a run's frames at its controller
   const bool realtime = opt.realtime || opt.bridge.real_car();
   CarLink car_link(opt.bridge, car, world, LinkClock(realtime, world, wall_start), opt.vesc);
+  if (opt.on_frame) {
+    car_link.SetFrameTap([&opt, &world](bridge::TransportTap::Direction d,
+                                        std::span<const std::uint8_t> bytes) {
+      opt.on_frame(d, bytes, world.time());
+    });
+  }
   car_link.Connect();
   // what the twin measures: perception of the agents and of the ego, the metrics on the truth
   const std::uint64_t seed = opt.seed ? *opt.seed : sc.seed.value_or(0);
@@ -164,6 +140,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
       if (tick == total_tracks) return std::nullopt;
       planner::TickInput in{now, reading.localisation, odometry, {}};
       if (stack.PlansThisTick()) in.observations = sensor.ObserveAll(world);
+      if (opt.on_input) opt.on_input(in, now);
       const bridge::DriveCommand cmd = stack.Tick(in);
       if (opt.on_stack) opt.on_stack(stack, now);
       return cmd;

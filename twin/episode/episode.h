@@ -11,8 +11,10 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 
+#include "bridge/transport/transport_tap.h"
 #include "planner/core/planning_problem.h"
 #include "planner/stack/autonomy_stack.h"
 #include "planner/stack/stack_rates.h"
@@ -60,6 +62,14 @@ struct EpisodeOptions {
   /// Called once at t = 0 before the first physics step and after every physics step, with
   /// the world and its time: frames at exact times (physics-step resolution). Read-only.
   std::function<void(const World& world, double t)> on_step;
+  /// Called just before every stack.Tick with the input the stack gets and its time: what
+  /// `--record` keeps (twin/record). Read-only: a run with it gives the same bits.
+  std::function<void(const planner::TickInput& input, double now)> on_input;
+  /// Called with the bytes of every write to the controller (kOut) and every read from it
+  /// (kIn), handshake included, and the sim time: the VESC frames `--record` keeps. Read-only.
+  std::function<void(bridge::TransportTap::Direction direction,
+                     std::span<const std::uint8_t> bytes, double t)>
+      on_frame;
   /// Asked once per tracking tick, before the car's half: a reason ends the run as a lost link
   /// does (the link writes SET_CURRENT_BRAKE, the metrics' link_lost is the reason). `twin
   /// run` answers it from its StopSignals (twin/episode/stop_signals.h).
