@@ -5,7 +5,7 @@
 find_package(mujoco REQUIRED)  # its config needs libqhull-dev for the include path
 find_package(yaml-cpp REQUIRED)
 
-set(DDPLAN_TWIN_STAGES io world scenario car sense episode clip sweep report)
+set(DDPLAN_TWIN_STAGES io world scenario car sense episode clip record sweep report)
 set(DDPLAN_TWIN_SOURCES)
 foreach(stage IN LISTS DDPLAN_TWIN_STAGES)
   file(GLOB stage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cc)

@@ -2,9 +2,9 @@
 // MuJoCo (or anything of the twin), bridge/ never includes the planner, and inside planner/ an
 // include only runs down the stages, core → geometry → predict → cells → qp → decide →
 // control → io → stack; inside twin/ likewise, io → world → scenario → car → sense → episode →
-// render → clip → sweep → report → cli; inside bridge/, core → transport → vesc → link; a
-// *_internal.h header is included only by .cc files (and its own test). Reads the source tree,
-// so a new file is checked without listing it.
+// render → clip → record → sweep → report → cli; inside bridge/, core → transport → vesc →
+// link; a *_internal.h header is included only by .cc files (and its own test). Reads the
+// source tree, so a new file is checked without listing it.
 
 #include <gtest/gtest.h>
 
@@ -30,8 +30,8 @@ const std::map<std::string, int> kStage = {{"core", 0},    {"geometry", 1}, {"pr
 
 // stage order inside twin/ (README "Layout")
 const std::map<std::string, int> kTwinStage = {
-    {"io", 0},      {"world", 1}, {"scenario", 2}, {"car", 3},     {"sense", 4}, {"episode", 5},
-    {"render", 6},  {"clip", 7},  {"sweep", 8},    {"report", 9},  {"cli", 10}};
+    {"io", 0},     {"world", 1},  {"scenario", 2}, {"car", 3},     {"sense", 4}, {"episode", 5},
+    {"render", 6}, {"clip", 7},   {"record", 8},   {"sweep", 9},   {"report", 10}, {"cli", 11}};
 
 // stage order inside bridge/ (README "Layout")
 const std::map<std::string, int> kBridgeStage = {

@@ -2,16 +2,18 @@
 //   twin run SCENARIO.yaml [--planner P] [--truth AGENT=FUTURE]... [--seed N] [--json FILE]
 //            [--log FILE] [--solver NAME] [--realtime] [--margin M]
 //            [--bridge memory|pty|serial:DEVICE] [--perfect-localisation] [--vesc-latency S]
-//            [--vesc-firmware X.YY]
+//            [--vesc-firmware X.YY] [--record FILE]
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
 //              [--margin M] [--vesc-firmware X.YY]
+//   twin replay RECORD [--planner P] [--clip FILE.mp4] [--sheet FILE.png] [--frames DIR] ...
 //   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
 //               [--noise L,..] [--shift S,..] [--speed K,..] [--latency S,..] [--margin M]
 //               [--no-plots]
-// Exit status: 0 done (sweep: every expectation held); 1 a sweep expectation failed or another
-// failure during the run; 2 bad input or usage (one line naming the file and field, the
+// Exit status: 0 done (sweep: every expectation held; replay: every command as recorded); 1 a
+// sweep expectation failed, a replay differs, a --record write failed, or another failure
+// during the run; 2 bad input or usage (one line naming the file and field, the
 // option, or the --bridge that cannot be opened or does not answer), found before the run;
 // 3 the link to the car was lost during the run (the car was told to brake; the metrics are
 // still written); 4 the physics went unstable (one line with the simulated time; nothing is
@@ -53,6 +55,8 @@
 #include "twin/io/output_files.h"
 #include "twin/io/shard_spec.h"
 #include "twin/io/yaml_fields.h"
+#include "twin/record/record_writer.h"
+#include "twin/record/replay_command.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
 #include "twin/report/command_exit.h"
@@ -80,7 +84,7 @@ struct LinkChoice {
 
 // `twin run`'s arguments as typed; validated by Run.
 struct RunArgs {
-  std::string file, planner_name = "multi", json_out, log_out, margin;
+  std::string file, planner_name = "multi", json_out, log_out, margin, record;
   std::vector<std::string> truths;
   std::uint64_t seed_value = 0;
   const CLI::Option* seed_opt = nullptr;  // given?
@@ -244,6 +248,8 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
   twin::OutputFiles outputs;
   if (!json_out.empty()) outputs.Add("--json", json_out);
   if (!log_out.empty()) outputs.Add("--log", log_out);
+  // written in place as the run goes (twin/record/record_writer.h): checked here only
+  if (!args.record.empty()) outputs.Reserve("--record", args.record, false);
   if (!clip_request.clip.empty()) outputs.AddWrittenElsewhere("--clip", clip_request.clip);
   if (!clip_request.sheet.empty()) outputs.AddWrittenElsewhere("--sheet", clip_request.sheet);
   if (!clip_request.frames.empty()) outputs.Reserve("--frames", clip_request.frames, true);
@@ -291,9 +297,16 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
         clip_options, twin::OverlayIdentity{sc.name, planner_name, twin::TruthText(sc.TruthMap())});
     clip->Attach(&opt);
   }
+  std::unique_ptr<twin::RecordWriter> record;
+  if (!args.record.empty()) {
+    record = std::make_unique<twin::RecordWriter>(
+        args.record, twin::RecordHeaderFor(file, sc, opt, margin, link.vesc_firmware, models));
+    record->Attach(&opt);
+  }
   // a stop signal brakes the car and ends the run as a lost link does, outputs written
   opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
+  if (record) record->End(m);
   PrintSummary(m);
   for (const auto& [fault, replies] : m.vesc_faults) {
     std::cerr << "twin: the VESC reported " << fault << " in " << replies << " replies\n";
@@ -301,6 +314,7 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
   if (clip) PrintClip(clip->Finish(), clip_options);
   if (!json_out.empty()) outputs.Stream("--json") << twin::ToJson(m).dump(2) << "\n";
   outputs.Commit();
+  if (record && record->error()) std::cerr << "twin: " << *record->error() << "\n";
   const std::optional<std::string> stopped = stop_signals.StopReason();
   if (stopped && m.link_lost == stopped) {
     std::cerr << "twin: " << *stopped << " at " << twin::FormatFixed(m.sim_time_s)
@@ -321,7 +335,7 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
     std::cerr << "twin: " << *stopped << " after the run's last tick\n";
     return planner::kExitSignalBase + stop_signals.received();
   }
-  return 0;
+  return record && record->error() ? 1 : 0;
 }
 
 int Sweep(const SweepArgs& args, const std::string& solver, const twin::StopSignals& stop_signals) {
@@ -426,6 +440,20 @@ int Sweep(const SweepArgs& args, const std::string& solver, const twin::StopSign
   return failed ? 1 : 0;
 }
 
+// the clip options of `run` and `replay`
+void AddClipOptions(CLI::App* command, twin::ClipRequest& clip) {
+  command->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
+  command->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
+  command->add_option("--sheet", clip.sheet,
+                      "contact sheet PNG: start, reveal, closest approach, end");
+  command->add_option("--size", clip.size, "WxH, even (default 640x480)");
+  command->add_option("--fps", clip.fps, "frames per simulated second, [1, 240] (default 30)");
+  command->add_option("--camera", clip.camera, "chase|top|side (default chase)");
+  command->add_option("--quality", clip.quality, "fast|pretty (default fast)");
+  command->add_option("--overlay", clip.overlay, "all|none|hud,st,paths,speed (default all)");
+  command->add_option("--gl", clip.gl, "egl|osmesa (default egl)");
+}
+
 CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
   run->add_option("SCENARIO", a.file, "scenario YAML (models/FORMATS.md §3)")->required();
@@ -452,17 +480,21 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
       ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
   run->add_option("--vesc-firmware", a.link.vesc_firmware,
                   "firmware release of the emulated VESC, 3.60 to 7.00 (default: car.yaml's)");
-  twin::ClipRequest& clip = a.clip;
-  run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
-  run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
-  run->add_option("--sheet", clip.sheet, "contact sheet PNG: start, reveal, closest approach, end");
-  run->add_option("--size", clip.size, "WxH, even (default 640x480)");
-  run->add_option("--fps", clip.fps, "frames per simulated second, [1, 240] (default 30)");
-  run->add_option("--camera", clip.camera, "chase|top|side (default chase)");
-  run->add_option("--quality", clip.quality, "fast|pretty (default fast)");
-  run->add_option("--overlay", clip.overlay, "all|none|hud,st,paths,speed (default all)");
-  run->add_option("--gl", clip.gl, "egl|osmesa (default egl)");
+  run->add_option("--record", a.record,
+                  "keep every input, frame, command and plan of the run in FILE, as it goes "
+                  "(a new file; README \"Record and replay\")");
+  AddClipOptions(run, a.clip);
   return run;
+}
+
+// twin replay (twin/record/replay_command.h): the options as typed, validated there
+void AddReplayCommand(CLI::App& app, twin::ReplayRequest& r) {
+  CLI::App* replay = app.add_subcommand(
+      "replay", "feed the stack a record's inputs and check it sends the recorded commands");
+  replay->add_option("RECORD", r.record, "a record of `twin run --record`")->required();
+  replay->add_option("--planner", r.planner,
+                     PlannerChoices() + " instead of the record's (differences summarised)");
+  AddClipOptions(replay, r.clip);
 }
 
 CLI::App* AddSweepCommand(CLI::App& app, SweepArgs& a, std::string& solver) {
@@ -523,6 +555,8 @@ int Main(int argc, char** argv) {
   AddSweepCommand(app, sweep_args, solver);
   twin::ReportRequest report_req;
   const CLI::App* report = AddReportCommand(app, report_req, solver);
+  twin::ReplayRequest replay_req;
+  AddReplayCommand(app, replay_req);
   for (int i = 0; i < argc; ++i) {
     report_req.command_line += (i ? " " : "") + std::string(i ? argv[i] : "twin");
   }
@@ -551,6 +585,7 @@ int Main(int argc, char** argv) {
       report_req.solver = solver;
       return twin::RunReport(report_req, std::cout, std::cerr);
     }
+    if (app.got_subcommand("replay")) return twin::RunReplay(replay_req, std::cout, std::cerr);
     return Sweep(sweep_args, solver, stop_signals);
   } catch (...) {
     return ReportCurrentException();
