@@ -118,6 +118,7 @@ if [ "$fuzz_seconds" != 0 ]; then
   fuzz vesc_decoder "$fuzz_seconds"
   fuzz problem_planner "$fuzz_seconds" -dict=tests/fuzz/corpus/problem_planner.dict
   fuzz scenario_parser "$fuzz_seconds" -dict=tests/fuzz/corpus/scenario_parser.dict
+  fuzz record_reader "$fuzz_seconds"
   # the whole `twin run` path (a scenario and a car file, a 1.5 s episode each): slower per
   # input than the parsers, so the same time covers fewer inputs; -rss_limit for MuJoCo + ASan
   fuzz twin_run "$fuzz_seconds" -dict=tests/fuzz/corpus/scenario_parser.dict -rss_limit_mb=4096

@@ -73,6 +73,13 @@ ddplan_add_fuzz_target(scenario_parser_fuzz SOURCES scenario_parser_fuzz.cc
   LIBS ddplan_planner_fuzz yaml-cpp)
 target_compile_definitions(scenario_parser_fuzz PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# bytes → twin::ParseRecord (a `twin run --record` file): the record's format and reader, on
+# the planner's types (no MuJoCo)
+ddplan_add_fuzz_target(record_reader_fuzz SOURCES record_reader_fuzz.cc
+  ${PROJECT_SOURCE_DIR}/twin/record/record_format.cc
+  ${PROJECT_SOURCE_DIR}/twin/record/record_reader.cc
+  LIBS ddplan_planner_fuzz)
+
 # bytes (a scenario, then a car file) → twin::ParseScenario → twin::RunEpisode: the whole `twin
 # run` path, MuJoCo and the planner included. Only in the sanitizer build (scripts/test.sh's),
 # whose twin library already carries the fuzzer's coverage; compiling the twin a second time

@@ -142,7 +142,7 @@ TEST(Layering, BridgeIncludesRunDownTheStages) {
 
 TEST(Layering, StageOfKnowsFoldersFromFiles) {
   EXPECT_EQ(StageOf("episode/episode.h", kTwinStage), 5);
-  EXPECT_EQ(StageOf("cli/twin_main.cc", kTwinStage), 10);
+  EXPECT_EQ(StageOf("cli/twin_main.cc", kTwinStage), 11);
   EXPECT_EQ(StageOf("episode.h", kTwinStage), -1);  // a file at the layer's top is in no stage
   EXPECT_EQ(StageOf("misc/x.h", kTwinStage), -1);
   EXPECT_EQ(StageOf("qp/qp_solver.h"), 4);

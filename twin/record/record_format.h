@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// The record of a run (`twin run --record FILE`, models/FORMATS.md §8, README "Record and
+/// The record of a run (`twin run --record FILE`, models/FORMATS.md §7, README "Record and
 /// replay"): JSON lines, append-only. Line 1 is the header (format "ddplan-record", version
 /// 1, the scenario's and car.yaml's text and the options that shape the stack); every later
 /// line is one event with its time `t` (s, run time) and kind `e`: a VESC frame out or in, the

@@ -79,7 +79,7 @@ TEST(RecordReader, ACutLastLineIsDroppedAndReported) {
   EXPECT_FALSE(r.ended);
   EXPECT_EQ(r.lines, 3);
   // even a last line that would parse: without its newline it was not written whole
-  EXPECT_EQ(ParseRecord(Header() + kTruth + kInput0 + R"({"e":"end","t":1})", "r").cut_bytes, 18);
+  EXPECT_EQ(ParseRecord(Header() + kTruth + kInput0 + R"({"e":"end","t":1})", "r").cut_bytes, 17);
 }
 
 TEST(RecordReader, ACorruptMiddleLineIsAnErrorWithItsNumber) {

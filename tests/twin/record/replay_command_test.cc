@@ -61,7 +61,7 @@ class ReplayCommandTest : public test::TempDirTest {
   }
   CliRun Twin(const std::string& args) { return testing::RunTwin(args, dir_); }
   // records a run of the scenario with `options` into `name`; its path
-  fs::path Record(const std::string& name, const std::string& options = "") {
+  fs::path RecordRun(const std::string& name, const std::string& options = "") {
     const fs::path rec = dir_ / name;
     const CliRun r = Twin("run " + Quote(scenario_) + " --record " + Quote(rec) + " " + options);
     EXPECT_EQ(r.status, 0) << r.err;
@@ -71,8 +71,8 @@ class ReplayCommandTest : public test::TempDirTest {
 };
 
 TEST_F(ReplayCommandTest, MemoryAndPtyRecordsReplayIdentically) {
-  const fs::path memory = Record("memory.rec");
-  const fs::path pty = Record("pty.rec", "--bridge pty");
+  const fs::path memory = RecordRun("memory.rec");
+  const fs::path pty = RecordRun("pty.rec", "--bridge pty");
   for (const fs::path& rec : {memory, pty}) {
     const CliRun r = Twin("replay " + Quote(rec));
     EXPECT_EQ(r.status, 0) << r.err;
@@ -101,7 +101,7 @@ TEST_F(ReplayCommandTest, MemoryAndPtyRecordsReplayIdentically) {
 }
 
 TEST_F(ReplayCommandTest, AChangedInputNamesTheFirstTickThatDiffers) {
-  const fs::path rec = Record("run.rec");
+  const fs::path rec = RecordRun("run.rec");
   std::vector<std::string> lines = Lines(rec);
   // tick 20 (a planning tick): the odometry says the car is 0.5 m/s faster than it was
   std::size_t changed = 0;
@@ -126,7 +126,7 @@ TEST_F(ReplayCommandTest, AChangedInputNamesTheFirstTickThatDiffers) {
 }
 
 TEST_F(ReplayCommandTest, ACutRecordReplaysUpToItsEnd) {
-  const fs::path rec = Record("run.rec");
+  const fs::path rec = RecordRun("run.rec");
   const std::string text = ReadAll(rec);
   std::ofstream(rec, std::ios::binary | std::ios::trunc) << text.substr(0, text.size() / 2);
   const Record cut = ReadRecord(rec);
@@ -163,7 +163,7 @@ TEST_F(ReplayCommandTest, ARecordOfAKilledRunReplaysUpToItsEnd) {
 }
 
 TEST_F(ReplayCommandTest, ACorruptMiddleLineIsExit2NamingItsNumber) {
-  const fs::path rec = Record("run.rec");
+  const fs::path rec = RecordRun("run.rec");
   std::vector<std::string> lines = Lines(rec);
   ASSERT_GT(lines.size(), 40U);
   lines[29] = lines[29].substr(0, lines[29].size() / 2);  // line 30, cut in the middle
@@ -175,7 +175,7 @@ TEST_F(ReplayCommandTest, ACorruptMiddleLineIsExit2NamingItsNumber) {
 }
 
 TEST_F(ReplayCommandTest, AnotherPlannerSummarisesWhereItsCommandsDiffer) {
-  const fs::path rec = Record("run.rec");
+  const fs::path rec = RecordRun("run.rec");
   const CliRun r = Twin("replay " + Quote(rec) + " --planner conservative");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("planner       conservative instead of multi: "), std::string::npos)
@@ -189,11 +189,11 @@ TEST_F(ReplayCommandTest, AnotherPlannerSummarisesWhereItsCommandsDiffer) {
 
 TEST_F(ReplayCommandTest, ARecordIsNeverOverwrittenAndBadInputIsExit2) {
   const fs::path rec = dir_ / "old.rec";
-  std::ofstream(rec) << "an earlier record";
+  std::ofstream(rec) << "an earlier record\n";
   CliRun r = Twin("run " + Quote(scenario_) + " --record " + Quote(rec));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--record " + rec.string() + ": exists"), std::string::npos) << r.err;
-  EXPECT_EQ(ReadAll(rec), "an earlier record");
+  EXPECT_EQ(ReadAll(rec), "an earlier record\n");
   r = Twin("replay " + Quote(rec));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(rec.string() + ": line 1: not a JSON line"), std::string::npos) << r.err;
@@ -216,7 +216,7 @@ TEST_F(ReplayCommandTest, AReplayDrawsTheRecordedRun) {
   } catch (const render::GlUnavailable& e) {
     DDPLAN_SKIP_OR_FAIL() << "no OSMesa here: " << e.what();
   }
-  const fs::path rec = Record("run.rec");
+  const fs::path rec = RecordRun("run.rec");
   const fs::path sheet = dir_ / "sheet.png";
   const CliRun r = Twin("replay " + Quote(rec) + " --sheet " + Quote(sheet) +
                         " --gl osmesa --size 160x120");

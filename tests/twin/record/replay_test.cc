@@ -51,7 +51,7 @@ TEST_F(ReplayTest, TheRecordedInputsGiveTheRecordedCommands) {
   EXPECT_FALSE(r.first);
 }
 
-TEST_F(ReplayTest, AChangedObservationMakesItsTickTheFirstThatDiffers) {
+TEST_F(ReplayTest, AChangedObservationNamesTheFirstTickThatDiffers) {
   Record record = RecordedRun();
   // tick 25 plans (every fifth): the pedestrian is seen a metre further on
   RecordTick& tick = record.ticks.at(25);
@@ -59,8 +59,16 @@ TEST_F(ReplayTest, AChangedObservationMakesItsTickTheFirstThatDiffers) {
   tick.input.observations[0]->y += 1.0;
   const ReplayResult r = Replay(record, ModelsDir());
   ASSERT_TRUE(r.first);
-  EXPECT_EQ(r.first->tick, 25);
-  EXPECT_EQ(r.first->line, tick.command_line);
+  // no command before the change can differ; the plan it changes acts within the cycle
+  EXPECT_GE(r.first->tick, 25);
+  EXPECT_LT(r.first->tick, 30);
+  const RecordTick& named = record.ticks.at(static_cast<std::size_t>(r.first->tick));
+  EXPECT_EQ(r.first->line, named.command_line);
+  EXPECT_EQ(r.first->t, named.input.now);
+  const double recorded =
+      r.first->field == "speed" ? named.command->speed : named.command->steering;
+  EXPECT_EQ(r.first->recorded, recorded);
+  EXPECT_NE(r.first->replayed, recorded);
   EXPECT_GE(r.differing, 1);
 }
 
