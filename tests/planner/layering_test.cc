@@ -30,8 +30,8 @@ const std::map<std::string, int> kStage = {{"core", 0},    {"geometry", 1}, {"pr
 
 // stage order inside twin/ (README "Layout")
 const std::map<std::string, int> kTwinStage = {
-    {"io", 0},     {"world", 1},  {"scenario", 2}, {"car", 3},     {"sense", 4}, {"episode", 5},
-    {"render", 6}, {"clip", 7},   {"record", 8},   {"sweep", 9},   {"report", 10}, {"cli", 11}};
+    {"io", 0},     {"world", 1}, {"scenario", 2}, {"car", 3},   {"sense", 4},   {"episode", 5},
+    {"render", 6}, {"clip", 7},  {"record", 8},   {"sweep", 9}, {"report", 10}, {"cli", 11}};
 
 // stage order inside bridge/ (README "Layout")
 const std::map<std::string, int> kBridgeStage = {

@@ -103,7 +103,7 @@ class CarLink final {
   std::unique_ptr<bridge::MemoryPipe> pipe_;
   std::unique_ptr<bridge::PtyTransport> pty_;        // the emulator's end (pty master)
   std::unique_ptr<bridge::SerialTransport> serial_;  // the car's end (device or pty slave)
-  std::unique_ptr<bridge::TransportTap> tap_;  // the car's end as the link sees it
+  std::unique_ptr<bridge::TransportTap> tap_;        // the car's end as the link sees it
   std::unique_ptr<bridge::VescLink> link_;
   std::unique_ptr<bridge::ActuatorBridge> bridge_;
   std::unique_ptr<VescEmulator> emulator_;

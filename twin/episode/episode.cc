@@ -103,10 +103,10 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   const bool realtime = opt.realtime || opt.bridge.real_car();
   CarLink car_link(opt.bridge, car, world, LinkClock(realtime, world, wall_start), opt.vesc);
   if (opt.on_frame) {
-    car_link.SetFrameTap([&opt, &world](bridge::TransportTap::Direction d,
-                                        std::span<const std::uint8_t> bytes) {
-      opt.on_frame(d, bytes, world.time());
-    });
+    car_link.SetFrameTap(
+        [&opt, &world](bridge::TransportTap::Direction d, std::span<const std::uint8_t> bytes) {
+          opt.on_frame(d, bytes, world.time());
+        });
   }
   car_link.Connect();
   // what the twin measures: perception of the agents and of the ego, the metrics on the truth

@@ -67,8 +67,8 @@ struct EpisodeOptions {
   std::function<void(const planner::TickInput& input, double now)> on_input;
   /// Called with the bytes of every write to the controller (kOut) and every read from it
   /// (kIn), handshake included, and the sim time: the VESC frames `--record` keeps. Read-only.
-  std::function<void(bridge::TransportTap::Direction direction,
-                     std::span<const std::uint8_t> bytes, double t)>
+  std::function<void(bridge::TransportTap::Direction direction, std::span<const std::uint8_t> bytes,
+                     double t)>
       on_frame;
   /// Asked once per tracking tick, before the car's half: a reason ends the run as a lost link
   /// does (the link writes SET_CURRENT_BRAKE, the metrics' link_lost is the reason). `twin

@@ -111,8 +111,7 @@ Ordered ToJson(const RecordHeader& h) {
 
 RecordHeader HeaderFromJson(const json& line, const std::string& where) {
   if (!line.is_object() || line.value("format", json()) != kRecordFormat) {
-    throw InputError(where + ": format: not a ddplan record (expected \"" + kRecordFormat +
-                     "\")");
+    throw InputError(where + ": format: not a ddplan record (expected \"" + kRecordFormat + "\")");
   }
   const json& version = Member(line, "version", where);
   if (!version.is_number_integer() || version.get<long long>() != kRecordVersion) {
@@ -175,9 +174,12 @@ json ToJson(const planner::TickInput& in) {
     j["localisation"] = nullptr;
   }
   if (const std::optional<bridge::Odometry>& o = in.odometry) {
-    j["odometry"] = {{"stamp", RecordNumber(o->stamp)},       {"speed", RecordNumber(o->speed)},
-                     {"steering", RecordNumber(o->steering)}, {"yaw_rate", RecordNumber(o->yaw_rate)},
-                     {"x", RecordNumber(o->x)},               {"y", RecordNumber(o->y)},
+    j["odometry"] = {{"stamp", RecordNumber(o->stamp)},
+                     {"speed", RecordNumber(o->speed)},
+                     {"steering", RecordNumber(o->steering)},
+                     {"yaw_rate", RecordNumber(o->yaw_rate)},
+                     {"x", RecordNumber(o->x)},
+                     {"y", RecordNumber(o->y)},
                      {"yaw", RecordNumber(o->yaw)}};
   } else {
     j["odometry"] = nullptr;

@@ -16,12 +16,11 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bridge/core/drive_command.h"
 #include "planner/geometry/pose2.h"
@@ -35,21 +34,21 @@ inline constexpr int kRecordVersion = 1;
 
 /// What a record's header keeps of its run: enough to rebuild the stack it had.
 struct RecordHeader {
-  std::string scenario_file;  ///< as given to `twin run`, for messages
-  std::string scenario_text;  ///< the scenario file's whole text
-  std::string car_text;       ///< models/car.yaml's whole text
-  std::optional<double> margin;                ///< --margin, when given
-  std::map<std::string, std::string> truths;   ///< agent → the future it really followed
-  std::string planner = "multi";               ///< planner::ToString of the planner
-  std::string solver;                          ///< --solver as asked; empty: the default
-  std::uint64_t seed = 0;                      ///< the observation noise's seed in effect
-  planner::StackRates rates;                   ///< the loop's clocks
-  std::string bridge = "memory";               ///< --bridge as BridgeSpec::ToString writes it
-  std::string vesc_firmware;                   ///< --vesc-firmware; empty: car.yaml's
-  std::optional<double> vesc_latency;          ///< --vesc-latency, when given
+  std::string scenario_file;                  ///< as given to `twin run`, for messages
+  std::string scenario_text;                  ///< the scenario file's whole text
+  std::string car_text;                       ///< models/car.yaml's whole text
+  std::optional<double> margin;               ///< --margin, when given
+  std::map<std::string, std::string> truths;  ///< agent → the future it really followed
+  std::string planner = "multi";              ///< planner::ToString of the planner
+  std::string solver;                         ///< --solver as asked; empty: the default
+  std::uint64_t seed = 0;                     ///< the observation noise's seed in effect
+  planner::StackRates rates;                  ///< the loop's clocks
+  std::string bridge = "memory";              ///< --bridge as BridgeSpec::ToString writes it
+  std::string vesc_firmware;                  ///< --vesc-firmware; empty: car.yaml's
+  std::optional<double> vesc_latency;         ///< --vesc-latency, when given
   bool perfect_localisation = false;
   bool realtime = false;
-  std::vector<std::string> agents;             ///< the scenario's agents, in order
+  std::vector<std::string> agents;  ///< the scenario's agents, in order
 };
 
 /// A number as a record writes it: itself when finite, else "NaN", "Infinity", "-Infinity".

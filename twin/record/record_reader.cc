@@ -2,10 +2,9 @@
 
 #include <cstddef>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "twin/io/input_error.h"
 
@@ -85,7 +84,8 @@ void ReadEvent(const json& line, const std::string& where, std::int64_t number, 
     if (dir == line.end() || (*dir != "out" && *dir != "in")) {
       throw InputError(where + ": dir: expected \"out\" or \"in\"");
     }
-    if (hex == line.end() || !hex->is_string()) throw InputError(where + ": hex: expected a string");
+    if (hex == line.end() || !hex->is_string())
+      throw InputError(where + ": hex: expected a string");
     ++(*dir == "out" ? r.frames_out : r.frames_in);
   } else if (kind == "plan") {
     if (!line.contains("plan") || !line["plan"].is_object()) {

@@ -25,7 +25,7 @@ namespace ddp::twin {
 
 /// One tick of the record: the input the stack got and the command it sent.
 struct RecordTick {
-  std::int64_t line = 0;        ///< the input's line number (1-based)
+  std::int64_t line = 0;  ///< the input's line number (1-based)
   planner::TickInput input;
   std::optional<bridge::DriveCommand> command;  ///< none: the record ends before it
   std::int64_t command_line = 0;
@@ -47,9 +47,9 @@ struct Record {
   std::vector<RecordTick> ticks;
   std::vector<RecordTruth> truth;
   std::int64_t frames_out = 0, frames_in = 0, plans = 0;
-  std::int64_t lines = 0;         ///< whole lines read
-  bool ended = false;             ///< the "end" line is there: the run finished
-  std::int64_t cut_bytes = 0;     ///< bytes of a cut last line dropped (0: none)
+  std::int64_t lines = 0;      ///< whole lines read
+  bool ended = false;          ///< the "end" line is there: the run finished
+  std::int64_t cut_bytes = 0;  ///< bytes of a cut last line dropped (0: none)
 };
 
 /// The record at `file`; InputError "FILE: ..." when it cannot be read.

@@ -15,7 +15,9 @@ namespace ddp::twin {
 namespace {
 
 // bit for bit: a replay claims the same bits, so -0 is not 0 and NaN equals NaN
-bool Same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool Same(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 }  // namespace
 
@@ -64,10 +66,10 @@ ReplayResult Replay(
     if (!speed_same || !steering_same) {
       ++r.differing;
       if (!r.first) {
-        r.first = speed_same ? ReplayDifference{r.ticks, tick.command_line, tick.input.now,
+        r.first = speed_same ? ReplayDifference{r.ticks,    tick.command_line, tick.input.now,
                                                 "steering", recorded.steering, replayed.steering}
                              : ReplayDifference{r.ticks, tick.command_line, tick.input.now,
-                                                "speed", recorded.speed, replayed.speed};
+                                                "speed", recorded.speed,    replayed.speed};
       }
       r.max_speed_diff = std::max(r.max_speed_diff, std::abs(replayed.speed - recorded.speed));
       r.max_steering_diff =

@@ -28,7 +28,7 @@ struct ReplayDifference {
   std::int64_t tick = 0;
   std::int64_t line = 0;  ///< the recorded command's line
   double t = 0.0;
-  std::string field;      ///< "speed" or "steering"
+  std::string field;  ///< "speed" or "steering"
   double recorded = 0.0;
   double replayed = 0.0;
 };

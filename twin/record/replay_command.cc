@@ -113,10 +113,10 @@ int RunReplay(const ReplayRequest& request, std::ostream& out, std::ostream& err
         clip_options, OverlayIdentity{sc.name, planner_name, TruthText(sc.TruthMap())});
     drawing = std::make_unique<ReplayDrawing>(record, sc, models, *clip);
   }
-  const ReplayResult r =
-      Replay(record, models, swap, [&drawing](const planner::AutonomyStack& s, const RecordTick& t) {
-        if (drawing) drawing->OnTick(s, t);
-      });
+  const ReplayResult r = Replay(record, models, swap,
+                                [&drawing](const planner::AutonomyStack& s, const RecordTick& t) {
+                                  if (drawing) drawing->OnTick(s, t);
+                                });
 
   out << "record        " << request.record << ": " << record.header.scenario_file << ", planner "
       << record.header.planner << ", bridge " << record.header.bridge << ", seed "

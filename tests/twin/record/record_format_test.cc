@@ -29,8 +29,8 @@ TEST(RecordFormat, TickInputReadsBackBitForBit) {
   planner::TickInput in;
   in.now = 0.1 + 0.2;  // 0.30000000000000004: needs all 17 digits
   in.localisation = planner::LocalisationFix{1.0 / 3.0, {-0.0, 1e-300, std::nextafter(3.0, 4.0)}};
-  in.odometry = bridge::Odometry{0.14000000000000001, 2.509536194191591, 0.036, 5e-324,
-                                 -7.0,                 1.0 / 7.0,         -3.141592653589793};
+  in.odometry = bridge::Odometry{0.14000000000000001, 2.509536194191591, 0.036, 5e-324, -7.0,
+                                 1.0 / 7.0,           -3.141592653589793};
   in.observations = {std::nullopt,
                      planner::AgentObservation(0.3, 6.992263364767579, -0.85, 0.0, -3.1278561),
                      planner::AgentObservation(0.3, 1.0, 2.0, 0.5)};  // no heading
@@ -57,9 +57,8 @@ TEST(RecordFormat, TickInputReadsBackBitForBit) {
 
 TEST(RecordFormat, NonFiniteNumbersAreWrittenAsNamesAndReadBack) {
   const double inf = std::numeric_limits<double>::infinity();
-  const json j = {{"a", RecordNumber(inf)},
-                  {"b", RecordNumber(-inf)},
-                  {"c", RecordNumber(std::nan(""))}};
+  const json j = {
+      {"a", RecordNumber(inf)}, {"b", RecordNumber(-inf)}, {"c", RecordNumber(std::nan(""))}};
   EXPECT_EQ(j.dump(), R"({"a":"Infinity","b":"-Infinity","c":"NaN"})");
   const json back = ThroughText(j);
   EXPECT_EQ(ReadNumber(back, "a", "w"), inf);

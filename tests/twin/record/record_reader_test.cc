@@ -83,13 +83,16 @@ TEST(RecordReader, ACutLastLineIsDroppedAndReported) {
 }
 
 TEST(RecordReader, ACorruptMiddleLineIsAnErrorWithItsNumber) {
-  EXPECT_EQ(ErrorOf(Header() + kTruth + "{\"e\":\"inp\n" + kInput0), "r.rec: line 3: not a JSON line");
+  EXPECT_EQ(ErrorOf(Header() + kTruth + "{\"e\":\"inp\n" + kInput0),
+            "r.rec: line 3: not a JSON line");
   EXPECT_EQ(ErrorOf(Header() + kTruth + "[1,2]\n"), "r.rec: line 3: expected a JSON object");
-  EXPECT_EQ(ErrorOf(Header() + R"({"e":"input","t":0.0,"tick":0,"localisation":null,)"
-                                   R"("odometry":{"speed":1},"observations":[]})" +
+  EXPECT_EQ(ErrorOf(Header() +
+                    R"({"e":"input","t":0.0,"tick":0,"localisation":null,)"
+                    R"("odometry":{"speed":1},"observations":[]})" +
                     "\n"),
             "r.rec: line 2: odometry: stamp: missing");
-  EXPECT_EQ(ErrorOf(Header() + R"({"t":0.0})" + "\n"), "r.rec: line 2: e: expected the event's kind");
+  EXPECT_EQ(ErrorOf(Header() + R"({"t":0.0})" + "\n"),
+            "r.rec: line 2: e: expected the event's kind");
 }
 
 TEST(RecordReader, TicksMustComeInOrderWithTheirCommandsAfterThem) {
@@ -104,13 +107,15 @@ TEST(RecordReader, TicksMustComeInOrderWithTheirCommandsAfterThem) {
 }
 
 TEST(RecordReader, ObservationsAndTruthMustMatchTheHeadersAgents) {
-  EXPECT_NE(ErrorOf(Header() + R"({"e":"input","t":0.0,"tick":0,"localisation":null,)"
-                                   R"("odometry":null,"observations":[null,null]})" +
+  EXPECT_NE(ErrorOf(Header() +
+                    R"({"e":"input","t":0.0,"tick":0,"localisation":null,)"
+                    R"("odometry":null,"observations":[null,null]})" +
                     "\n")
                 .find("line 2: observations: 2 for the header's 1 agents"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(Header() + R"({"e":"truth","t":0.0,"ego":{"x":0,"y":0,"heading":0,)"
-                                   R"("speed":0,"steering":0},"agents":[]})" +
+  EXPECT_NE(ErrorOf(Header() +
+                    R"({"e":"truth","t":0.0,"ego":{"x":0,"y":0,"heading":0,)"
+                    R"("speed":0,"steering":0},"agents":[]})" +
                     "\n")
                 .find("line 2: agents: 0 poses"),
             std::string::npos);
@@ -118,16 +123,16 @@ TEST(RecordReader, ObservationsAndTruthMustMatchTheHeadersAgents) {
 
 TEST(RecordReader, NotARecordAtAll) {
   EXPECT_EQ(ErrorOf(""), "r.rec: empty: not a ddplan record");
-  EXPECT_EQ(ErrorOf("{\"format\":\"ddplan-reco"), "r.rec: its header line is cut: nothing to replay");
+  EXPECT_EQ(ErrorOf("{\"format\":\"ddplan-reco"),
+            "r.rec: its header line is cut: nothing to replay");
   EXPECT_NE(ErrorOf("{\"a\":1}\n").find("r.rec: line 1: format: not a ddplan record"),
             std::string::npos);
   EXPECT_THROW(ReadRecord("/nonexistent/r.rec"), planner::InputError);
 }
 
 TEST(RecordReader, KindsItDoesNotKnowAreSkipped) {
-  const Record r = ParseRecord(Header() + R"({"e":"later_addition","t":0.5,"x":1})" + "\n" +
-                                   kInput0,
-                               "r.rec");
+  const Record r =
+      ParseRecord(Header() + R"({"e":"later_addition","t":0.5,"x":1})" + "\n" + kInput0, "r.rec");
   EXPECT_EQ(r.ticks.size(), 1U);
 }
 

@@ -135,7 +135,8 @@ TEST_F(ReplayCommandTest, ACutRecordReplaysUpToItsEnd) {
   for (const RecordTick& t : cut.ticks) commands += t.command.has_value();
   const CliRun r = Twin("replay " + Quote(rec));
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("no end line (the run did not finish); a cut last line ("), std::string::npos)
+  EXPECT_NE(r.out.find("no end line (the run did not finish); a cut last line ("),
+            std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("replayed      " + std::to_string(commands) + " ticks"), std::string::npos)
       << r.out;
@@ -218,8 +219,8 @@ TEST_F(ReplayCommandTest, AReplayDrawsTheRecordedRun) {
   }
   const fs::path rec = RecordRun("run.rec");
   const fs::path sheet = dir_ / "sheet.png";
-  const CliRun r = Twin("replay " + Quote(rec) + " --sheet " + Quote(sheet) +
-                        " --gl osmesa --size 160x120");
+  const CliRun r =
+      Twin("replay " + Quote(rec) + " --sheet " + Quote(sheet) + " --gl osmesa --size 160x120");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("clip          "), std::string::npos) << r.out;
   EXPECT_GT(fs::file_size(sheet), 1000U);
