@@ -65,15 +65,24 @@ RecordWriter::RecordWriter(std::filesystem::path path, const RecordHeader& heade
                                                      "remove it or choose another name)")
                                        : std::strerror(e)));
   }
-  WriteText(ToJson(header).dump());
-  if (error_) {
-    const std::string why = *error_;
-    ::close(fd_);
-    fd_ = -1;
-    std::error_code ignored;
-    std::filesystem::remove(path_, ignored);
-    throw OutputPathError("--record " + path_.string() + ": " + why);
+  try {
+    WriteText(ToJson(header).dump());
+  } catch (const nlohmann::json::exception&) {  // a replay needs the files' exact text
+    Discard();
+    throw OutputPathError("--record " + path_.string() + ": the scenario file (" +
+                          header.scenario_file + ") or car.yaml is not UTF-8 text");
   }
+  if (error_) {
+    Discard();
+    throw OutputPathError(*error_);
+  }
+}
+
+void RecordWriter::Discard() {
+  ::close(fd_);
+  fd_ = -1;
+  std::error_code ignored;
+  std::filesystem::remove(path_, ignored);
 }
 
 RecordWriter::~RecordWriter() {

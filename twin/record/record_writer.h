@@ -59,8 +59,13 @@ class RecordWriter final {
   std::int64_t lines() const { return lines_; }
 
  private:
-  void Write(const nlohmann::json& line) { WriteText(line.dump()); }
+  // text that is not UTF-8 (none the twin makes) is replaced, not thrown mid-run
+  void Write(const nlohmann::json& line) {
+    WriteText(line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  }
   void WriteText(const std::string& line);
+  // closes and removes the file (a header that could not be written)
+  void Discard();
   void WriteTruth(const World& world, double t);
 
   std::filesystem::path path_;

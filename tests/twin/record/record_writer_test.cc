@@ -21,6 +21,7 @@ namespace ddp::twin {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ReadAll;
 
 class RecordWriterTest : public test::TempDirTest {
  protected:
@@ -48,7 +49,7 @@ TEST_F(RecordWriterTest, WritesEachEventAsItHappensAfterTheHooksAlreadySet) {
     in.observations = {planner::AgentObservation(0.02, 1.0, 2.0, 0.5)};
     episode.on_input(in, in.now);
     // already on disk, whole, before the writer goes
-    const Record r = ParseRecord(testing::ReadAll(file), "r.rec");
+    const Record r = ParseRecord(ReadAll(file), "r.rec");
     EXPECT_EQ(r.frames_out, 1);
     ASSERT_EQ(r.ticks.size(), 1U);
     EXPECT_EQ(r.ticks[0].input.observations[0]->y, 2.0);
@@ -72,7 +73,7 @@ TEST_F(RecordWriterTest, TheEndLineClosesTheRecord) {
   }
   const Record r = ReadRecord(file);  // kept: it ended, even with no tick
   EXPECT_TRUE(r.ended);
-  EXPECT_NE(testing::ReadAll(file).find(R"("link_lost":"SIGINT")"), std::string::npos);
+  EXPECT_NE(ReadAll(file).find(R"("link_lost":"SIGINT")"), std::string::npos);
 }
 
 TEST_F(RecordWriterTest, ARunThatNeverTickedLeavesNoRecord) {
@@ -92,8 +93,15 @@ TEST_F(RecordWriterTest, AnExistingFileIsNeverOverwritten) {
                                          ": exists (a record is never overwritten: remove it or "
                                          "choose another name)");
   }
-  EXPECT_EQ(testing::ReadAll(file), "an earlier record");
+  EXPECT_EQ(ReadAll(file), "an earlier record");
   EXPECT_THROW(RecordWriter(dir_ / "no" / "such" / "r.rec", header_), planner::InputError);
+}
+
+TEST_F(RecordWriterTest, AScenarioThatIsNotUtf8TextIsRefusedBeforeTheRun) {
+  const fs::path file = dir_ / "r.rec";
+  header_.scenario_text = "name: \xff\xfe\n";  // a replay could not get the exact text back
+  EXPECT_THROW(RecordWriter(file, header_), planner::InputError);
+  EXPECT_FALSE(fs::exists(file));
 }
 
 }  // namespace

@@ -32,10 +32,10 @@ namespace ddp::twin {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using testing::CliRun;
 using testing::Quote;
 using testing::ReadAll;
+using nlohmann::json;
 
 std::uint64_t Bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
@@ -62,7 +62,7 @@ class ReplayCommandTest : public test::TempDirTest {
   CliRun Twin(const std::string& args) { return testing::RunTwin(args, dir_); }
   // records a run of the scenario with `options` into `name`; its path
   fs::path RecordRun(const std::string& name, const std::string& options = "") {
-    const fs::path rec = dir_ / name;
+    fs::path rec = dir_ / name;
     const CliRun r = Twin("run " + Quote(scenario_) + " --record " + Quote(rec) + " " + options);
     EXPECT_EQ(r.status, 0) << r.err;
     return rec;

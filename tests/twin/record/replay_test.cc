@@ -23,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// each test's own folder holds its scenario and record
 class ReplayTest : public test::TempDirTest {
  protected:
   ReplayTest() : TempDirTest("replay") {}
