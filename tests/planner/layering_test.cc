@@ -2,9 +2,9 @@
 // MuJoCo (or anything of the twin), bridge/ never includes the planner, and inside planner/ an
 // include only runs down the stages, core → geometry → predict → cells → qp → decide →
 // control → io → stack; inside twin/ likewise, io → world → scenario → car → sense → episode →
-// render → clip → sweep → report → cli; inside bridge/, core → transport → vesc → link; a
-// *_internal.h header is included only by .cc files (and its own test). Reads the source tree,
-// so a new file is checked without listing it.
+// render → clip → record → sweep → report → cli; inside bridge/, core → transport → vesc →
+// link; a *_internal.h header is included only by .cc files (and its own test). Reads the
+// source tree, so a new file is checked without listing it.
 
 #include <gtest/gtest.h>
 
@@ -30,8 +30,9 @@ const std::map<std::string, int> kStage = {{"core", 0},    {"geometry", 1}, {"pr
 
 // stage order inside twin/ (README "Layout")
 const std::map<std::string, int> kTwinStage = {
-    {"io", 0},      {"world", 1},  {"scenario", 2}, {"car", 3},   {"calibrate", 4}, {"sense", 5},
-    {"episode", 6}, {"render", 7}, {"clip", 8},     {"sweep", 9}, {"report", 10},   {"cli", 11}};
+    {"io", 0},     {"world", 1},   {"scenario", 2}, {"car", 3},  {"calibrate", 4},
+    {"sense", 5},  {"episode", 6}, {"render", 7},   {"clip", 8}, {"record", 9},
+    {"sweep", 10}, {"report", 11}, {"cli", 12}};
 
 // stage order inside bridge/ (README "Layout")
 const std::map<std::string, int> kBridgeStage = {
@@ -69,8 +70,7 @@ std::vector<Include> IncludesUnder(const fs::path& dir) {
 }
 
 // <layer>/<stage>/... (relative to the layer) → the stage's rank, or -1 outside a stage folder
-int StageOf(const fs::path& relative_to_layer,
-            const std::map<std::string, int>& stages = kStage) {
+int StageOf(const fs::path& relative_to_layer, const std::map<std::string, int>& stages = kStage) {
   if (std::distance(relative_to_layer.begin(), relative_to_layer.end()) < 2) return -1;
   const auto it = stages.find(relative_to_layer.begin()->string());
   return it == stages.end() ? -1 : it->second;
@@ -142,7 +142,7 @@ TEST(Layering, BridgeIncludesRunDownTheStages) {
 
 TEST(Layering, StageOfKnowsFoldersFromFiles) {
   EXPECT_EQ(StageOf("episode/episode.h", kTwinStage), 6);
-  EXPECT_EQ(StageOf("cli/twin_main.cc", kTwinStage), 11);
+  EXPECT_EQ(StageOf("cli/twin_main.cc", kTwinStage), 12);
   EXPECT_EQ(StageOf("episode.h", kTwinStage), -1);  // a file at the layer's top is in no stage
   EXPECT_EQ(StageOf("misc/x.h", kTwinStage), -1);
   EXPECT_EQ(StageOf("qp/qp_solver.h"), 4);
