@@ -5,6 +5,7 @@
 //            [--vesc-firmware X.YY]
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
+//            [--compare]  (with --clip: multi, most_likely and conservative in one video)
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
 //              [--margin M] [--vesc-firmware X.YY]
 //   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
@@ -60,6 +61,7 @@
 #include "twin/scenario/scenario.h"
 #include "twin/scenario/scenario_limits.h"
 #include "twin/scenario/truth_text.h"
+#include "twin/sweep/compare_video.h"
 #include "twin/sweep/sweep.h"
 #include "twin/sweep/sweep_media.h"
 
@@ -86,6 +88,8 @@ struct RunArgs {
   const CLI::Option* seed_opt = nullptr;  // given?
   const CLI::Option* margin_opt = nullptr;
   bool realtime = false;
+  bool compare = false;  // --compare: every planner, one video
+  const CLI::Option* planner_opt = nullptr;
   LinkChoice link;
   twin::ClipRequest clip;
 };
@@ -229,6 +233,47 @@ twin::Scenario Load(const std::string& file, const std::filesystem::path& models
   return sc;
 }
 
+// --compare's options: every planner (so no --planner), one video (--clip; --sheet adds the
+// comparison sheet), simulated runs only; each refusal names the option (exit 2)
+void CheckCompareOptions(const RunArgs& args, const twin::render::ClipOptions& clip) {
+  if (*args.planner_opt) {
+    throw twin::InputError("--compare: not with --planner (it runs every planner)");
+  }
+  if (clip.mp4.empty()) throw twin::InputError("--compare: needs --clip FILE.mp4");
+  if (!clip.frames_dir.empty()) {
+    throw twin::InputError("--compare: not with --frames (give --clip; --sheet for stills)");
+  }
+  if (!args.log_out.empty()) {
+    throw twin::InputError("--compare: not with --log (three runs: log each with --planner)");
+  }
+  if (args.link.bridge.rfind("serial", 0) == 0) {
+    throw twin::InputError("--compare: not with --bridge " + args.link.bridge +
+                           " (a real car drives one run)");
+  }
+  twin::CompareLayout(clip);  // three panels of --size fit
+}
+
+// twin run --compare: the three runs' summaries, their metrics as a list (--json), one video
+int RunCompare(const twin::Scenario& sc, const std::filesystem::path& models,
+               const twin::EpisodeOptions& opt, const twin::render::ClipOptions& clip,
+               twin::OutputFiles& outputs, bool json) {
+  PreflightClip(clip);
+  const twin::CompareResult r =
+      twin::RunCompare(sc, models, opt, clip, outputs.TemporaryOf("--clip"));
+  nlohmann::json all = nlohmann::json::array();
+  for (const twin::ComparePanel& p : r.panels) {
+    PrintSummary(p.metrics);
+    PrintClip(p.clip, clip);
+    std::cout << "\n";
+    all.push_back(twin::ToJson(p.metrics));
+  }
+  std::cout << "compare       " << r.layout.width << "x" << r.layout.height << " ("
+            << (r.layout.side_by_side ? "side by side" : "stacked") << ")\n";
+  if (json) outputs.Stream("--json") << all.dump(2) << "\n";
+  outputs.Commit();
+  return 0;
+}
+
 int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals& stop_signals) {
   const std::string& file = args.file;
   const std::string& planner_name = args.planner_name;
@@ -239,6 +284,7 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
   const std::optional<double> margin = ParseMargin(args.margin_opt, args.margin);
   twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
+  if (args.compare) CheckCompareOptions(args, clip_options);
   // every output path before the run: all of them written, or none (the clip and the sheet
   // too; --frames is a directory, filled frame by frame: checked only)
   twin::OutputFiles outputs;
@@ -283,6 +329,10 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
       log << line.dump() << "\n";
     };
   }
+  // a stop signal brakes the car and ends the run as a lost link does, outputs written
+  // (--compare: nothing written, the comparison is incomplete)
+  opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
+  if (args.compare) return RunCompare(sc, models, opt, clip_options, outputs, !json_out.empty());
   // a clip: ffmpeg and GL checked before the run; the recording only reads it
   std::unique_ptr<twin::ClipSession> clip;
   if (clip_request.Any()) {
@@ -291,8 +341,6 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
         clip_options, twin::OverlayIdentity{sc.name, planner_name, twin::TruthText(sc.TruthMap())});
     clip->Attach(&opt);
   }
-  // a stop signal brakes the car and ends the run as a lost link does, outputs written
-  opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   PrintSummary(m);
   for (const auto& [fault, replies] : m.vesc_faults) {
@@ -429,7 +477,7 @@ int Sweep(const SweepArgs& args, const std::string& solver, const twin::StopSign
 CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
   run->add_option("SCENARIO", a.file, "scenario YAML (models/FORMATS.md §3)")->required();
-  run->add_option("--planner", a.planner_name, PlannerChoices());
+  a.planner_opt = run->add_option("--planner", a.planner_name, PlannerChoices());
   run->add_option("--truth", a.truths, "AGENT=FUTURE: which future the agent really follows");
   a.seed_opt = run->add_option("--seed", a.seed_value, "seed of the observation noise")
                    ->check(planner::WholeRange(0, INT64_MAX));  // as the YAML's seed: no -1
@@ -462,6 +510,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   run->add_option("--quality", clip.quality, "fast|pretty (default fast)");
   run->add_option("--overlay", clip.overlay, "all|none|hud,st,paths,speed (default all)");
   run->add_option("--gl", clip.gl, "egl|osmesa (default egl)");
+  run->add_flag("--compare", a.compare,
+                "with --clip: multi, most_likely and conservative side by side in one video");
   return run;
 }
 

@@ -12,7 +12,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(ddplan_render STATIC
   bitmap_font.cc camera_rig.cc clip_recorder.cc contact_sheet.cc frame_clock.cc
   gl_context.cc hud.cc image.cc inset_figure.cc mp4_encoder.cc overlay_frame.cc png_io.cc
-  render_options.cc scene_markers.cc scene_renderer.cc speed_trace.cc st_inset.cc subprocess.cc)
+  panel_video.cc render_options.cc scene_markers.cc scene_renderer.cc speed_trace.cc st_inset.cc subprocess.cc)
 target_include_directories(ddplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ddplan_render
   PUBLIC mujoco::mujoco

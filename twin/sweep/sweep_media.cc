@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "twin/io/safe_name.h"
+#include "twin/render/panel_video.h"
 #include "twin/render/png_io.h"
 #include "twin/scenario/truth_text.h"
 
@@ -43,6 +44,10 @@ fs::path SweepMedia::ComparisonPath(const SweepCase& c) const {
   return PathInside(dir_, GroupKey(c) + "__compare.png");
 }
 
+fs::path SweepMedia::ComparisonVideoPath(const SweepCase& c) const {
+  return PathInside(dir_, GroupKey(c) + "__compare.mp4");
+}
+
 std::unique_ptr<ClipSession> SweepMedia::Begin(const SweepCase& c) const {
   render::ClipOptions o = base_;
   // a name is data (FORMATS.md §3): the files stay in the media folder
@@ -64,8 +69,17 @@ void SweepMedia::End(const SweepCase& c, ClipSession& session) {
   if (g.rows.empty() && c.planner != planner::PlannerKind::kMulti) return;  // shard split it
   if (g.rows.empty()) g.times = frames;
   g.rows.push_back(RowAtTimes(planner::ToString(c.planner), frames, g.times, base_.fps));
+  g.clips.push_back(PathInside(dir_, Stem(c) + ".mp4"));
+  g.planners.emplace_back(planner::ToString(c.planner));
   if (g.rows.size() == kPlannersPerGroup) {
     render::WritePng(ComparisonPath(c), render::ComposeComparisonSheet(g.rows, base_.sheet_layout));
+    // the cases' own clips, composed: no run is rendered twice
+    render::Mp4Options mp4;
+    mp4.fps = base_.fps;
+    mp4.crf = base_.crf;
+    render::StackPanels(g.clips, g.planners,
+                        render::ChoosePanelLayout(base_.render.size, static_cast<int>(kPlannersPerGroup)),
+                        ComparisonVideoPath(c), mp4);
     groups_.erase(GroupKey(c));  // its frames are written: free them
   }
 }

@@ -6,8 +6,10 @@
 /// times. The times are the multi run's key frames (start, the reveal, the closest approach,
 /// the end): EnumerateSweep runs multi first in every group, and the other planners' clips
 /// keep their frames at those times. A planner whose run ended before a time shows its last
-/// frame there. A group is compared only when all its planners ran in this process (a
-/// sharded sweep may split one).
+/// frame there. Per scenario × truth also one video of the three planners' clips side by side
+/// (render::StackPanels: the same sim time in every panel, each captioned with its planner).
+/// A group is compared only when all its planners ran in this process (a sharded sweep may
+/// split one).
 
 #include <filesystem>
 #include <map>
@@ -38,11 +40,15 @@ class SweepMedia final {
   static std::string Stem(const SweepCase& c);
   /// The comparison sheet of a case's group.
   std::filesystem::path ComparisonPath(const SweepCase& c) const;
+  /// The comparison video of a case's group ("<scenario>__<truth>__compare.mp4").
+  std::filesystem::path ComparisonVideoPath(const SweepCase& c) const;
 
  private:
   struct Group {
     std::vector<render::SheetFrame> times;  // the multi run's key frames
     std::vector<render::SheetRow> rows;     // one per planner that ran
+    std::vector<std::filesystem::path> clips;  // their MP4s, in the same order
+    std::vector<std::string> planners;
   };
   static std::string GroupKey(const SweepCase& c);
 
