@@ -44,6 +44,7 @@
 #include "planner/io/exit_status.h"
 #include "planner/qp/qp_registry.h"
 #include "twin/car/car_config.h"
+#include "twin/clip/area_of_interest.h"
 #include "twin/clip/clip_session.h"
 #include "twin/episode/collision_geometry.h"
 #include "twin/episode/episode.h"
@@ -297,6 +298,7 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
   AddInputs(outputs, {file}, models);
   twin::Scenario sc = Load(file, models, margin);
   outputs.AddInput("the scene file", sc.scene_file);
+  twin::FrameScenario(sc, &clip_options);  // the top camera's area
   for (const std::string& t : args.truths) {
     const size_t eq = t.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {

@@ -122,10 +122,15 @@ void ClipSession::OnStep(const World& world, double t) {
     overlay_.OnStart(world.Ego().speed);  // the t = 0 frame comes before the first tick
   }
   t_last_ = t;
+  overlay_.SetCameraFocus(focus_.Focus(world));
   const bool rendered = recorder_->OnPhysicsStep(world.data(), t, overlay_.frame());
   if (rendered && reveal_pending_) {
     recorder_->KeepFrame("reveal");
     reveal_pending_ = false;
+  }
+  if (rendered && braking_pending_) {
+    recorder_->KeepFrame("first braking");
+    braking_pending_ = false;
   }
   // the closest approach: the latest frame at a new minimum of the clearance
   double clearance = std::numeric_limits<double>::infinity();
@@ -138,6 +143,12 @@ void ClipSession::OnStep(const World& world, double t) {
 
 void ClipSession::OnStack(const planner::AutonomyStack& stack, double t) {
   overlay_.OnStack(stack, t);
+  focus_.OnStack(stack);
+  const planner::StackWatch& w = stack.watch();
+  if (!braked_ && w.planned && w.followed_branch < static_cast<int>(w.plan.branches.size())) {
+    const Eigen::VectorXd& a = w.plan.branches[w.followed_branch].trajectory.a;
+    if (a.size() > 1 && a[1] <= -kFirstBrakingMps2) braked_ = braking_pending_ = true;
+  }
   if (reveal_.Observe(stack.watch(), t) == RevealDetector::Tick::kReveal) reveal_pending_ = true;
 }
 

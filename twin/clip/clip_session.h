@@ -4,9 +4,14 @@
 /// A clip of one episode, recorded while it simulates: the command-line options parsed into
 /// render::ClipOptions, the checks that must pass before a run starts (ffmpeg, GL, output
 /// directories), and the episode hooks that feed a render::ClipRecorder: frames at their
-/// exact times (on_step), overlays from the typed plan (on_stack, OverlayBuilder), and the
-/// sheet's key frames (start, the reveal, the closest approach, the end). The hooks only read
-/// the run, so its metrics and plans are the same bits as without a clip.
+/// exact times (on_step), overlays from the typed plan (on_stack, OverlayBuilder), the chase
+/// camera's focus on the agent that binds the followed branch (ConflictFocus), and the
+/// sheet's key frames (start, the first braking, the reveal, the closest approach, the end;
+/// spare frames spread over the run stand in for one that does not happen). The hooks only
+/// read the run, so its metrics and plans are the same bits as without a clip.
+///
+/// The first braking: the first planning cycle whose followed branch's acceleration one step
+/// ahead (the command the plan starts with) is at most −kFirstBrakingMps2.
 
 #include <limits>
 #include <memory>
@@ -14,12 +19,17 @@
 #include <vector>
 
 #include "twin/io/input_error.h"
+#include "twin/clip/conflict_focus.h"
 #include "twin/clip/overlay_builder.h"
 #include "twin/episode/episode.h"
 #include "twin/episode/reveal_detector.h"
 #include "twin/render/clip_recorder.h"
 
 namespace ddp::twin {
+
+/// How hard a plan must start braking to be the sheet's "first braking" (m/s²): well above
+/// the tracking's small corrections, below any deliberate slowing for an agent.
+inline constexpr double kFirstBrakingMps2 = 0.5;
 
 /// The clip options as the command line spells them (empty paths: not asked for).
 struct ClipRequest {
@@ -78,11 +88,14 @@ class ClipSession final {
 
   render::ClipOptions options_;
   OverlayBuilder overlay_;
+  ConflictFocus focus_;  ///< the agent the chase camera keeps in view
   std::unique_ptr<render::ClipRecorder> recorder_;
   double t_last_ = 0.0;
   double min_clearance_ = std::numeric_limits<double>::infinity();
   RevealDetector reveal_;
   bool reveal_pending_ = false;  ///< the reveal's key frame is the next rendered one
+  bool braked_ = false;           ///< a plan has braked (the "first braking" key frame is taken)
+  bool braking_pending_ = false;  ///< the first braking's key frame is the next rendered one
 };
 
 }  // namespace ddp::twin

@@ -31,6 +31,9 @@ class OverlayBuilder final {
   /// every tick; paths, HUD plan fields and the ST inset when the tick planned (or first).
   void OnStack(const planner::AutonomyStack& stack, double t);
 
+  /// The point the chase camera keeps in view (render::OverlayFrame::camera_focus).
+  void SetCameraFocus(std::optional<std::array<double, 2>> xy) { frame_.camera_focus = xy; }
+
   const render::OverlayFrame& frame() const { return frame_; }
 
  private:

@@ -8,6 +8,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
+#include <optional>
 #include <string_view>
 
 namespace ddp::twin::render {
@@ -28,18 +30,52 @@ struct CameraParams {
   /// Time constant of the heading filter (s of sim time): steering wobble does not shake
   /// the picture, a turn still brings the camera round.
   double heading_time_constant_s = 0.5;
+  /// Time constant (s of sim time) of the critically damped filter that moves the chase
+  /// camera onto a focus point and back: a new focus swings the view round in about 3 τ,
+  /// without overshoot.
+  double focus_time_constant_s = 0.25;
+  /// The share of the half-frame a framed point may use (the rest is margin).
+  double fit = 0.8;
+  /// The renderer's vertical field of view (deg) and frame aspect (width / height): what
+  /// the framing fits into, and Project's model. SceneRenderer sets them from the model and
+  /// the frame size.
+  double fovy_deg = 45.0, aspect = 4.0 / 3.0;
+  /// The top camera's area of interest {x_min, y_min, x_max, y_max} (m): when set, the top
+  /// camera frames it whole from the first frame, image up along the first pose's heading,
+  /// and no longer follows the car. Unset: it follows the car at top_distance.
+  std::optional<std::array<double, 4>> top_area;
 };
+
+/// A free camera's view as MuJoCo builds it from lookat, distance, azimuth and elevation.
+struct CameraView {
+  std::array<double, 3> lookat{};
+  double distance = 1.0, azimuth_deg = 0.0, elevation_deg = 0.0;
+};
+
+/// The pixel (x from the left, y from the top) where the world point `p` appears in a
+/// width × height frame of `view` with vertical field of view fovy_deg, or nothing when it
+/// is behind the camera. Pure arithmetic (no GL): MuJoCo's free-camera pose and a symmetric
+/// perspective frustum, as SceneRenderer::Project reads them back after a render.
+std::optional<std::array<double, 2>> ProjectPoint(const CameraView& view, double fovy_deg,
+                                                  int width, int height,
+                                                  const std::array<double, 3>& p);
 
 /// Follows one pose over sim time; the first Update (and any Update back in time) snaps.
 class CameraRig final {
  public:
   explicit CameraRig(CameraMode mode, CameraParams params = {});
 
-  /// The followed body is at (x, y, z) with heading yaw (rad) at sim time t (s).
-  void Update(double x, double y, double z, double yaw, double t);
+  /// The followed body is at (x, y, z) with heading yaw (rad) at sim time t (s). `focus`
+  /// (world x, y at the body's height): a point the chase camera keeps in the frame with the
+  /// body, e.g. the agent that constrains the plan most; the view moves onto it (and back
+  /// when it goes) smoothly in sim time. Other cameras ignore it.
+  void Update(double x, double y, double z, double yaw, double t,
+              std::optional<std::array<double, 2>> focus = std::nullopt);
 
   /// Writes the current view into a free camera.
   void Apply(mjvCamera* camera) const;
+  /// The current view.
+  CameraView View() const;
 
   CameraMode mode() const { return mode_; }
 
@@ -50,6 +86,10 @@ class CameraRig final {
   double t_ = 0.0;
   double heading_ = 0.0;  // filtered yaw (rad), unwrapped
   double x_ = 0.0, y_ = 0.0, z_ = 0.0;
+  double area_heading_ = 0.0;  // the top area's image-up direction: the first pose's heading
+  // the chase framing's lookat offset from its default point (m) and extra distance (m):
+  // values and rates of the critically damped filter
+  std::array<double, 3> frame_{}, frame_rate_{};
 };
 
 }  // namespace ddp::twin::render

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "twin/render/mp4_encoder.h"
@@ -43,6 +44,7 @@ ClipRecorder::ClipRecorder(const mjModel& model, double timestep, ClipOptions op
   if (!options_.frames_dir.empty()) {
     sinks_.push_back(std::make_unique<PngFrameWriter>(options_.frames_dir));
   }
+  spare_stride_ = std::max<std::int64_t>(1, std::llround(options_.fps));  // one a second at first
   for (const double t : options_.keep_times) {
     if (std::isfinite(t) && t >= 0.0) keep_frames_.push_back(std::llround(t * options_.fps));
   }
@@ -73,6 +75,14 @@ bool ClipRecorder::OnPhysicsStep(const mjData& data, double t, const OverlayFram
     pending_ = next_frame_++;
     last_time_ = frame_t;
     if (*pending_ == 0) Keep("start");
+    if (*pending_ % spare_stride_ == 0) {
+      spares_.push_back({{last_, last_time_, ""}, *pending_});
+      if (static_cast<int>(spares_.size()) > kMaxSpares) {
+        // thin to every other one: the stride doubles, the spread stays even
+        spare_stride_ *= 2;
+        std::erase_if(spares_, [this](const Kept& k) { return k.index % spare_stride_ != 0; });
+      }
+    }
     if (std::find(keep_frames_.begin(), keep_frames_.end(), *pending_) != keep_frames_.end()) {
       Keep("");
     }
@@ -104,7 +114,7 @@ ClipSummary ClipRecorder::Finish(double t_end) {
   if (pending_) Keep("end");
   for (const auto& sink : sinks_) sink->Close();
   if (!options_.sheet.empty() && !kept_.empty()) {
-    WritePng(options_.sheet, ComposeContactSheet(KeptFrames(), options_.sheet_layout));
+    WritePng(options_.sheet, ComposeContactSheet(SheetFrames(), options_.sheet_layout));
   }
   ClipSummary s;
   s.frames = emitted_;
@@ -134,6 +144,31 @@ std::vector<SheetFrame> ClipRecorder::KeptFrames() const {
     last = k->index;
   }
   return frames;
+}
+
+std::vector<SheetFrame> ClipRecorder::SheetFrames() const {
+  std::vector<SheetFrame> tiles = KeptFrames();
+  std::vector<const Kept*> left;
+  for (const Kept& k : spares_) left.push_back(&k);
+  while (static_cast<int>(tiles.size()) < options_.sheet_min_tiles && !left.empty()) {
+    // the spare farthest from every tile: the largest gap in the sheet's time line is halved
+    size_t best = 0;
+    double best_gap = -1.0;
+    for (size_t i = 0; i < left.size(); ++i) {
+      double gap = std::numeric_limits<double>::infinity();
+      for (const SheetFrame& f : tiles) gap = std::min(gap, std::abs(f.time_s - left[i]->frame.time_s));
+      if (gap > best_gap) {
+        best_gap = gap;
+        best = i;
+      }
+    }
+    if (best_gap <= 0.0) break;  // every spare is already a tile
+    tiles.push_back(left[best]->frame);
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  std::stable_sort(tiles.begin(), tiles.end(),
+                   [](const SheetFrame& a, const SheetFrame& b) { return a.time_s < b.time_s; });
+  return tiles;
 }
 
 }  // namespace ddp::twin::render

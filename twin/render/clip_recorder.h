@@ -56,7 +56,12 @@ struct ClipOptions {
   /// Sim times whose frames are kept for sheets (nearest frame), e.g. the same times for
   /// every planner of a comparison sheet; the first and last frames are always kept.
   std::vector<double> keep_times;
-  SheetOptions sheet_layout;
+  /// Five tiles a row: the sheet's five moments side by side.
+  SheetOptions sheet_layout = {.downscale = 2, .columns = 5};
+  /// The fewest tiles a contact sheet shows: when the run's moments (start, first braking,
+  /// reveal, closest approach, end) are fewer — an event that did not happen, or two on one
+  /// frame — spare frames fill it, evenly spread over the run (ClipRecorder::SheetFrames).
+  int sheet_min_tiles = 5;
 };
 
 /// Validates options for a recording: fps range, even size for an MP4, at least one output.
@@ -109,6 +114,16 @@ class ClipRecorder final {
   /// across runs (ComposeComparisonSheet).
   std::vector<SheetFrame> KeptFrames() const;
 
+  /// The contact sheet's tiles: KeptFrames, and while they are fewer than
+  /// options.sheet_min_tiles, the spare frame farthest in time from every tile so far. Spares
+  /// are frames at a stride of whole seconds of sim time, at most kMaxSpares of them: when
+  /// full, every other one goes and the stride doubles, so they stay evenly spread over the
+  /// run however long it is, in bounded memory.
+  std::vector<SheetFrame> SheetFrames() const;
+
+  /// The most spare frames a recording holds for its sheet.
+  static constexpr int kMaxSpares = 8;
+
   const FrameClock& clock() const { return clock_; }
   SceneRenderer& renderer() { return *renderer_; }
 
@@ -132,6 +147,8 @@ class ClipRecorder final {
   double last_time_ = 0.0;
   std::int64_t emitted_ = 0;
   std::vector<Kept> kept_;
+  std::vector<Kept> spares_;        // evenly spaced frames, for SheetFrames
+  std::int64_t spare_stride_ = 1;  // frames between spares
   bool finished_ = false;
 };
 

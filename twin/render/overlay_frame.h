@@ -92,6 +92,9 @@ struct OverlayFrame {
   std::vector<Polyline> paths;  ///< agents' predictions, the ego plan (trunk, branches)
   StInset st;
   SpeedTrace speed;
+  /// A world point (x, y) the chase camera keeps in the frame with the car: the agent that
+  /// constrains the plan most (twin/clip/conflict_focus.h); unset: the camera follows the car.
+  std::optional<std::array<double, 2>> camera_focus;
 };
 
 /// The i-th colour of a fixed palette for futures and hypotheses (cycles after 8).

@@ -19,10 +19,19 @@ int FontScale(int height) {
   return mjFONTSCALE_200;
 }
 
+// the camera's framing fits the frame the renderer draws: the model's field of view, the
+// frame's aspect
+CameraParams RigParams(const RenderOptions& options, const mjModel& model) {
+  CameraParams p = options.camera_params;
+  p.fovy_deg = model.vis.global.fovy;
+  p.aspect = static_cast<double>(options.size.width) / options.size.height;
+  return p;
+}
+
 }  // namespace
 
 SceneRenderer::SceneRenderer(GlContext& gl, const mjModel& model, const RenderOptions& options)
-    : gl_(gl), options_(options), rig_(options.camera, options.camera_params) {
+    : gl_(gl), options_(options), rig_(options.camera, RigParams(options, model)) {
   follow_body_ = mj_name2id(&model, mjOBJ_BODY, options.follow_body.c_str());
   if (follow_body_ < 0) {
     throw std::invalid_argument("SceneRenderer: the model has no body '" + options.follow_body +
@@ -77,7 +86,8 @@ const Image& SceneRenderer::Render(const mjData& data, double t, const OverlayFr
   gl_.MakeCurrent();
   const mjtNum* p = data.xpos + 3 * follow_body_;
   const mjtNum* r = data.xmat + 9 * follow_body_;  // row-major: column 0 = body x axis
-  rig_.Update(p[0], p[1], p[2], std::atan2(r[3], r[0]), t);
+  rig_.Update(p[0], p[1], p[2], std::atan2(r[3], r[0]), t,
+              overlay != nullptr ? overlay->camera_focus : std::nullopt);
   rig_.Apply(&camera_);
   // mjv_updateScene takes mjData* but only reads it (rendering.md)
   mjv_updateScene(model_, const_cast<mjData*>(&data), &vis_, nullptr, &camera_, mjCAT_ALL, &scene_);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "twin/clip/area_of_interest.h"
 #include "twin/io/safe_name.h"
 #include "twin/render/panel_video.h"
 #include "twin/render/png_io.h"
@@ -54,6 +55,7 @@ std::unique_ptr<ClipSession> SweepMedia::Begin(const SweepCase& c) const {
   o.mp4 = PathInside(dir_, Stem(c) + ".mp4");
   o.sheet = PathInside(dir_, Stem(c) + ".png");
   o.frames_dir.clear();
+  FrameScenario(c.scenario, &o);
   if (const auto g = groups_.find(GroupKey(c)); g != groups_.end()) {
     for (const render::SheetFrame& f : g->second.times) o.keep_times.push_back(f.time_s);
   }
