@@ -155,7 +155,8 @@ CameraView CameraRig::View() const {
     const double across = 0.5 * (std::abs(s * (a[2] - a[0])) + std::abs(c * (a[3] - a[1])));
     const double tan_v = std::tan(0.5 * params_.fovy_deg / kDeg);
     v.lookat = {0.5 * (a[0] + a[2]), 0.5 * (a[1] + a[3]), 0.0};
-    v.distance = std::max({1.0, along / tan_v, across / (tan_v * params_.aspect)});
+    // 0.95: the area's edges clear of the frame's (the camera is tilted 0.1° off vertical)
+    v.distance = std::max({1.0, along / tan_v, across / (tan_v * params_.aspect)}) / 0.95;
     v.azimuth_deg = WrapPi(area_heading_) * kDeg;
   }
   return v;

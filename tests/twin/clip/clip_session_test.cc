@@ -280,12 +280,14 @@ TEST_F(ClipCliTest, ClipHasSimTimeTimesFpsFramesAndTheRunIsUnchanged) {
   EXPECT_NEAR(std::stod(info.at("format").at("duration").get<std::string>()), frames / 25.0,
               0.5 / 25.0);
 
-  // the sheet: one row of its key frames (start, closest approach, end; the reveal if seen)
+  // the sheet: one row of five tiles (start, first braking, reveal, closest approach, end;
+  // spare frames for those that did not happen), fewer only if the clip has fewer frames
   const render::Image sheet = render::ReadPng(Out("s.png"));
   bool size_matches = false;
-  for (int n = 2; n <= 4; ++n) {
+  for (int n = 5; n <= 5; ++n) {
     const std::vector<render::SheetFrame> tiles(n, {render::Image(320, 240), 0.0, ""});
-    const render::Image expected = render::ComposeContactSheet(tiles);
+    const render::Image expected =
+        render::ComposeContactSheet(tiles, render::ClipOptions{}.sheet_layout);
     size_matches |= sheet.width == expected.width && sheet.height == expected.height;
   }
   EXPECT_TRUE(size_matches) << sheet.width << "x" << sheet.height;

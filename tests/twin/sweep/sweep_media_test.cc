@@ -148,6 +148,11 @@ TEST(SweepMediaCli, WritesClipsSheetsAndComparisonsWithUnchangedMetrics) {
     EXPECT_GT(compare.height, 3 * 240);
     EXPECT_LT(compare.height, 3 * 300);
     EXPECT_GT(compare.width, 2 * 320);
+    // and the three clips side by side in one video
+    EXPECT_GT(fs::file_size(dir / "media" / (group + "__compare.mp4")), 0u) << group;
+  }
+  for (const auto& e : fs::directory_iterator(dir / "media")) {
+    EXPECT_NE(e.path().filename().string().front(), '.') << "a temporary was left: " << e.path();
   }
   fs::remove_all(dir);
 }
