@@ -7,16 +7,20 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render_test_world.h"
 #include "twin/render/clip_recorder.h"
 #include "twin/render/gl_context.h"
 #include "twin/render/mp4_encoder.h"
+#include "twin/render/panel_video.h"
 #include "twin/render/scene_renderer.h"
+#include "twin/sweep/compare_video.h"
 
 namespace ddp::twin::render {
 namespace {
@@ -93,29 +97,34 @@ BENCHMARK(BM_FrameEndToEnd)
 
 // a whole 10 s 640x480 clip through ClipRecorder (frames at physics-step resolution), ffmpeg
 // finishing included: frames per wall second and the file's size
+// records the bench's 10 s drive into a clip of `o`: the frames written
+double Record10s(const ClipOptions& o) {
+  auto world = testing::MakeTestWorld();
+  world->Reset({-8.0, -0.3, 0.0}, 2.0);
+  world->SetAgentPose(0, {1.5, 0.75, -1.5707963});
+  world->SetAgentPose(1, {6.0, 0.3, 3.14159265});
+  ClipRecorder rec(world->model(), world->timestep(), o);
+  OverlayFrame overlay = testing::MakeTestOverlay(world->Ego().pose.x);
+  rec.OnPhysicsStep(world->data(), world->time(), overlay);
+  const int steps = static_cast<int>(std::lround(10.0 / world->timestep()));
+  for (int k = 1; k <= steps; ++k) {
+    world->Step(1);
+    if (k % 10 == 0) {  // the 50 Hz tick: speed trace and plan overlays move with the car
+      overlay = testing::MakeTestOverlay(world->Ego().pose.x);
+    }
+    rec.OnPhysicsStep(world->data(), world->time(), overlay);
+  }
+  return static_cast<double>(rec.Finish(world->time()).frames);
+}
+
 void BM_Clip10s(benchmark::State& state) {
   if (Gl(state) == nullptr) return;
   const fs::path clip = TempClip("clip");
   double bytes = 0.0, frames = 0.0;
   for (auto _ : state) {
-    auto world = testing::MakeTestWorld();
-    world->Reset({-8.0, -0.3, 0.0}, 2.0);
-    world->SetAgentPose(0, {1.5, 0.75, -1.5707963});
-    world->SetAgentPose(1, {6.0, 0.3, 3.14159265});
     ClipOptions o;
     o.mp4 = clip;
-    ClipRecorder rec(world->model(), world->timestep(), o);
-    OverlayFrame overlay = testing::MakeTestOverlay(world->Ego().pose.x);
-    rec.OnPhysicsStep(world->data(), world->time(), overlay);
-    const int steps = static_cast<int>(std::lround(10.0 / world->timestep()));
-    for (int k = 1; k <= steps; ++k) {
-      world->Step(1);
-      if (k % 10 == 0) {  // the 50 Hz tick: speed trace and plan overlays move with the car
-        overlay = testing::MakeTestOverlay(world->Ego().pose.x);
-      }
-      rec.OnPhysicsStep(world->data(), world->time(), overlay);
-    }
-    frames += static_cast<double>(rec.Finish(world->time()).frames);
+    frames += Record10s(o);
     bytes = static_cast<double>(fs::file_size(clip));
   }
   state.counters["frames_per_wall_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
@@ -123,6 +132,41 @@ void BM_Clip10s(benchmark::State& state) {
   fs::remove(clip);
 }
 BENCHMARK(BM_Clip10s)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// `twin run --compare`'s video work for a 10 s run: three panels recorded one after another
+// (crf kPanelCrf, as RunCompare does), then composed side by side (render::StackPanels); the
+// rate counts frames of the composed video (each holds three panels) per wall second
+void BM_Compare10s(benchmark::State& state) {
+  if (Gl(state) == nullptr) return;
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  const fs::path out = TempClip("compare");
+  double frames = 0.0, bytes = 0.0;
+  for (auto _ : state) {
+    ScratchFiles scratch;
+    std::vector<fs::path> panels;
+    double longest = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      ClipOptions o;
+      o.render.size = {w, h};
+      o.mp4 = panels.emplace_back(scratch.Add(out, "panel", ".mp4"));
+      o.crf = kPanelCrf;
+      longest = std::max(longest, Record10s(o));
+    }
+    Mp4Options mp4;
+    StackPanels(panels, {"multi", "most_likely", "conservative"}, ChoosePanelLayout({w, h}, 3),
+                out, mp4);
+    frames += longest;
+    bytes = static_cast<double>(fs::file_size(out));
+  }
+  state.counters["frames_per_wall_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["clip_MB"] = bytes / 1e6;
+  fs::remove(out);
+}
+BENCHMARK(BM_Compare10s)
+    ->Args({640, 480})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace ddp::twin::render

@@ -44,7 +44,6 @@ ClipRecorder::ClipRecorder(const mjModel& model, double timestep, ClipOptions op
   if (!options_.frames_dir.empty()) {
     sinks_.push_back(std::make_unique<PngFrameWriter>(options_.frames_dir));
   }
-  spare_stride_ = std::max<std::int64_t>(1, std::llround(options_.fps));  // one a second at first
   for (const double t : options_.keep_times) {
     if (std::isfinite(t) && t >= 0.0) keep_frames_.push_back(std::llround(t * options_.fps));
   }

@@ -116,9 +116,9 @@ class ClipRecorder final {
 
   /// The contact sheet's tiles: KeptFrames, and while they are fewer than
   /// options.sheet_min_tiles, the spare frame farthest in time from every tile so far. Spares
-  /// are frames at a stride of whole seconds of sim time, at most kMaxSpares of them: when
-  /// full, every other one goes and the stride doubles, so they stay evenly spread over the
-  /// run however long it is, in bounded memory.
+  /// are every frame at first, at most kMaxSpares of them: when full, every other one goes
+  /// and the stride doubles, so they stay evenly spread over the run however long it is, in
+  /// bounded memory.
   std::vector<SheetFrame> SheetFrames() const;
 
   /// The most spare frames a recording holds for its sheet.
