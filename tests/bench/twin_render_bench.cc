@@ -153,8 +153,8 @@ void BM_Compare10s(benchmark::State& state) {
       longest = std::max(longest, Record10s(o));
     }
     Mp4Options mp4;
-    StackPanels(panels, {"multi", "most_likely", "conservative"}, ChoosePanelLayout({w, h}, 3),
-                out, mp4);
+    StackPanels(panels, {"multi", "most_likely", "conservative"}, ChoosePanelLayout({w, h}, 3), out,
+                mp4);
     frames += longest;
     bytes = static_cast<double>(fs::file_size(out));
   }
@@ -162,11 +162,7 @@ void BM_Compare10s(benchmark::State& state) {
   state.counters["clip_MB"] = bytes / 1e6;
   fs::remove(out);
 }
-BENCHMARK(BM_Compare10s)
-    ->Args({640, 480})
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1)
-    ->UseRealTime();
+BENCHMARK(BM_Compare10s)->Args({640, 480})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace ddp::twin::render

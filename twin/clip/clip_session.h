@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "twin/io/input_error.h"
 #include "twin/clip/conflict_focus.h"
 #include "twin/clip/overlay_builder.h"
 #include "twin/episode/episode.h"
 #include "twin/episode/reveal_detector.h"
+#include "twin/io/input_error.h"
 #include "twin/render/clip_recorder.h"
 
 namespace ddp::twin {
@@ -94,7 +94,7 @@ class ClipSession final {
   double min_clearance_ = std::numeric_limits<double>::infinity();
   RevealDetector reveal_;
   bool reveal_pending_ = false;  ///< the reveal's key frame is the next rendered one
-  bool braked_ = false;           ///< a plan has braked (the "first braking" key frame is taken)
+  bool braked_ = false;          ///< a plan has braked (the "first braking" key frame is taken)
   bool braking_pending_ = false;  ///< the first braking's key frame is the next rendered one
 };
 

@@ -15,8 +15,9 @@ std::optional<Binding> BindingObstacle(const planner::Plan& plan, int followed_b
   for (const planner::PlanBranch& branch : plan.branches) {
     if (branch.dropped) continue;  // not planned for: it constrains nothing
     const bool own = &branch == &plan.branches[followed_branch];
-    const auto future = std::find_if(futures.begin(), futures.end(),
-                                     [&](const planner::Future& f) { return f.name == branch.future; });
+    const auto future = std::find_if(futures.begin(), futures.end(), [&](const planner::Future& f) {
+      return f.name == branch.future;
+    });
     if (future == futures.end()) continue;
     // the trunk (steps up to t_d) is shared by every branch: every future's obstacles bound
     // it; after t_d only the followed future's

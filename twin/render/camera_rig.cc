@@ -96,8 +96,10 @@ void CameraRig::Update(double x, double y, double z, double yaw, double t,
   std::array<double, 3> target{};
   if (mode_ == CameraMode::kChase && focus) {
     const double lead = params_.chase_lead;
-    const std::array<double, 2> base = {x + lead * std::cos(heading_), y + lead * std::sin(heading_)};
-    const std::array<double, 2> mid = {0.5 * (base[0] + (*focus)[0]), 0.5 * (base[1] + (*focus)[1])};
+    const std::array<double, 2> base = {x + lead * std::cos(heading_),
+                                        y + lead * std::sin(heading_)};
+    const std::array<double, 2> mid = {0.5 * (base[0] + (*focus)[0]),
+                                       0.5 * (base[1] + (*focus)[1])};
     double d = params_.chase_distance;
     for (const std::array<double, 2>& p : {std::array<double, 2>{x, y}, *focus}) {
       d = std::max(d, DistanceToFrame(mid, p, heading_, params_.chase_elevation_deg, params_));

@@ -155,7 +155,8 @@ std::vector<SheetFrame> ClipRecorder::SheetFrames() const {
     double best_gap = -1.0;
     for (size_t i = 0; i < left.size(); ++i) {
       double gap = std::numeric_limits<double>::infinity();
-      for (const SheetFrame& f : tiles) gap = std::min(gap, std::abs(f.time_s - left[i]->frame.time_s));
+      for (const SheetFrame& f : tiles)
+        gap = std::min(gap, std::abs(f.time_s - left[i]->frame.time_s));
       if (gap > best_gap) {
         best_gap = gap;
         best = i;

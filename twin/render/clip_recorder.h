@@ -147,7 +147,7 @@ class ClipRecorder final {
   double last_time_ = 0.0;
   std::int64_t emitted_ = 0;
   std::vector<Kept> kept_;
-  std::vector<Kept> spares_;        // evenly spaced frames, for SheetFrames
+  std::vector<Kept> spares_;       // evenly spaced frames, for SheetFrames
   std::int64_t spare_stride_ = 1;  // frames between spares
   bool finished_ = false;
 };

@@ -35,7 +35,8 @@ std::string LastLine(const std::filesystem::path& log) {
 int CaptionScale(int panel_height) { return std::max(1, panel_height / 240); }
 
 // ffmpeg's filter graph: each panel with its caption overlaid at its top centre, clear of the
-// HUD's blocks in the corners (the still image repeats to the panel's end), then the panels stacked; a stacked input that ends holds its last frame
+// HUD's blocks in the corners (the still image repeats to the panel's end), then the panels
+// stacked; a stacked input that ends holds its last frame
 std::string FilterGraph(int panels, const PanelLayout& layout, int margin) {
   std::string graph, stack;
   for (int i = 0; i < panels; ++i) {
@@ -71,8 +72,8 @@ ScratchFiles::~ScratchFiles() {
   for (const std::filesystem::path& p : paths_) std::filesystem::remove(p, ec);
 }
 
-std::filesystem::path ScratchFiles::Add(const std::filesystem::path& beside, const std::string& what,
-                                        const std::string& extension) {
+std::filesystem::path ScratchFiles::Add(const std::filesystem::path& beside,
+                                        const std::string& what, const std::string& extension) {
   static std::atomic<int> counter{0};
   const std::filesystem::path dir =
       beside.parent_path().empty() ? std::filesystem::path(".") : beside.parent_path();
@@ -102,8 +103,7 @@ void StackPanels(const std::vector<std::filesystem::path>& inputs,
   const int panels = static_cast<int>(inputs.size());
   const int panel_height = layout.side_by_side ? layout.height : layout.height / panels;
   ScratchFiles scratch;
-  std::vector<std::string> args = {ffmpeg.string(), "-hide_banner", "-loglevel", "error",
-                                   "-y"};
+  std::vector<std::string> args = {ffmpeg.string(), "-hide_banner", "-loglevel", "error", "-y"};
   for (const std::filesystem::path& in : inputs) {
     args.insert(args.end(), {"-i", in.string()});
   }
@@ -115,10 +115,25 @@ void StackPanels(const std::vector<std::filesystem::path>& inputs,
   const std::filesystem::path temp = scratch.Add(target, "tmp", "");
   const std::filesystem::path log = scratch.Add(target, "tmp", ".log");
   args.insert(args.end(), {"-filter_complex",
-                           FilterGraph(panels, layout, 2 * CaptionScale(panel_height)), "-map",
-                           "[v]", "-an", "-r", Num(options.fps), "-c:v", "libx264", "-preset",
-                           options.preset, "-crf", std::to_string(options.crf), "-pix_fmt",
-                           "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp.string()});
+                           FilterGraph(panels, layout, 2 * CaptionScale(panel_height)),
+                           "-map",
+                           "[v]",
+                           "-an",
+                           "-r",
+                           Num(options.fps),
+                           "-c:v",
+                           "libx264",
+                           "-preset",
+                           options.preset,
+                           "-crf",
+                           std::to_string(options.crf),
+                           "-pix_fmt",
+                           "yuv420p",
+                           "-movflags",
+                           "+faststart",
+                           "-f",
+                           "mp4",
+                           temp.string()});
   SpawnOptions spawn;
   spawn.stderr_file = log;
   int rc = -1;

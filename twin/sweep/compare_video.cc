@@ -15,7 +15,8 @@ namespace ddp::twin {
 
 render::PanelLayout CompareLayout(const render::ClipOptions& clip) {
   try {
-    return render::ChoosePanelLayout(clip.render.size, static_cast<int>(planner::kAllPlanners.size()));
+    return render::ChoosePanelLayout(clip.render.size,
+                                     static_cast<int>(planner::kAllPlanners.size()));
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());  // it names --size
   }

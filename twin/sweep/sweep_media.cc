@@ -79,9 +79,10 @@ void SweepMedia::End(const SweepCase& c, ClipSession& session) {
     render::Mp4Options mp4;
     mp4.fps = base_.fps;
     mp4.crf = base_.crf;
-    render::StackPanels(g.clips, g.planners,
-                        render::ChoosePanelLayout(base_.render.size, static_cast<int>(kPlannersPerGroup)),
-                        ComparisonVideoPath(c), mp4);
+    render::StackPanels(
+        g.clips, g.planners,
+        render::ChoosePanelLayout(base_.render.size, static_cast<int>(kPlannersPerGroup)),
+        ComparisonVideoPath(c), mp4);
     groups_.erase(GroupKey(c));  // its frames are written: free them
   }
 }

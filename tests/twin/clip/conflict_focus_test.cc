@@ -35,7 +35,8 @@ planner::Plan PlanAt(double v, const std::string& future = "f") {
   return plan;
 }
 
-planner::Future FutureOf(std::vector<planner::StObstacle> obstacles, const std::string& name = "f") {
+planner::Future FutureOf(std::vector<planner::StObstacle> obstacles,
+                         const std::string& name = "f") {
   return {name, 1.0, std::move(obstacles)};
 }
 
@@ -126,12 +127,15 @@ ClosestApproach RunAndFrame(const Scenario& sc) {
     const std::optional<std::array<double, 2>> f = focus.Focus(world);
     rig.Update(p[0], p[1], p[2], std::atan2(r[3], r[0]), t, f);
     double clearance = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < world.agent_count(); ++i) clearance = std::min(clearance, world.Clearance(i));
+    for (int i = 0; i < world.agent_count(); ++i)
+      clearance = std::min(clearance, world.Clearance(i));
     if (clearance >= at.clearance) return;
     at = {clearance, t, f ? focus.agent() : std::string(), false};
     if (!f) return;
-    const auto px = render::ProjectPoint(rig.View(), params.fovy_deg, 640, 480, {(*f)[0], (*f)[1], 0.05});
-    at.in_frame = px && (*px)[0] >= 0.0 && (*px)[0] <= 640.0 && (*px)[1] >= 0.0 && (*px)[1] <= 480.0;
+    const auto px =
+        render::ProjectPoint(rig.View(), params.fovy_deg, 640, 480, {(*f)[0], (*f)[1], 0.05});
+    at.in_frame =
+        px && (*px)[0] >= 0.0 && (*px)[0] <= 640.0 && (*px)[1] >= 0.0 && (*px)[1] <= 480.0;
   };
   RunEpisode(sc, ModelsDir(), opt);
   return at;
@@ -144,8 +148,8 @@ TEST(ConflictFramingTest, AtTheClosestApproachOfEveryShippedScenarioTheBindingAg
     ++scenarios;
     const Scenario sc = LoadScenario(e.path(), ModelsDir());
     const ClosestApproach at = RunAndFrame(sc);
-    EXPECT_FALSE(at.agent.empty()) << sc.name << ": no focus at the closest approach (t = " << at.t << ", clearance " << at.clearance
-                                   << " s)";
+    EXPECT_FALSE(at.agent.empty()) << sc.name << ": no focus at the closest approach (t = " << at.t
+                                   << ", clearance " << at.clearance << " s)";
     EXPECT_TRUE(at.in_frame) << sc.name << ": " << at.agent << " outside the frame at t = " << at.t
                              << " s";
   }

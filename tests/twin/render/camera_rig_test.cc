@@ -79,13 +79,15 @@ TEST(ProjectPointTest, TheLookatIsTheCentreAndLeftIsLeft) {
   EXPECT_NEAR((*c)[1], 240.0, 1e-9);
   // a point to the camera's left (azimuth + 90°) is left of centre; one above it is higher
   const double az = 30.0 * M_PI / 180.0;
-  const auto left = ProjectPoint(v, 45.0, 640, 480, {1.0 - 0.5 * std::sin(az), 2.0 + 0.5 * std::cos(az), 0.0});
+  const auto left =
+      ProjectPoint(v, 45.0, 640, 480, {1.0 - 0.5 * std::sin(az), 2.0 + 0.5 * std::cos(az), 0.0});
   const auto up = ProjectPoint(v, 45.0, 640, 480, {1.0, 2.0, 0.5});
   ASSERT_TRUE(left && up);
   EXPECT_LT((*left)[0], 320.0);
   EXPECT_LT((*up)[1], 240.0);
   // behind the camera: nothing
-  EXPECT_FALSE(ProjectPoint(v, 45.0, 640, 480, {1.0 - 10.0 * std::cos(az), 2.0 - 10.0 * std::sin(az), 0.0}));
+  EXPECT_FALSE(
+      ProjectPoint(v, 45.0, 640, 480, {1.0 - 10.0 * std::cos(az), 2.0 - 10.0 * std::sin(az), 0.0}));
 }
 
 TEST(CameraRigFramingTest, AChaseFocusBesideOrBehindTheCarComesIntoTheFrame) {

@@ -134,9 +134,9 @@ TEST(StackPanels, AFailingFfmpegIsAnEncodeErrorAndLeavesNothing) {
   fs::create_directories(dir);
   std::ofstream(dir / "not.mp4") << "not a video";
   Mp4Options o;
-  EXPECT_THROW(StackPanels({dir / "not.mp4"}, {"x"}, ChoosePanelLayout({64, 48}, 1),
-                           dir / "out.mp4", o),
-               EncodeError);
+  EXPECT_THROW(
+      StackPanels({dir / "not.mp4"}, {"x"}, ChoosePanelLayout({64, 48}, 1), dir / "out.mp4", o),
+      EncodeError);
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 1);

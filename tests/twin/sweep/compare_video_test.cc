@@ -78,10 +78,10 @@ json Deterministic(json m) {
 }
 
 long FramesOf(const fs::path& mp4, const fs::path& probe, int* width = nullptr) {
-  EXPECT_EQ(ddp::test::RunProgram({"ffprobe", "-v", "error", "-count_frames", "-select_streams",
-                                   "v:0", "-show_entries", "stream=nb_read_frames,width", "-of",
-                                   "json", mp4.string()},
-                                  {probe, {}, {}, false}),
+  EXPECT_EQ(ddp::test::RunProgram(
+                {"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                 "-show_entries", "stream=nb_read_frames,width", "-of", "json", mp4.string()},
+                {probe, {}, {}, false}),
             0);
   const json s = json::parse(ReadAll(probe)).at("streams").at(0);
   if (width != nullptr) *width = s.at("width").get<int>();
@@ -105,9 +105,9 @@ TEST_F(CompareCliTest, PanelsAreTheSingleRunsFrameForFrameAndTheirMetrics) {
     single.push_back(json::parse(ReadAll(Out(p + ".json"))));
     single_frames.push_back(FramesOf(Out(p + ".mp4"), dir_ / "probe.json"));
   }
-  const testing::CliRun r = Twin(common + " --compare --json " + Quote(Out("compare.json")) +
-                                 " --clip " + Quote(Out("compare.mp4")) + " --sheet " +
-                                 Quote(Out("compare.png")));
+  const testing::CliRun r =
+      Twin(common + " --compare --json " + Quote(Out("compare.json")) + " --clip " +
+           Quote(Out("compare.mp4")) + " --sheet " + Quote(Out("compare.png")));
   ASSERT_EQ(r.status, 0) << r.err;
 
   // the metrics: a list of the three, each the single run's bits but for the wall clock
