@@ -50,6 +50,13 @@ std::string Num(double v) {
 
 }  // namespace
 
+std::vector<std::string> X264OutputArgs(const Mp4Options& options,
+                                        const std::filesystem::path& file) {
+  return {"-an",      "-c:v",     "libx264",   "-preset", options.preset,
+          "-crf",     std::to_string(options.crf), "-pix_fmt", "yuv420p", "-movflags",
+          "+faststart", "-f",     "mp4",       file.string()};
+}
+
 std::filesystem::path CheckFfmpeg() {
   std::filesystem::path ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty()) {
@@ -107,7 +114,7 @@ Mp4Encoder::Mp4Encoder(std::filesystem::path target, int width, int height,
   log_ = dir / (stem + ".log");
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw EncodeError(target_.string() + ": pipe failed");
-  const std::vector<std::string> args = {ffmpeg.string(),
+  std::vector<std::string> args = {ffmpeg.string(),
                                          "-hide_banner",
                                          "-loglevel",
                                          "error",
@@ -121,21 +128,9 @@ Mp4Encoder::Mp4Encoder(std::filesystem::path target, int width, int height,
                                          "-framerate",
                                          Num(options.fps),
                                          "-i",
-                                         "pipe:0",
-                                         "-an",
-                                         "-c:v",
-                                         "libx264",
-                                         "-preset",
-                                         options.preset,
-                                         "-crf",
-                                         std::to_string(options.crf),
-                                         "-pix_fmt",
-                                         "yuv420p",
-                                         "-movflags",
-                                         "+faststart",
-                                         "-f",
-                                         "mp4",
-                                         temp_.string()};
+                                         "pipe:0"};
+  const std::vector<std::string> output = X264OutputArgs(options, temp_);
+  args.insert(args.end(), output.begin(), output.end());
   SpawnOptions encode;
   encode.stdin_fd = fds[0];
   encode.stderr_file = log_;

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "twin/render/frame_sink.h"
 
@@ -43,6 +44,11 @@ struct Mp4Options {
   /// ffmpeg to run; empty: CheckFfmpeg's.
   std::filesystem::path ffmpeg;
 };
+
+/// ffmpeg's output arguments for an MP4 of these settings at `file`: no audio, libx264 at
+/// options.preset and options.crf, yuv420p, +faststart (every MP4 the twin writes).
+std::vector<std::string> X264OutputArgs(const Mp4Options& options,
+                                        const std::filesystem::path& file);
 
 /// Encodes frames of one size into an MP4. ffmpeg writes a temporary file beside the target
 /// (".<name>.tmp-<pid>-<n>"), which Close renames to the target once ffmpeg succeeded; an

@@ -114,26 +114,11 @@ void StackPanels(const std::vector<std::filesystem::path>& inputs,
   }
   const std::filesystem::path temp = scratch.Add(target, "tmp", "");
   const std::filesystem::path log = scratch.Add(target, "tmp", ".log");
-  args.insert(args.end(), {"-filter_complex",
-                           FilterGraph(panels, layout, 2 * CaptionScale(panel_height)),
-                           "-map",
-                           "[v]",
-                           "-an",
-                           "-r",
-                           Num(options.fps),
-                           "-c:v",
-                           "libx264",
-                           "-preset",
-                           options.preset,
-                           "-crf",
-                           std::to_string(options.crf),
-                           "-pix_fmt",
-                           "yuv420p",
-                           "-movflags",
-                           "+faststart",
-                           "-f",
-                           "mp4",
-                           temp.string()});
+  args.insert(args.end(),
+              {"-filter_complex", FilterGraph(panels, layout, 2 * CaptionScale(panel_height)),
+               "-map", "[v]", "-r", Num(options.fps)});
+  const std::vector<std::string> output = X264OutputArgs(options, temp);
+  args.insert(args.end(), output.begin(), output.end());
   SpawnOptions spawn;
   spawn.stderr_file = log;
   int rc = -1;
