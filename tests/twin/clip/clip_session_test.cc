@@ -178,27 +178,9 @@ const std::string& NoEglReason() {
   if (!NoEglReason().empty()) \
   DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << NoEglReason()
 
-class ClipCliTest : public ::testing::Test {
+class ClipCliTest : public testing::CrossingFolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("twin_clip_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "out");
-    scenario_ = dir_ / "crossing.yaml";
-    std::ofstream(scenario_) << testing::CrossingScenarioYaml("clip_crossing", "1.0", "crosses");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // runs build/bin/twin with args; `env` (e.g. "PATH=/x") applies to twin alone
-  Cli Twin(const std::string& args, const std::string& env = "") {
-    return testing::RunTwin(args, dir_, env);
-  }
-  fs::path Out(const std::string& name) const { return dir_ / "out" / name; }
-  bool OutEmpty() const { return fs::is_empty(dir_ / "out"); }
-
-  fs::path dir_, scenario_;
+  ClipCliTest() : CrossingFolderTest("twin_clip_", "clip_crossing") {}
 };
 
 TEST_F(ClipCliTest, BadOptionValuesExit2NamingTheOptionAndWriteNothing) {

@@ -31,22 +31,9 @@ using nlohmann::json;
 using testing::Quote;
 using testing::ReadAll;
 
-class CompareCliTest : public ::testing::Test {
+class CompareCliTest : public testing::CrossingFolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("twin_compare_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "out");
-    scenario_ = dir_ / "crossing.yaml";
-    std::ofstream(scenario_) << testing::CrossingScenarioYaml("compare", "1.0", "crosses");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  testing::CliRun Twin(const std::string& args) { return testing::RunTwin(args, dir_); }
-  fs::path Out(const std::string& name) const { return dir_ / "out" / name; }
-
-  fs::path dir_, scenario_;
+  CompareCliTest() : CrossingFolderTest("twin_compare_", "compare") {}
 };
 
 TEST_F(CompareCliTest, BadCombinationsExit2NamingTheOptionAndWriteNothing) {
