@@ -505,7 +505,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   twin::ClipRequest& clip = a.clip;
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
   run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
-  run->add_option("--sheet", clip.sheet, "contact sheet PNG: start, reveal, closest approach, end");
+  run->add_option("--sheet", clip.sheet,
+                 "contact sheet PNG: start, first braking, reveal, closest approach, end");
   run->add_option("--size", clip.size, "WxH, even (default 640x480)");
   run->add_option("--fps", clip.fps, "frames per simulated second, [1, 240] (default 30)");
   run->add_option("--camera", clip.camera, "chase|top|side (default chase)");
@@ -524,7 +525,8 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepArgs& a, std::string& solver) {
   sweep->add_option("--json", a.json_out, "write the list of run metrics to FILE");
   sweep->add_option("--shard", a.shard, "I/N: run only cases i with i mod N = I (0-based)");
   sweep->add_option("--solver", solver, "QP backend");
-  sweep->add_option("--media", a.media_dir, "write a clip and sheet per case, comparison sheets");
+  sweep->add_option("--media", a.media_dir,
+                    "write a clip and sheet per case, comparison sheets and videos");
   a.margin_opt = sweep->add_option("--margin", a.margin,
                                    "safety margin (m) around every agent of every scenario");
   sweep->add_option("--vesc-firmware", a.vesc_firmware,
