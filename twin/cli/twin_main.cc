@@ -506,7 +506,7 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
   run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
   run->add_option("--sheet", clip.sheet,
-                 "contact sheet PNG: start, first braking, reveal, closest approach, end");
+                  "contact sheet PNG: start, first braking, reveal, closest approach, end");
   run->add_option("--size", clip.size, "WxH, even (default 640x480)");
   run->add_option("--fps", clip.fps, "frames per simulated second, [1, 240] (default 30)");
   run->add_option("--camera", clip.camera, "chase|top|side (default chase)");

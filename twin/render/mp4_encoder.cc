@@ -52,9 +52,20 @@ std::string Num(double v) {
 
 std::vector<std::string> X264OutputArgs(const Mp4Options& options,
                                         const std::filesystem::path& file) {
-  return {"-an",      "-c:v",     "libx264",   "-preset", options.preset,
-          "-crf",     std::to_string(options.crf), "-pix_fmt", "yuv420p", "-movflags",
-          "+faststart", "-f",     "mp4",       file.string()};
+  return {"-an",
+          "-c:v",
+          "libx264",
+          "-preset",
+          options.preset,
+          "-crf",
+          std::to_string(options.crf),
+          "-pix_fmt",
+          "yuv420p",
+          "-movflags",
+          "+faststart",
+          "-f",
+          "mp4",
+          file.string()};
 }
 
 std::filesystem::path CheckFfmpeg() {
@@ -115,20 +126,20 @@ Mp4Encoder::Mp4Encoder(std::filesystem::path target, int width, int height,
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw EncodeError(target_.string() + ": pipe failed");
   std::vector<std::string> args = {ffmpeg.string(),
-                                         "-hide_banner",
-                                         "-loglevel",
-                                         "error",
-                                         "-y",
-                                         "-f",
-                                         "rawvideo",
-                                         "-pix_fmt",
-                                         "rgb24",
-                                         "-s",
-                                         std::to_string(width) + "x" + std::to_string(height),
-                                         "-framerate",
-                                         Num(options.fps),
-                                         "-i",
-                                         "pipe:0"};
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-s",
+                                   std::to_string(width) + "x" + std::to_string(height),
+                                   "-framerate",
+                                   Num(options.fps),
+                                   "-i",
+                                   "pipe:0"};
   const std::vector<std::string> output = X264OutputArgs(options, temp_);
   args.insert(args.end(), output.begin(), output.end());
   SpawnOptions encode;
