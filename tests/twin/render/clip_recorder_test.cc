@@ -92,6 +92,13 @@ TEST_F(ClipRecorderTest, ClipFramesAndDurationAreSimTimeTimesFps) {
     Run(world.get(), 2.0, &rec);
     s = rec.Finish(world->time());
     EXPECT_EQ(rec.KeptFrames().size(), 3u);  // start, reveal, end
+    // the sheet: those three and two spares where the gaps were widest, in time order
+    const std::vector<SheetFrame> tiles = rec.SheetFrames();
+    ASSERT_EQ(tiles.size(), 5u);
+    for (size_t i = 1; i < tiles.size(); ++i) EXPECT_LT(tiles[i - 1].time_s, tiles[i].time_s);
+    int spares = 0;
+    for (const SheetFrame& f : tiles) spares += f.label.empty();
+    EXPECT_EQ(spares, 2);
   }
   EXPECT_EQ(s.frames, 60);
   EXPECT_DOUBLE_EQ(s.duration_s, 2.0);
@@ -116,7 +123,7 @@ TEST_F(ClipRecorderTest, ClipFramesAndDurationAreSimTimeTimesFps) {
   }
   EXPECT_EQ(pngs, 60);
   const Image sheet = ReadPng(o.sheet);
-  EXPECT_EQ(sheet.width, 6 + 3 * (160 + 6));  // three tiles, half size
+  EXPECT_EQ(sheet.width, 6 + 5 * (160 + 6));  // five tiles in a row, half size
   EXPECT_EQ(sheet.height, 6 + 120 + 11 + 6);
   // nothing but the outputs in the folder: no temporary or log files left
   int entries = 0;
