@@ -5,6 +5,7 @@
 //            [--vesc-firmware X.YY] [--record FILE]
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
+//            [--compare]  (with --clip: multi, most_likely and conservative in one video)
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
 //              [--margin M] [--vesc-firmware X.YY] [--manifest]
 //   twin report SCENARIO.yaml... --seeds N --out DIR [--shard I/N] [--solver NAME] [--jobs J]
@@ -53,6 +54,7 @@
 #include "planner/qp/qp_registry.h"
 #include "twin/calibrate/calibrate_command.h"
 #include "twin/car/car_config.h"
+#include "twin/clip/area_of_interest.h"
 #include "twin/clip/clip_session.h"
 #include "twin/episode/collision_geometry.h"
 #include "twin/episode/episode.h"
@@ -76,6 +78,7 @@
 #include "twin/scenario/scenario.h"
 #include "twin/scenario/scenario_limits.h"
 #include "twin/scenario/truth_text.h"
+#include "twin/sweep/compare_video.h"
 #include "twin/sweep/sweep.h"
 #include "twin/sweep/sweep_manifest.h"
 #include "twin/sweep/sweep_media.h"
@@ -104,6 +107,8 @@ struct RunArgs {
   const CLI::Option* seed_opt = nullptr;  // given?
   const CLI::Option* margin_opt = nullptr;
   bool realtime = false;
+  bool compare = false;  // --compare: every planner, one video
+  const CLI::Option* planner_opt = nullptr;
   LinkChoice link;
   twin::ClipRequest clip;
 };
@@ -251,6 +256,50 @@ twin::Scenario Load(const std::string& file, const std::filesystem::path& models
   return sc;
 }
 
+// --compare's options: every planner (so no --planner), one video (--clip; --sheet adds the
+// comparison sheet), simulated runs only; each refusal names the option (exit 2)
+void CheckCompareOptions(const RunArgs& args, const twin::render::ClipOptions& clip) {
+  if (*args.planner_opt) {
+    throw twin::InputError("--compare: not with --planner (it runs every planner)");
+  }
+  if (clip.mp4.empty()) throw twin::InputError("--compare: needs --clip FILE.mp4");
+  if (!clip.frames_dir.empty()) {
+    throw twin::InputError("--compare: not with --frames (give --clip; --sheet for stills)");
+  }
+  if (!args.log_out.empty()) {
+    throw twin::InputError("--compare: not with --log (three runs: log each with --planner)");
+  }
+  if (!args.record.empty()) {
+    throw twin::InputError("--compare: not with --record (three runs: record each with --planner)");
+  }
+  if (args.link.bridge.rfind("serial", 0) == 0) {
+    throw twin::InputError("--compare: not with --bridge " + args.link.bridge +
+                           " (a real car drives one run)");
+  }
+  twin::CompareLayout(clip);  // three panels of --size fit
+}
+
+// twin run --compare: the three runs' summaries, their metrics as a list (--json), one video
+int RunCompare(const twin::Scenario& sc, const std::filesystem::path& models,
+               const twin::EpisodeOptions& opt, const twin::render::ClipOptions& clip,
+               twin::OutputFiles& outputs, bool json) {
+  PreflightClip(clip);
+  const twin::CompareResult r =
+      twin::RunCompare(sc, models, opt, clip, outputs.TemporaryOf("--clip"));
+  nlohmann::json all = nlohmann::json::array();
+  for (const twin::ComparePanel& p : r.panels) {
+    PrintSummary(p.metrics);
+    PrintClip(p.clip, clip);
+    std::cout << "\n";
+    all.push_back(twin::ToJson(p.metrics));
+  }
+  std::cout << "compare       " << r.layout.width << "x" << r.layout.height << " ("
+            << (r.layout.side_by_side ? "side by side" : "stacked") << ")\n";
+  if (json) outputs.Stream("--json") << all.dump(2) << "\n";
+  outputs.Commit();
+  return 0;
+}
+
 int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals& stop_signals) {
   const std::string& file = args.file;
   const std::string& planner_name = args.planner_name;
@@ -261,6 +310,7 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
   const planner::PlannerKind planner_kind = ParsePlanner(planner_name);  // usage before input
   const std::optional<double> margin = ParseMargin(args.margin_opt, args.margin);
   twin::render::ClipOptions clip_options = twin::ParseClipRequest(clip_request);
+  if (args.compare) CheckCompareOptions(args, clip_options);
   // every output path before the run: all of them written, or none (the clip and the sheet
   // too; --frames is a directory, filled frame by frame: checked only)
   twin::OutputFiles outputs;
@@ -275,6 +325,7 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
   AddInputs(outputs, {file}, models);
   twin::Scenario sc = Load(file, models, margin);
   outputs.AddInput("the scene file", sc.scene_file);
+  twin::FrameScenario(sc, &clip_options);  // the top camera's area
   for (const std::string& t : args.truths) {
     const size_t eq = t.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {
@@ -307,6 +358,10 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
       log << line.dump() << "\n";
     };
   }
+  // a stop signal brakes the car and ends the run as a lost link does, outputs written
+  // (--compare: nothing written, the comparison is incomplete)
+  opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
+  if (args.compare) return RunCompare(sc, models, opt, clip_options, outputs, !json_out.empty());
   // a clip: ffmpeg and GL checked before the run; the recording only reads it
   std::unique_ptr<twin::ClipSession> clip;
   if (clip_request.Any()) {
@@ -321,8 +376,6 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
         args.record, twin::RecordHeaderFor(file, sc, opt, margin, link.vesc_firmware, models));
     record->Attach(&opt);
   }
-  // a stop signal brakes the car and ends the run as a lost link does, outputs written
-  opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
   const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   if (record) record->End(m);
   PrintSummary(m);
@@ -430,7 +483,7 @@ void AddClipOptions(CLI::App* command, twin::ClipRequest& clip) {
   command->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
   command->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");
   command->add_option("--sheet", clip.sheet,
-                      "contact sheet PNG: start, reveal, closest approach, end");
+                      "contact sheet PNG: start, first braking, reveal, closest approach, end");
   command->add_option("--size", clip.size, "WxH, even (default 640x480)");
   command->add_option("--fps", clip.fps, "frames per simulated second, [1, 240] (default 30)");
   command->add_option("--camera", clip.camera, "chase|top|side (default chase)");
@@ -442,7 +495,7 @@ void AddClipOptions(CLI::App* command, twin::ClipRequest& clip) {
 CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
   run->add_option("SCENARIO", a.file, "scenario YAML (models/FORMATS.md §3)")->required();
-  run->add_option("--planner", a.planner_name, PlannerChoices());
+  a.planner_opt = run->add_option("--planner", a.planner_name, PlannerChoices());
   run->add_option("--truth", a.truths, "AGENT=FUTURE: which future the agent really follows");
   a.seed_opt = run->add_option("--seed", a.seed_value, "seed of the observation noise")
                    ->check(planner::WholeRange(0, INT64_MAX));  // as the YAML's seed: no -1
@@ -469,6 +522,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
                   "keep every input, frame, command and plan of the run in FILE, as it goes "
                   "(a new file; README \"Record and replay\")");
   AddClipOptions(run, a.clip);
+  run->add_flag("--compare", a.compare,
+                "with --clip: multi, most_likely and conservative side by side in one video");
   return run;
 }
 
@@ -490,7 +545,8 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepArgs& a, std::string& solver) {
   sweep->add_option("--json", a.json_out, "write the list of run metrics to FILE");
   sweep->add_option("--shard", a.shard, "I/N: run only cases i with i mod N = I (0-based)");
   sweep->add_option("--solver", solver, "QP backend");
-  sweep->add_option("--media", a.media_dir, "write a clip and sheet per case, comparison sheets");
+  sweep->add_option("--media", a.media_dir,
+                    "write a clip and sheet per case, comparison sheets and videos");
   a.margin_opt = sweep->add_option("--margin", a.margin,
                                    "safety margin (m) around every agent of every scenario");
   sweep->add_flag("--manifest", a.manifest, "print the runs with their ids; run nothing");

@@ -14,8 +14,8 @@ pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 add_library(ddplan_render STATIC
   camera_rig.cc clip_recorder.cc contact_sheet.cc frame_clock.cc
   gl_context.cc hud.cc image.cc inset_figure.cc mp4_encoder.cc overlay_frame.cc png_io.cc
-  render_options.cc scene_markers.cc scene_renderer.cc speed_trace.cc st_inset.cc subprocess.cc
-  text.cc text_layer.cc)
+  panel_video.cc render_options.cc scene_markers.cc scene_renderer.cc speed_trace.cc st_inset.cc
+  subprocess.cc text.cc text_layer.cc)
 target_include_directories(ddplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ddplan_render
   PUBLIC mujoco::mujoco

@@ -103,6 +103,9 @@ struct OverlayFrame {
   StInset st;
   SpeedTrace speed;
   std::vector<BodyTint> tints;  ///< drawn whenever the overlay is given, whatever --overlay says
+  /// A world point (x, y) the chase camera keeps in the frame with the car: the agent that
+  /// constrains the plan most (twin/clip/conflict_focus.h); unset: the camera follows the car.
+  std::optional<std::array<double, 2>> camera_focus;
 };
 
 /// The i-th colour of a fixed palette for futures and hypotheses (cycles after 8).

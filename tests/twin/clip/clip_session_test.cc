@@ -178,27 +178,9 @@ const std::string& NoEglReason() {
   if (!NoEglReason().empty()) \
   DDPLAN_SKIP_OR_FAIL() << "no EGL display on this machine: " << NoEglReason()
 
-class ClipCliTest : public ::testing::Test {
+class ClipCliTest : public testing::CrossingFolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("twin_clip_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "out");
-    scenario_ = dir_ / "crossing.yaml";
-    std::ofstream(scenario_) << testing::CrossingScenarioYaml("clip_crossing", "1.0", "crosses");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // runs build/bin/twin with args; `env` (e.g. "PATH=/x") applies to twin alone
-  Cli Twin(const std::string& args, const std::string& env = "") {
-    return testing::RunTwin(args, dir_, env);
-  }
-  fs::path Out(const std::string& name) const { return dir_ / "out" / name; }
-  bool OutEmpty() const { return fs::is_empty(dir_ / "out"); }
-
-  fs::path dir_, scenario_;
+  ClipCliTest() : CrossingFolderTest("twin_clip_", "clip_crossing") {}
 };
 
 TEST_F(ClipCliTest, BadOptionValuesExit2NamingTheOptionAndWriteNothing) {
@@ -280,12 +262,14 @@ TEST_F(ClipCliTest, ClipHasSimTimeTimesFpsFramesAndTheRunIsUnchanged) {
   EXPECT_NEAR(std::stod(info.at("format").at("duration").get<std::string>()), frames / 25.0,
               0.5 / 25.0);
 
-  // the sheet: one row of its key frames (start, closest approach, end; the reveal if seen)
+  // the sheet: one row of five tiles (start, first braking, reveal, closest approach, end;
+  // spare frames for those that did not happen), fewer only if the clip has fewer frames
   const render::Image sheet = render::ReadPng(Out("s.png"));
   bool size_matches = false;
-  for (int n = 2; n <= 4; ++n) {
+  for (int n = 5; n <= 5; ++n) {
     const std::vector<render::SheetFrame> tiles(n, {render::Image(320, 240), 0.0, ""});
-    const render::Image expected = render::ComposeContactSheet(tiles);
+    const render::Image expected =
+        render::ComposeContactSheet(tiles, render::ClipOptions{}.sheet_layout);
     size_matches |= sheet.width == expected.width && sheet.height == expected.height;
   }
   EXPECT_TRUE(size_matches) << sheet.width << "x" << sheet.height;
