@@ -2,7 +2,7 @@
 //   twin run SCENARIO.yaml [--planner P] [--truth AGENT=FUTURE]... [--seed N] [--json FILE]
 //            [--log FILE] [--solver NAME] [--realtime] [--margin M]
 //            [--bridge memory|pty|serial:DEVICE] [--perfect-localisation] [--vesc-latency S]
-//            [--vesc-firmware X.YY]
+//            [--vesc-firmware X.YY] [--localisation udp:HOST:PORT] [--agents udp:HOST:PORT]
 //            [--clip FILE.mp4] [--frames DIR] [--sheet FILE.png] [--size WxH] [--fps F]
 //            [--camera chase|top|side] [--quality fast|pretty] [--overlay LIST] [--gl egl|osmesa]
 //   twin sweep SCENARIO.yaml... [--json FILE] [--shard I/N] [--solver NAME] [--media DIR]
@@ -17,7 +17,9 @@
 // still written); 4 the physics went unstable (one line with the simulated time; nothing is
 // written); 5 the controller itself stopped the car during the run (a FW 5.03+ VESC reported
 // its command timeout or kill switch; the car was told to brake; the metrics are still
-// written); 70 an internal error, a bug in ddplan (planner/io/exit_status.h); 128 + N the
+// written); 6 an outside input (--localisation, --agents) went stale during the run (one line
+// names it and its age; the car was told to brake; the metrics are still written); 70 an
+// internal error, a bug in ddplan (planner/io/exit_status.h); 128 + N the
 // command was stopped by signal N (SIGINT, SIGTERM, SIGHUP, SIGQUIT: 130, 143, 129, 131; `run`:
 // the car was told to brake, the metrics are still written; `sweep`, `report`: temporaries
 // removed, child processes stopped, nothing written). Outputs are written all or nothing and
@@ -60,6 +62,7 @@
 #include "twin/scenario/scenario.h"
 #include "twin/scenario/scenario_limits.h"
 #include "twin/scenario/truth_text.h"
+#include "twin/sense/external_feed.h"
 #include "twin/sweep/sweep.h"
 #include "twin/sweep/sweep_media.h"
 
@@ -69,6 +72,7 @@ using namespace ddp;
 using planner::kExitBadInput;
 constexpr int kLinkLost = 3;
 constexpr int kControllerStopped = 5;
+constexpr int kInputStale = 6;
 
 // The car link options of `twin run` (README, "Driving the real car").
 struct LinkChoice {
@@ -76,6 +80,7 @@ struct LinkChoice {
   bool perfect_localisation = false;
   std::optional<double> vesc_latency;  // unset: the car's calibrated latency
   std::string vesc_firmware;           // the emulated VESC's release; empty: car.yaml's
+  twin::ExternalFeedOptions external;  // --localisation, --agents: udp:HOST:PORT or empty
 };
 
 // `twin run`'s arguments as typed; validated by Run.
@@ -164,6 +169,10 @@ void PrintSummary(const twin::RunMetrics& m) {
             << twin::FormatFixed(m.wall_time_s) << " s ("
             << twin::FormatFixed(m.sim_time_s / std::max(m.wall_time_s, 1e-9), 1)
             << "x real time)\n";
+  for (const auto& [input, report] : m.external_inputs) {
+    std::cout << std::left << std::setw(14) << input << report.source << ": "
+              << twin::Describe(report.counts) << "\n";
+  }
 }
 
 // clips: a missing ffmpeg or GL is a usage error found before the run (exit 2)
@@ -271,6 +280,16 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
   opt.perfect_localisation = link.perfect_localisation;
   opt.vesc.actuation_latency = link.vesc_latency;
   opt.vesc.release = ParseVescFirmware(link.vesc_firmware);
+  // outside inputs: bound before the run (a bad spec or a port in use is exit 2); they come
+  // in real seconds, so the run is paced by the wall clock as a real car's is
+  std::unique_ptr<twin::ExternalFeed> feed;
+  if (link.external.Any()) {
+    std::vector<std::string> names;
+    for (const twin::ScenarioAgent& a : sc.agents) names.push_back(a.name);
+    feed = std::make_unique<twin::ExternalFeed>(link.external, std::move(names));
+    opt.realtime = true;
+    opt.amend_input = [&feed](double now, planner::TickInput& in) { feed->Amend(now, in); };
+  }
   outputs.Begin();  // the temporary files: a folder that cannot be written fails here
   // the recorder writes the clip and the sheet into their temporaries; Commit renames them
   if (!clip_request.clip.empty()) clip_options.mp4 = outputs.TemporaryOf("--clip");
@@ -292,8 +311,14 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
     clip->Attach(&opt);
   }
   // a stop signal brakes the car and ends the run as a lost link does, outputs written
-  opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
-  const twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
+  // and stale outside inputs brake it the same way (exit 6)
+  opt.stop = [&stop_signals, &feed]() -> std::optional<std::string> {
+    if (std::optional<std::string> why = stop_signals.StopReason()) return why;
+    if (feed) return feed->stale();
+    return std::nullopt;
+  };
+  twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
+  if (feed) m.external_inputs = feed->Report();
   PrintSummary(m);
   for (const auto& [fault, replies] : m.vesc_faults) {
     std::cerr << "twin: the VESC reported " << fault << " in " << replies << " replies\n";
@@ -306,6 +331,11 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
     std::cerr << "twin: " << *stopped << " at " << twin::FormatFixed(m.sim_time_s)
               << " s (brake commanded)\n";
     return planner::kExitSignalBase + stop_signals.received();
+  }
+  if (feed && m.link_lost && m.link_lost == feed->stale()) {
+    std::cerr << "twin: " << *m.link_lost << " at " << twin::FormatFixed(m.sim_time_s)
+              << " s (brake commanded)\n";
+    return kInputStale;
   }
   if (m.link_lost && m.controller_stop) {
     std::cerr << "twin: the controller stopped the car at " << twin::FormatFixed(m.sim_time_s)
@@ -452,6 +482,12 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
       ->check(planner::FiniteRange(0.0, 10.0));  // NaN and infinity too (planner/io)
   run->add_option("--vesc-firmware", a.link.vesc_firmware,
                   "firmware release of the emulated VESC, 3.60 to 7.00 (default: car.yaml's)");
+  run->add_option("--localisation", a.link.external.localisation,
+                  "udp:HOST:PORT: take the ego's localisation fixes from JSON lines over UDP "
+                  "(README, \"Localisation and traffic from outside\")");
+  run->add_option("--agents", a.link.external.agents,
+                  "udp:HOST:PORT: take agent tracks from JSON lines over UDP; agents without "
+                  "one stay virtual");
   twin::ClipRequest& clip = a.clip;
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
   run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");

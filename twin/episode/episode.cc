@@ -164,6 +164,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
       if (tick == total_tracks) return std::nullopt;
       planner::TickInput in{now, reading.localisation, odometry, {}};
       if (stack.PlansThisTick()) in.observations = sensor.ObserveAll(world);
+      if (opt.amend_input) opt.amend_input(now, in);
       const bridge::DriveCommand cmd = stack.Tick(in);
       if (opt.on_stack) opt.on_stack(stack, now);
       return cmd;

@@ -64,6 +64,10 @@ struct EpisodeOptions {
   /// does (the link writes SET_CURRENT_BRAKE, the metrics' link_lost is the reason). `twin
   /// run` answers it from its StopSignals (twin/episode/stop_signals.h).
   std::function<std::optional<std::string>()> stop;
+  /// Called every tracking tick just before stack.Tick, after the twin's own inputs are
+  /// filled in, with the tick's time and its input to change: localisation and traffic from
+  /// outside (twin/sense/external_feed.h) replace the twin's fix and agents' observations here.
+  std::function<void(double now, planner::TickInput& in)> amend_input;
 };
 
 /// Runs the scenario with its agents following their truth. Throws InputError for bad

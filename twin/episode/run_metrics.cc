@@ -65,6 +65,10 @@ nlohmann::json ToJson(const RunMetrics& m) {
   // only when there is something to say: a run of a healthy controller reads as before
   if (m.controller_stop) j["controller_stop"] = *m.controller_stop;
   if (!m.vesc_faults.empty()) j["vesc_faults"] = m.vesc_faults;
+  if (!m.external_inputs.empty()) {
+    nlohmann::json& e = j["external_inputs"] = nlohmann::json::object();
+    for (const auto& [name, report] : m.external_inputs) e[name] = ToJson(report);
+  }
   return j;
 }
 

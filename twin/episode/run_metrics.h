@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "twin/sense/input_counters.h"
+
 namespace ddp::twin {
 
 struct TimingSummary {
@@ -69,6 +71,9 @@ struct RunMetrics {
   /// GET_VALUES replies that carried a fault code, by bridge::VescFaultText ("fault code 5").
   /// In the JSON only when one did.
   std::map<std::string, std::uint64_t> vesc_faults;
+  /// The outside inputs of the run (--localisation, --agents udp:), keyed "localisation" and
+  /// "agents": each one's source and datagram counts. In the JSON only when one was given.
+  std::map<std::string, ExternalInputReport> external_inputs;
 };
 
 /// The JSON object of FORMATS.md §4 (null for absent optionals), plus additive fields.
