@@ -2,8 +2,8 @@
 # Builds and runs every test: the Release build (tests, benchmarks built but not timed), the
 # car's build without Ipopt, clang-tidy, and one clang build with ASan + UBSan and libFuzzer's
 # coverage that runs the same tests again and bounded libFuzzer runs of the VESC decoder, the
-# problem parser + planner and the scenario parser (FUZZ_SECONDS each, default 30; 0 skips
-# them). Prints where the time went at the end.
+# problem parser + planner, the scenario parser and the outside inputs' datagrams (FUZZ_SECONDS
+# each, default 30; 0 skips them). Prints where the time went at the end.
 #
 # Usage: scripts/test.sh [--no-sanitize | --quick]
 #   --no-sanitize  everything but the sanitizer + fuzz build
@@ -118,6 +118,7 @@ if [ "$fuzz_seconds" != 0 ]; then
   fuzz vesc_decoder "$fuzz_seconds"
   fuzz problem_planner "$fuzz_seconds" -dict=tests/fuzz/corpus/problem_planner.dict
   fuzz scenario_parser "$fuzz_seconds" -dict=tests/fuzz/corpus/scenario_parser.dict
+  fuzz external_message "$fuzz_seconds" -dict=tests/fuzz/corpus/external_message.dict
   # the whole `twin run` path (a scenario and a car file, a 1.5 s episode each): slower per
   # input than the parsers, so the same time covers fewer inputs; -rss_limit for MuJoCo + ASan
   fuzz twin_run "$fuzz_seconds" -dict=tests/fuzz/corpus/scenario_parser.dict -rss_limit_mb=4096

@@ -81,3 +81,14 @@ if(DDPLAN_SANITIZE AND TARGET ddplan_twin)
   ddplan_add_fuzz_target(twin_run_fuzz SOURCES twin_run_fuzz.cc LIBS ddplan_twin)
   target_compile_definitions(twin_run_fuzz PRIVATE DDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# bytes → the datagrams of localisation and traffic from outside (--localisation, --agents
+# udp:): the parser and the checks that count and drop, without sockets or MuJoCo (the real
+# car's path). Compiled here with the fuzzer's instrumentation; of the planner only its headers
+# (TickInput and the types in it), so no planner library is built for it
+ddplan_add_fuzz_target(external_message_fuzz SOURCES external_message_fuzz.cc
+  ${PROJECT_SOURCE_DIR}/twin/sense/external_message.cc
+  ${PROJECT_SOURCE_DIR}/twin/sense/external_inputs.cc
+  ${PROJECT_SOURCE_DIR}/twin/sense/input_counters.cc
+  ${PROJECT_SOURCE_DIR}/twin/io/number_format.cc
+  LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -456,6 +456,14 @@ int Sweep(const SweepArgs& args, const std::string& solver, const twin::StopSign
   return failed ? 1 : 0;
 }
 
+// --localisation and --agents given empty: an error, not "not given" (the rest of the spec
+// is checked when the socket is bound, twin/sense/udp_receiver.h)
+const CLI::Validator kUdpSpecGiven(
+    [](const std::string& text) -> std::string {
+      return text.empty() ? "must be udp:HOST:PORT, got ''" : "";
+    },
+    "udp:HOST:PORT", "UdpSpec");
+
 CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
   CLI::App* run = app.add_subcommand("run", "run one episode and print its summary");
   run->add_option("SCENARIO", a.file, "scenario YAML (models/FORMATS.md §3)")->required();
@@ -484,10 +492,12 @@ CLI::App* AddRunCommand(CLI::App& app, RunArgs& a, std::string& solver) {
                   "firmware release of the emulated VESC, 3.60 to 7.00 (default: car.yaml's)");
   run->add_option("--localisation", a.link.external.localisation,
                   "udp:HOST:PORT: take the ego's localisation fixes from JSON lines over UDP "
-                  "(README, \"Localisation and traffic from outside\")");
+                  "(README, \"Localisation and traffic from outside\")")
+      ->check(kUdpSpecGiven);
   run->add_option("--agents", a.link.external.agents,
                   "udp:HOST:PORT: take agent tracks from JSON lines over UDP; agents without "
-                  "one stay virtual");
+                  "one stay virtual")
+      ->check(kUdpSpecGiven);
   twin::ClipRequest& clip = a.clip;
   run->add_option("--clip", clip.clip, "render while simulating into an H.264 MP4");
   run->add_option("--frames", clip.frames, "render into numbered PNGs in DIR");

@@ -96,6 +96,10 @@ void ExternalInputs::Amend(double now, planner::TickInput& in) {
 }
 
 std::optional<std::string> ExternalInputs::CheckStale(double now) const {
+  // older than the age by more than the run clock's rounding (a sum of physics steps): a fix
+  // exactly 0.5 s old at a tick is not yet stale
+  constexpr double kClockRounding = 1e-6;
+  const auto older = [&](double stamp, double age) { return now - stamp > age + kClockRounding; };
   const auto age_text = [](double age, double limit) {
     return FormatFixed(age) + " s (stale after " + FormatFixed(limit) + " s)";
   };
@@ -106,7 +110,7 @@ std::optional<std::string> ExternalInputs::CheckStale(double now) const {
   if (spec_.localisation) {
     if (!last_fix_stamp_) {
       if (now >= spec_.start_timeout_s) return never("localisation", *spec_.localisation, "fix");
-    } else if (now - *last_fix_stamp_ > spec_.localisation_stale_s) {
+    } else if (older(*last_fix_stamp_, spec_.localisation_stale_s)) {
       return "localisation " + *spec_.localisation + ": no fix for " +
              age_text(now - *last_fix_stamp_, spec_.localisation_stale_s);
     }
@@ -114,7 +118,7 @@ std::optional<std::string> ExternalInputs::CheckStale(double now) const {
   if (spec_.agents) {
     if (!any_track_ && now >= spec_.start_timeout_s) return never("agents", *spec_.agents, "track");
     for (std::size_t i = 0; i < agents_.size(); ++i) {
-      if (last_track_stamp_[i] && now - *last_track_stamp_[i] > spec_.tracks_stale_s) {
+      if (last_track_stamp_[i] && older(*last_track_stamp_[i], spec_.tracks_stale_s)) {
         return "agents " + *spec_.agents + ": no track of " + agents_[i] + " for " +
                age_text(now - *last_track_stamp_[i], spec_.tracks_stale_s);
       }

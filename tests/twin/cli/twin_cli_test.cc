@@ -31,6 +31,7 @@
 #include "tests/test_paths.h"
 #include "tests/twin/crossing_scenario.h"
 #include "tests/twin/twin_cli_runner.h"
+#include "twin/sense/input_counters.h"
 
 namespace ddp::twin {
 namespace {
@@ -326,6 +327,15 @@ INSTANTIATE_TEST_SUITE_P(
         OptionCase("VescLatencyHex", "run {S} --json {J} --vesc-latency 0x0",
                    {"--vesc-latency", "0x0"}),
         OptionCase("FpsHex", "run {S} --json {J} --fps 0x10", {"--fps", "0x10"}),
+        OptionCase("AgentsNotUdp", "run {S} --json {J} --agents tcp:127.0.0.1:5600",
+                   {"--agents tcp:127.0.0.1:5600", "udp:HOST:PORT"}),
+        OptionCase("AgentsHostName", "run {S} --json {J} --agents udp:example.org:5600",
+                   {"--agents udp:example.org:5600", "dotted IPv4"}),
+        OptionCase("AgentsPortPast65535", "run {S} --json {J} --agents udp:127.0.0.1:65536",
+                   {"--agents udp:127.0.0.1:65536", "PORT"}),
+        OptionCase("AgentsEmpty", "run {S} --json {J} --agents ''", {"--agents", "udp:HOST:PORT"}),
+        OptionCase("LocalisationNoPort", "run {S} --json {J} --localisation udp:127.0.0.1",
+                   {"--localisation udp:127.0.0.1", "port"}),
         BadInputCase{"AgentMarginHuge",
                      "    type: pedestrian",
                      "    type: pedestrian\n    margin: 1e13",
@@ -411,6 +421,30 @@ TEST_F(TwinCliTest, TheMainJobsSummaryPrintsNoNegativeZero) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("speed         min 0.00 m/s"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("-0.00"), std::string::npos) << r.out;
+}
+
+// Outside inputs that never send: the run is paced in real time and, at the start timeout,
+// stopped as a lost link is (the car braked) with exit 6, one line naming the input and the
+// age, the metrics written with the input's counts.
+TEST_F(TwinCliTest, AnAgentsInputThatNeverSendsStopsTheRunWithExit6) {
+  const fs::path json_file = dir_ / "m.json";
+  const CliRun r = Twin("run " + Quote(Scenario("s.yaml", "duration: 1.0", "duration: 5.0")) +
+                        " --agents udp:127.0.0.1:0 --json " + Quote(json_file));
+  EXPECT_EQ(r.status, 6) << r.err;
+  EXPECT_EQ(r.err.rfind("twin: agents udp:127.0.0.1:", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(": no track in the first 2.00 s of the run (its start timeout) at 2.02 s "
+                       "(brake commanded)\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.out.find("agents        udp:127.0.0.1:"), std::string::npos) << r.out;
+  const json m = json::parse(ReadAll(json_file));
+  EXPECT_NEAR(m.at("sim_time_s").get<double>(), 2.02, 1e-9);
+  EXPECT_GE(m.at("wall_time_s").get<double>(), 2.0) << "paced by the wall clock";
+  const json& agents = m.at("external_inputs").at("agents");
+  EXPECT_EQ(agents.at("datagrams"), 0);
+  EXPECT_EQ(agents.at("dropped").size(), kAllDropReasons.size());
+  EXPECT_FALSE(m.at("external_inputs").contains("localisation"));
 }
 
 // The hang: an agent 1e20 m wide in the shipped oncoming_may_turn ran on inside
