@@ -54,7 +54,7 @@ void ExternalInputs::Take(ExternalSource source, std::string_view line, double n
 
 void ExternalInputs::TakeFix(const ExternalFix& fix, double now) {
   InputCounters& counts = localisation_counts_;
-  if (fix.stamp > now + kFutureToleranceS) return counts.Drop(DropReason::kFuture);
+  if (fix.stamp > now + spec_.future_tolerance_s) return counts.Drop(DropReason::kFuture);
   if (fix.stamp < now - spec_.localisation_stale_s) return counts.Drop(DropReason::kLate);
   if (last_fix_stamp_ && fix.stamp <= *last_fix_stamp_) {
     return counts.Drop(DropReason::kOutOfOrder);
@@ -69,7 +69,7 @@ void ExternalInputs::TakeTrack(const ExternalTrack& track, double now) {
   const auto it = std::find(agents_.begin(), agents_.end(), track.id);
   if (it == agents_.end()) return counts.Drop(DropReason::kUnknownId);
   const auto i = static_cast<std::size_t>(it - agents_.begin());
-  if (track.stamp > now + kFutureToleranceS) return counts.Drop(DropReason::kFuture);
+  if (track.stamp > now + spec_.future_tolerance_s) return counts.Drop(DropReason::kFuture);
   if (track.stamp < now - spec_.tracks_stale_s) return counts.Drop(DropReason::kLate);
   // in order per agent: one tracker may stamp its agents at different times
   if (last_track_stamp_[i] && track.stamp <= *last_track_stamp_[i]) {

@@ -21,34 +21,31 @@
 
 namespace ddp::twin {
 
-/// A fix older than this (s, on the run clock) is late, and localisation that gave none for
-/// longer is stale. 0.5 s: five missed fixes of a 10 Hz localiser (the twin's own rate); the
-/// estimator rides odometry alone meanwhile, 1 m at the car's 2 m/s, under the 1.46 m RSS
-/// stopping distance at that speed (robustness.md), so the stop comes before the unanchored
-/// drive is a stopping distance long.
-inline constexpr double kLocalisationStaleS = 0.5;
-/// A track older than this is late, and an agent once tracked that has no track for longer
-/// (or an agents input that gives none) is stale. 1.0 s, longer than localisation's: an
-/// unseen agent is still predicted along its hypotheses, but past ten planning cycles a 1 m/s
-/// pedestrian is 1 m from where it was seen, well past its 0.1 m margin.
-inline constexpr double kTracksStaleS = 1.0;
-/// An input that has taken no message this long after the run's start is stale: a sender
-/// that is not running, or that sends to another port.
-inline constexpr double kStartTimeoutS = 2.0;
-/// A message stamped further ahead of the run clock than this is dropped (DropReason::kFuture):
-/// a sender whose clock runs ahead would be trusted into the future.
-inline constexpr double kFutureToleranceS = 0.1;
-
 /// Which outside input a datagram came in on.
 enum class ExternalSource { kLocalisation, kAgents };
 
-/// The outside inputs of a run: each given one's source as it is named in messages.
+/// The outside inputs of a run: each given one's source as messages name it, and how old
+/// their messages may get (s, on the run clock).
 struct ExternalInputsSpec {
   std::optional<std::string> localisation;  ///< "udp:127.0.0.1:5600", if --localisation is
   std::optional<std::string> agents;        ///< if --agents is
-  double localisation_stale_s = kLocalisationStaleS;
-  double tracks_stale_s = kTracksStaleS;
-  double start_timeout_s = kStartTimeoutS;
+  /// A fix older than this is late, and localisation that gave none for longer is stale.
+  /// 0.5 s: five missed fixes of a 10 Hz localiser (the twin's own rate); the estimator rides
+  /// odometry alone meanwhile, 1 m at the car's 2 m/s, under the 1.46 m RSS stopping distance
+  /// at that speed (robustness.md), so the stop comes before the unanchored drive is a
+  /// stopping distance long.
+  double localisation_stale_s = 0.5;
+  /// A track older than this is late, and an agent once tracked that has no track for longer
+  /// is stale. 1.0 s, longer than localisation's: an unseen agent is still predicted along
+  /// its hypotheses, but past ten planning cycles a 1 m/s pedestrian is 1 m from where it was
+  /// seen, well past its 0.1 m margin.
+  double tracks_stale_s = 1.0;
+  /// An input that has taken no message this long after the run's start is stale: a sender
+  /// that is not running, or that sends to another port.
+  double start_timeout_s = 2.0;
+  /// A message stamped further ahead of the run clock than this is dropped (DropReason::
+  /// kFuture): a sender whose clock runs ahead would be trusted into the future.
+  double future_tolerance_s = 0.1;
 };
 
 class ExternalInputs final {

@@ -154,25 +154,26 @@ ExternalMessage ParseExternalMessage(std::string_view line) {
 
 std::string FormatExternalMessage(const ExternalMessage& message) {
   json j;
-  j["v"] = kExternalFormatVersion;
   if (const auto* f = std::get_if<ExternalFix>(&message)) {
-    j["type"] = "fix";
-    j["stamp"] = f->stamp;
-    j["x"] = f->pose.x;
-    j["y"] = f->pose.y;
-    j["yaw"] = f->pose.heading;
+    j = {{"v", kExternalFormatVersion},
+         {"type", "fix"},
+         {"stamp", f->stamp},
+         {"x", f->pose.x},
+         {"y", f->pose.y},
+         {"yaw", f->pose.heading}};
     if (f->speed) j["speed"] = *f->speed;
     if (f->covariance) j["cov"] = *f->covariance;
   } else {
     const auto& k = std::get<ExternalTrack>(message);
-    j["type"] = "track";
-    j["id"] = k.id;
-    j["stamp"] = k.stamp;
-    j["x"] = k.x;
-    j["y"] = k.y;
-    j["heading"] = k.heading;
-    j["vx"] = k.vx;
-    j["vy"] = k.vy;
+    j = {{"v", kExternalFormatVersion},
+         {"type", "track"},
+         {"id", k.id},
+         {"stamp", k.stamp},
+         {"x", k.x},
+         {"y", k.y},
+         {"heading", k.heading},
+         {"vx", k.vx},
+         {"vy", k.vy}};
     if (k.covariance) j["cov"] = *k.covariance;
   }
   return j.dump();  // nlohmann writes the shortest text that reads back as the same double

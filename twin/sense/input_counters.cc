@@ -1,27 +1,16 @@
 #include "twin/sense/input_counters.h"
 
+#include <array>
+#include <cstddef>
 #include <string>
 
 namespace ddp::twin {
 
 std::string_view DropReasonName(DropReason reason) {
-  switch (reason) {
-    case DropReason::kMalformed:
-      return "malformed";
-    case DropReason::kOversized:
-      return "oversized";
-    case DropReason::kUnknownId:
-      return "unknown_id";
-    case DropReason::kOutOfOrder:
-      return "out_of_order";
-    case DropReason::kLate:
-      return "late";
-    case DropReason::kFuture:
-      return "future";
-    case DropReason::kNonFinite:
-      return "non_finite";
-  }
-  return "unknown";
+  // in kAllDropReasons' order, which is the enum's
+  static constexpr std::array<std::string_view, kAllDropReasons.size()> kNames = {
+      "malformed", "oversized", "unknown_id", "out_of_order", "late", "future", "non_finite"};
+  return kNames.at(static_cast<std::size_t>(reason));
 }
 
 std::uint64_t InputCounters::DroppedTotal() const {

@@ -21,7 +21,7 @@ enum class DropReason {
   kUnknownId,   ///< a track whose id names no agent of the scenario
   kOutOfOrder,  ///< stamp ≤ the last taken stamp of its source (the ego, or that agent)
   kLate,        ///< older than its source's stale age at arrival, on the run clock
-  kFuture,      ///< stamped more than kFutureToleranceS ahead of the run clock
+  kFuture,      ///< stamped too far ahead of the run clock (ExternalInputsSpec)
   kNonFinite,   ///< a number that is not finite (JSON's 1e999)
 };
 

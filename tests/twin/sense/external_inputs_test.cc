@@ -130,10 +130,10 @@ TEST_F(ExternalInputsTest, EachDropReasonIsCountedAndNothingThrows) {
 
 TEST_F(ExternalInputsTest, NoFirstMessageWithinTheStartTimeoutIsStale) {
   planner::TickInput in;
-  inputs_.Amend(kStartTimeoutS - 0.02, in);
+  inputs_.Amend(ExternalInputsSpec{}.start_timeout_s - 0.02, in);
   EXPECT_FALSE(inputs_.stale());
-  OfferFix("garbage", kStartTimeoutS);  // something came, but nothing taken
-  inputs_.Amend(kStartTimeoutS, in);
+  OfferFix("garbage", ExternalInputsSpec{}.start_timeout_s);  // something came, but nothing taken
+  inputs_.Amend(ExternalInputsSpec{}.start_timeout_s, in);
   ASSERT_TRUE(inputs_.stale());
   EXPECT_EQ(*inputs_.stale(),
             "localisation udp:127.0.0.1:1: no fix in the first 2.00 s of the run (its start "
@@ -144,9 +144,9 @@ TEST_F(ExternalInputsTest, LocalisationGoesStaleAfterItsAge) {
   OfferTrack(Track("ped", 0.0), 0.0);
   OfferFix(Fix(0.5), 0.5);
   planner::TickInput in;
-  inputs_.Amend(0.5 + kLocalisationStaleS, in);
+  inputs_.Amend(0.5 + ExternalInputsSpec{}.localisation_stale_s, in);
   EXPECT_FALSE(inputs_.stale()) << "exactly the age is not yet stale";
-  inputs_.Amend(0.52 + kLocalisationStaleS, in);
+  inputs_.Amend(0.52 + ExternalInputsSpec{}.localisation_stale_s, in);
   ASSERT_TRUE(inputs_.stale());
   EXPECT_EQ(*inputs_.stale(),
             "localisation udp:127.0.0.1:1: no fix for 0.52 s (stale after 0.50 s)");
@@ -164,7 +164,7 @@ TEST_F(ExternalInputsTest, ATrackedAgentGoesStaleAfterItsAgeWhileOthersAreFresh)
     if (inputs_.stale()) break;
   }
   ASSERT_TRUE(inputs_.stale());
-  EXPECT_NEAR(now + 0.05, kTracksStaleS, 0.1 + 1e-9);
+  EXPECT_NEAR(now + 0.05, ExternalInputsSpec{}.tracks_stale_s, 0.1 + 1e-9);
   EXPECT_NE(inputs_.stale()->find("agents udp:127.0.0.1:2: no track of car for 1.05 s"),
             std::string::npos)
       << *inputs_.stale();
