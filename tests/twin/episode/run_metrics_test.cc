@@ -57,5 +57,21 @@ TEST(RunMetrics, JsonCarriesEveryContractField) {
   EXPECT_DOUBLE_EQ(ToJson(m)["time_to_goal_s"].get<double>(), 9.0);
 }
 
+// FORMATS.md §4: external_inputs only for a run given --localisation or --agents.
+TEST(RunMetrics, ExternalInputsAppearOnlyWhenGiven) {
+  RunMetrics m;
+  EXPECT_FALSE(ToJson(m).contains("external_inputs"));
+  InputCounters c;
+  c.datagrams = 3;
+  c.accepted = 2;
+  c.Drop(DropReason::kUnknownId);
+  m.external_inputs["agents"] = {"udp:127.0.0.1:5601", c};
+  const nlohmann::json j = ToJson(m)["external_inputs"];
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j["agents"]["source"], "udp:127.0.0.1:5601");
+  EXPECT_EQ(j["agents"]["accepted"], 2);
+  EXPECT_EQ(j["agents"]["dropped"]["unknown_id"], 1);
+}
+
 }  // namespace
 }  // namespace ddp::twin
