@@ -13,7 +13,9 @@ ExternalInputs::ExternalInputs(ExternalInputsSpec spec, std::vector<std::string>
     : spec_(std::move(spec)),
       agents_(std::move(agent_names)),
       last_track_stamp_(agents_.size()),
-      pending_tracks_(agents_.size()) {}
+      pending_tracks_(agents_.size()),
+      last_observed_(agents_.size()),
+      real_since_(agents_.size()) {}
 
 InputCounters& ExternalInputs::CountersOf(ExternalSource source) {
   return source == ExternalSource::kLocalisation ? localisation_counts_ : agents_counts_;
@@ -55,7 +57,10 @@ void ExternalInputs::Take(ExternalSource source, std::string_view line, double n
 void ExternalInputs::TakeFix(const ExternalFix& fix, double now) {
   InputCounters& counts = localisation_counts_;
   if (fix.stamp > now + spec_.future_tolerance_s) return counts.Drop(DropReason::kFuture);
-  if (fix.stamp < now - spec_.localisation_stale_s) return counts.Drop(DropReason::kLate);
+  // before the run (t < 0) is as late as a fix can be
+  if (fix.stamp < std::max(0.0, now - spec_.localisation_stale_s)) {
+    return counts.Drop(DropReason::kLate);
+  }
   if (last_fix_stamp_ && fix.stamp <= *last_fix_stamp_) {
     return counts.Drop(DropReason::kOutOfOrder);
   }
@@ -70,9 +75,17 @@ void ExternalInputs::TakeTrack(const ExternalTrack& track, double now) {
   if (it == agents_.end()) return counts.Drop(DropReason::kUnknownId);
   const auto i = static_cast<std::size_t>(it - agents_.begin());
   if (track.stamp > now + spec_.future_tolerance_s) return counts.Drop(DropReason::kFuture);
-  if (track.stamp < now - spec_.tracks_stale_s) return counts.Drop(DropReason::kLate);
-  // in order per agent: one tracker may stamp its agents at different times
-  if (last_track_stamp_[i] && track.stamp <= *last_track_stamp_[i]) {
+  if (track.stamp < std::max(0.0, now - spec_.tracks_stale_s)) {
+    return counts.Drop(DropReason::kLate);
+  }
+  // the agent is real from its first timely track on: its virtual observations stop, even
+  // if this one is older than the last of them (below), so a tracker whose clock lags the
+  // run's is taken once its stamps pass the agent's last virtual observation
+  if (!real_since_[i]) real_since_[i] = now;
+  // in order per agent: one tracker may stamp its agents at different times; and never older
+  // than what the stack already has of the agent, whose belief takes observations in order
+  if ((last_track_stamp_[i] && track.stamp <= *last_track_stamp_[i]) ||
+      (last_observed_[i] && track.stamp < *last_observed_[i])) {
     return counts.Drop(DropReason::kOutOfOrder);
   }
   last_track_stamp_[i] = track.stamp;
@@ -87,9 +100,11 @@ void ExternalInputs::Amend(double now, planner::TickInput& in) {
   if (spec_.localisation) in.localisation = std::exchange(pending_fix_, std::nullopt);
   if (spec_.agents && !in.observations.empty()) {
     for (std::size_t i = 0; i < agents_.size() && i < in.observations.size(); ++i) {
-      // an agent becomes real at its first track; from then on only its tracks count
-      if (last_track_stamp_[i])
+      // an agent becomes real at its first timely track; from then on only its tracks count
+      if (real_since_[i]) {
         in.observations[i] = std::exchange(pending_tracks_[i], std::nullopt);
+      }
+      if (in.observations[i]) last_observed_[i] = in.observations[i]->t;
     }
   }
   if (!stale_) stale_ = CheckStale(now);
@@ -118,9 +133,12 @@ std::optional<std::string> ExternalInputs::CheckStale(double now) const {
   if (spec_.agents) {
     if (!any_track_ && now >= spec_.start_timeout_s) return never("agents", *spec_.agents, "track");
     for (std::size_t i = 0; i < agents_.size(); ++i) {
-      if (last_track_stamp_[i] && older(*last_track_stamp_[i], spec_.tracks_stale_s)) {
+      if (!real_since_[i]) continue;
+      // its last track taken; none yet (a lagging tracker's): the time it became real
+      const double last = last_track_stamp_[i].value_or(*real_since_[i]);
+      if (older(last, spec_.tracks_stale_s)) {
         return "agents " + *spec_.agents + ": no track of " + agents_[i] + " for " +
-               age_text(now - *last_track_stamp_[i], spec_.tracks_stale_s);
+               age_text(now - last, spec_.tracks_stale_s);
       }
     }
   }

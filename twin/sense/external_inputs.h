@@ -62,8 +62,9 @@ class ExternalInputs final {
   /// newest fix taken since the last call replaces the twin's (none if none came); with
   /// --agents, at a planning tick (observations filled in), each agent with a track taken
   /// since the last planning tick gets it as its observation, and an agent tracked before
-  /// but not since gets none; agents never tracked keep their virtual observation. Then
-  /// checks staleness at `now`.
+  /// but not since gets none; agents never tracked keep their virtual observation (an agent
+  /// is tracked from its first track that is neither late nor in the future). Then checks
+  /// staleness at `now`.
   void Amend(double now, planner::TickInput& in);
 
   /// Why the inputs are stale as of the last Amend ("localisation udp:...: no fix for 0.52 s
@@ -88,6 +89,9 @@ class ExternalInputs final {
   bool any_track_ = false;
   std::vector<std::optional<double>> last_track_stamp_;  // per agent
   std::vector<std::optional<planner::AgentObservation>> pending_tracks_;
+  std::vector<std::optional<double>> last_observed_;  // per agent: the stack's newest t
+  // per agent: since when it is tracked from outside (its virtual observations stopped)
+  std::vector<std::optional<double>> real_since_;
   std::optional<std::string> stale_;
 };
 

@@ -128,6 +128,35 @@ TEST_F(ExternalInputsTest, EachDropReasonIsCountedAndNothingThrows) {
   EXPECT_EQ(t.Dropped(DropReason::kLate), 1u);
 }
 
+// A tracker whose clock lags the run's: its first tracks are older than the virtual
+// observations the stack already has of the agent (the belief takes them only in order), so
+// they are dropped, but the agent's virtual observations stop at the first: once the stamps
+// pass the last virtual one they are taken.
+TEST_F(ExternalInputsTest, ALaggingTrackersFirstTracksAreOutOfOrderThenTaken) {
+  planner::TickInput first = Virtual(0.2);
+  inputs_.Amend(0.2, first);             // ped's virtual observation at t = 0.2
+  OfferTrack(Track("ped", 0.05), 0.25);  // 0.2 s behind the run
+  planner::TickInput next = Virtual(0.3);
+  inputs_.Amend(0.3, next);
+  EXPECT_FALSE(next.observations[0]) << "neither the old track nor a virtual observation";
+  EXPECT_TRUE(next.observations[1]);
+  OfferTrack(Track("ped", 0.15), 0.35);
+  OfferTrack(Track("ped", 0.2, 7.0), 0.4);  // the last virtual one's time: in order
+  planner::TickInput then = Virtual(0.4);
+  inputs_.Amend(0.4, then);
+  ASSERT_TRUE(then.observations[0]);
+  EXPECT_EQ(then.observations[0]->x, 7.0);
+  EXPECT_EQ(Tracks().Dropped(DropReason::kOutOfOrder), 2u);
+  EXPECT_EQ(Tracks().accepted, 1u);
+}
+
+TEST_F(ExternalInputsTest, AStampBeforeTheRunIsLate) {
+  OfferFix(Fix(-0.01), 0.1);
+  OfferTrack(Track("ped", -0.01), 0.1);
+  EXPECT_EQ(Fixes().Dropped(DropReason::kLate), 1u);
+  EXPECT_EQ(Tracks().Dropped(DropReason::kLate), 1u);
+}
+
 TEST_F(ExternalInputsTest, NoFirstMessageWithinTheStartTimeoutIsStale) {
   planner::TickInput in;
   inputs_.Amend(ExternalInputsSpec{}.start_timeout_s - 0.02, in);
