@@ -319,6 +319,9 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
   };
   twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   if (feed) m.external_inputs = feed->Report();
+  if (feed && feed->localisation_endpoint()) {  // the twin's own localisation was replaced
+    m.estimate = "odometry + localisation from " + feed->localisation_endpoint()->ToString();
+  }
   PrintSummary(m);
   for (const auto& [fault, replies] : m.vesc_faults) {
     std::cerr << "twin: the VESC reported " << fault << " in " << replies << " replies\n";

@@ -447,6 +447,20 @@ TEST_F(TwinCliTest, AnAgentsInputThatNeverSendsStopsTheRunWithExit6) {
   EXPECT_FALSE(m.at("external_inputs").contains("localisation"));
 }
 
+// Outside localisation that never sends: exit 6 naming it; the estimate says where it came from.
+TEST_F(TwinCliTest, ALocalisationInputThatNeverSendsStopsTheRunWithExit6) {
+  const fs::path json_file = dir_ / "m.json";
+  const CliRun r = Twin("run " + Quote(Scenario("s.yaml", "duration: 1.0", "duration: 5.0")) +
+                        " --localisation udp:localhost:0 --json " + Quote(json_file));
+  EXPECT_EQ(r.status, 6) << r.err;
+  EXPECT_EQ(r.err.rfind("twin: localisation udp:127.0.0.1:", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(": no fix in the first 2.00 s of the run"), std::string::npos) << r.err;
+  const json m = json::parse(ReadAll(json_file));
+  EXPECT_EQ(m.at("estimate").get<std::string>().rfind("odometry + localisation from udp:", 0), 0u)
+      << m.at("estimate");
+  EXPECT_TRUE(m.at("external_inputs").contains("localisation"));
+}
+
 // The hang: an agent 1e20 m wide in the shipped oncoming_may_turn ran on inside
 // MuJoCo's collision search; now it is refused at load, at once.
 TEST_F(TwinCliTest, AHugeAgentInAShippedScenarioIsRefusedAtLoad) {
