@@ -426,39 +426,40 @@ TEST_F(TwinCliTest, TheMainJobsSummaryPrintsNoNegativeZero) {
 // Outside inputs that never send: the run is paced in real time and, at the start timeout,
 // stopped as a lost link is (the car braked) with exit 6, one line naming the input and the
 // age, the metrics written with the input's counts.
-TEST_F(TwinCliTest, AnAgentsInputThatNeverSendsStopsTheRunWithExit6) {
-  const fs::path json_file = dir_ / "m.json";
-  const CliRun r = Twin("run " + Quote(Scenario("s.yaml", "duration: 1.0", "duration: 5.0")) +
-                        " --agents udp:127.0.0.1:0 --json " + Quote(json_file));
-  EXPECT_EQ(r.status, 6) << r.err;
-  EXPECT_EQ(r.err.rfind("twin: agents udp:127.0.0.1:", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(": no track in the first 2.00 s of the run (its start timeout) at 2.02 s "
-                       "(brake commanded)\n"),
-            std::string::npos)
-      << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.out.find("agents        udp:127.0.0.1:"), std::string::npos) << r.out;
-  const json m = json::parse(ReadAll(json_file));
-  EXPECT_NEAR(m.at("sim_time_s").get<double>(), 2.02, 1e-9);
-  EXPECT_GE(m.at("wall_time_s").get<double>(), 2.0) << "paced by the wall clock";
-  const json& agents = m.at("external_inputs").at("agents");
-  EXPECT_EQ(agents.at("datagrams"), 0);
-  EXPECT_EQ(agents.at("dropped").size(), kAllDropReasons.size());
-  EXPECT_FALSE(m.at("external_inputs").contains("localisation"));
-}
-
-// Outside localisation that never sends: exit 6 naming it; the estimate says where it came from.
-TEST_F(TwinCliTest, ALocalisationInputThatNeverSendsStopsTheRunWithExit6) {
-  const fs::path json_file = dir_ / "m.json";
-  const CliRun r = Twin("run " + Quote(Scenario("s.yaml", "duration: 1.0", "duration: 5.0")) +
-                        " --localisation udp:localhost:0 --json " + Quote(json_file));
-  EXPECT_EQ(r.status, 6) << r.err;
-  EXPECT_EQ(r.err.rfind("twin: localisation udp:127.0.0.1:", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(": no fix in the first 2.00 s of the run"), std::string::npos) << r.err;
-  const json m = json::parse(ReadAll(json_file));
-  EXPECT_EQ(m.at("estimate").get<std::string>().rfind("odometry + localisation from udp:", 0), 0u)
-      << m.at("estimate");
-  EXPECT_TRUE(m.at("external_inputs").contains("localisation"));
+TEST_F(TwinCliTest, AnOutsideInputThatNeverSendsStopsTheRunWithExit6) {
+  struct Input {
+    std::string option, name, noun;
+  };
+  for (const Input& in :
+       {Input{"--agents", "agents", "track"}, Input{"--localisation", "localisation", "fix"}}) {
+    SCOPED_TRACE(in.option);
+    const fs::path json_file = dir_ / (in.name + ".json");
+    const CliRun r = Twin("run " + Quote(Scenario("s.yaml", "duration: 1.0", "duration: 5.0")) +
+                          " " + in.option + " udp:localhost:0 --json " + Quote(json_file));
+    EXPECT_EQ(r.status, 6) << r.err;
+    EXPECT_EQ(r.err.rfind("twin: " + in.name + " udp:127.0.0.1:", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(": no " + in.noun +
+                         " in the first 2.00 s of the run (its start timeout) at 2.02 s "
+                         "(brake commanded)\n"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.out.find(in.name + std::string(14 - in.name.size(), ' ') + "udp:127.0.0.1:"),
+              std::string::npos)
+        << r.out;
+    const json m = json::parse(ReadAll(json_file));
+    EXPECT_NEAR(m.at("sim_time_s").get<double>(), 2.02, 1e-9);
+    EXPECT_GE(m.at("wall_time_s").get<double>(), 2.0) << "paced by the wall clock";
+    const json& counts = m.at("external_inputs").at(in.name);
+    EXPECT_EQ(counts.at("datagrams"), 0);
+    EXPECT_EQ(counts.at("dropped").size(), kAllDropReasons.size());
+    EXPECT_EQ(m.at("external_inputs").size(), 1u);
+    // the estimate names an outside localisation instead of the twin's own
+    EXPECT_EQ(
+        m.at("estimate").get<std::string>().find("localisation from udp:") != std::string::npos,
+        in.name == "localisation")
+        << m.at("estimate");
+  }
 }
 
 // The hang: an agent 1e20 m wide in the shipped oncoming_may_turn ran on inside
