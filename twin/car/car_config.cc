@@ -161,7 +161,10 @@ CarConfig CarConfigOf(const Field& root) {
     track.Fail("must be <= footprint_width (" + Fmt(g.footprint_width) + " m), got " +
                Fmt(g.track));
   }
-  g.world_scale = InRange(geo.Get("world_scale"), lim::kMinWorldScale, lim::kMaxWorldScale, "");
+  // optional: a car.yaml written before the twin drew to scale is a 1/10 car's (the default)
+  if (const std::optional<Field> scale = geo.Find("world_scale")) {
+    g.world_scale = InRange(*scale, lim::kMinWorldScale, lim::kMaxWorldScale, "");
+  }
   return c;
 }
 

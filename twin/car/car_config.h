@@ -99,8 +99,9 @@ struct CarGeometry {
   double rear_axle_to_centre = 0.0;  ///< m, rear axle forward to the footprint centre
   double track = 0.0;                ///< m
   /// The car's scale to a full-size one (0.1 for a 1/10 model): the world's agents are drawn
-  /// to it (a pedestrian 1.7 m × scale tall). In (0, 1].
-  double world_scale = 1.0;
+  /// to it (a pedestrian 1.7 m × scale tall). In [0.001, 1]; optional in car.yaml, 0.1 (this
+  /// project's 1/10 car) when absent.
+  double world_scale = 0.1;
 };
 
 /// All of models/car.yaml.

@@ -315,5 +315,27 @@ TEST_F(CarConfigTest, StandMeasurementsAreOptionalAndBounded) {
   }
 }
 
+
+// geometry.world_scale: optional (a car.yaml from before the twin drew to scale is a 1/10
+// car's), any scale in [0.001, 1] when given
+TEST_F(CarConfigTest, WorldScaleIsOptionalAndDefaultsToATenthScaleCar) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "ddplan_car_config_scale";
+  fs::create_directories(dir);
+  std::ifstream in(ModelsDir() / "car.yaml");
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = good.find("  world_scale:");
+  ASSERT_NE(at, std::string::npos);
+  const size_t end = good.find('\n', at);
+  auto load_with = [&](const std::string& replacement) {
+    std::string text = good;
+    text.replace(at, end - at, replacement);
+    const fs::path file = dir / "car.yaml";
+    std::ofstream(file) << text;
+    return LoadCarConfig(file);
+  };
+  EXPECT_DOUBLE_EQ(load_with("").geometry.world_scale, 0.1);
+  EXPECT_DOUBLE_EQ(load_with("  world_scale: 0.2").geometry.world_scale, 0.2);
+}
+
 }  // namespace
 }  // namespace ddp::twin
