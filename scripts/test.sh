@@ -3,8 +3,9 @@
 # sharded report through a one-node Slurm (scripts/slurm/test_local_cluster.sh), the car's
 # build without Ipopt, clang-tidy, and one clang build with ASan + UBSan and libFuzzer's
 # coverage that runs the same tests again and bounded libFuzzer runs of the VESC decoder, the
-# problem parser + planner, the scenario parser and the outside inputs' datagrams (FUZZ_SECONDS
-# each, default 30; 0 skips them). Prints where the time went at the end.
+# problem parser + planner, the scenario parser, the run record's reader, the outside inputs'
+# datagrams and the whole `twin run` path (FUZZ_SECONDS each, default 30; 0 skips them).
+# Prints where the time went at the end.
 #
 # Usage: scripts/test.sh [--no-sanitize | --quick]
 #   --no-sanitize  everything but the sanitizer + fuzz build
