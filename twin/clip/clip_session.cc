@@ -106,6 +106,7 @@ ClipSession::ClipSession(render::ClipOptions options, OverlayIdentity identity)
 ClipSession::~ClipSession() = default;
 
 void ClipSession::Attach(EpisodeOptions* episode) {
+  episode->drawn = true;
   auto step = std::move(episode->on_step);
   episode->on_step = [this, step](const World& world, double t) {
     if (step) step(world, t);

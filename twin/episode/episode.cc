@@ -85,6 +85,7 @@ RunMetrics RunEpisode(const Scenario& sc, const std::filesystem::path& models_di
   const CarConfig car = LoadCarConfig(models_dir / "car.yaml");
   WorldOptions world_options;
   world_options.world_scale = car.geometry.world_scale;
+  world_options.visual_bodies = opt.drawn;
   World world(models_dir, sc.scene_file, sc.Bodies(), world_options);
   const int steps_per_track = StepsPerTrack(opt.rates.track_rate_hz, world.timestep());
 

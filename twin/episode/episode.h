@@ -53,6 +53,9 @@ struct EpisodeOptions {
   /// sim_time_s · rates.track_rate_hz calls, the last at sim_time_s; none for the state at t = 0.
   /// It runs inside the loop (before realtime pacing); the reference is valid during the call.
   std::function<void(const World& world, double t)> on_tick;
+  /// Someone draws the run (a clip, a sheet, frames: ClipSession::Attach sets it): the world
+  /// gets the agents' visual bodies. Never changes the physics (WorldOptions::visual_bodies).
+  bool drawn = false;
   /// Called after every tracking tick's stack update (before that tick's physics steps),
   /// with the stack: its watch() has the problem, the ST obstacles per hypothesis, the plan
   /// and the command; beliefs() and config() the agents' hypotheses and posteriors. The seam

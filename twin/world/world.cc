@@ -77,7 +77,9 @@ World::World(const std::filesystem::path& models_dir, const std::filesystem::pat
   InstallMujocoHandlers();
   const std::filesystem::path car_xml = models_dir / "car.xml";
   std::string error;
-  model_.reset(LoadFromString(ComposeWorldXml(car_xml, scene_xml, agents_, options.world_scale), &error));
+  model_.reset(LoadFromString(
+      ComposeWorldXml(car_xml, scene_xml, agents_, options.world_scale, options.visual_bodies),
+      &error));
   if (!model_) {
     // name the file at fault: each include loads on its own unless it is broken
     for (const auto& file : {car_xml, scene_xml}) {

@@ -30,6 +30,10 @@ struct WorldOptions {
   /// The scale the agents are drawn to (car.yaml `geometry.world_scale`; 1: full size). Only
   /// what is drawn depends on it (ComposeWorldXml), never the physics.
   double world_scale = 1.0;
+  /// Give the agents their visual bodies (ComposeWorldXml). A world nobody draws leaves them
+  /// out: they never collide and weigh nothing, so the physics is the same bits either way,
+  /// but a car's eight geoms cost a headless run about 15 % of its time (README "Numbers").
+  bool visual_bodies = true;
 };
 
 /// The ego car's true state, read from the physics.

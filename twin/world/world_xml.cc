@@ -108,7 +108,8 @@ std::string AgentBodyName(int i) { return "agent" + std::to_string(i); }
 
 std::string ComposeWorldXml(const std::filesystem::path& car_xml,
                             const std::filesystem::path& scene_xml,
-                            const std::vector<AgentBody>& agents, double scale) {
+                            const std::vector<AgentBody>& agents, double scale,
+                            bool visual_bodies) {
   std::ostringstream x;
   x << "<mujoco model=\"ddplan_world\">\n";
   x << "  <include file=\"" << Escape(std::filesystem::absolute(car_xml).string()) << "\"/>\n";
@@ -130,7 +131,9 @@ std::string ComposeWorldXml(const std::filesystem::path& car_xml,
       << "\" conaffinity=\"" << kAgentConaffinity << "\" group=\"3\" rgba=\"" << rgba << "\"/>\n";
     VisualGeoms visual(&x, name);
     const double height = VisualHeight(a.kind, scale);
-    if (a.kind == AgentKind::kPedestrian) {
+    if (!visual_bodies) {
+      // drawn by nobody: the collision box alone
+    } else if (a.kind == AgentKind::kPedestrian) {
       AddPedestrian(height, &visual);
     } else {
       AddCar(a.length, a.width, height, &visual);

@@ -32,9 +32,11 @@ std::string AgentBodyName(int i);
 /// named agent<i> (its footprint × BodyHeight, standing on z = 0, hidden in group 3) and
 /// visual geoms agent<i>_* drawn VisualHeight(kind, scale) tall: a pedestrian's capsule body
 /// and sphere head, a car's body, cabin, windscreen and four wheels. The visual geoms never
-/// collide and weigh nothing, so the physics is that of the boxes alone.
+/// collide and weigh nothing, so the physics is that of the boxes alone; without
+/// visual_bodies (a world nobody draws) they are left out.
 std::string ComposeWorldXml(const std::filesystem::path& car_xml,
                             const std::filesystem::path& scene_xml,
-                            const std::vector<AgentBody>& agents, double scale);
+                            const std::vector<AgentBody>& agents, double scale,
+                            bool visual_bodies = true);
 
 }  // namespace ddp::twin

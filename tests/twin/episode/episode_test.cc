@@ -149,6 +149,32 @@ TEST_F(EpisodeTest, AStoppedEgoRearEndedCollidesNotAtFault) {
   }
 }
 
+// A run somebody draws has the agents' visual bodies, a headless one not (they cost it ~15 %
+// of its time): the physics is the same bits either way, contacts included (the rear-ended
+// scenario collides; five_agents has cars and pedestrians).
+TEST_F(EpisodeTest, TheAgentsVisualBodiesNeverChangeTheRun) {
+  for (const char* file :
+       {"tests/twin/scenarios/rear_ended_stopped.yaml", "models/scenarios/five_agents.yaml"}) {
+    const Scenario sc = LoadScenario(ddp::test::SourceDir() / file, Models());
+    std::vector<json> plans[2];
+    json metrics[2];
+    for (const bool drawn : {false, true}) {
+      EpisodeOptions opt;
+      opt.drawn = drawn;
+      opt.on_plan = [&plans, drawn](const json& plan, double t) {
+        json p = plan;
+        p["stats"].erase("solve_ms");  // wall clock
+        p["t"] = t;
+        plans[drawn ? 1 : 0].push_back(std::move(p));
+      };
+      metrics[drawn ? 1 : 0] = Deterministic(RunEpisode(sc, Models(), opt));
+    }
+    EXPECT_EQ(metrics[0], metrics[1]) << file;
+    EXPECT_EQ(plans[0], plans[1]) << file;
+    EXPECT_FALSE(plans[0].empty()) << file;
+  }
+}
+
 TEST_F(EpisodeTest, DelayingTheDecisionBeatsConservativeWhenNobodyCrosses) {
   Scenario sc = Parse(kMayCross);
   sc.duration = 3.0;  // the futures separate at 2 s; multi then speeds up

@@ -37,8 +37,7 @@ class WorldXmlTest : public testing::MujocoTest {
 TEST_F(WorldXmlTest, AgentsBecomeMocapBoxesOfTheirFootprint) {
   const std::string xml = ComposeWorldXml(
       Models() / "car.xml", Scene("street"),
-      {{"ped", AgentKind::kPedestrian, 0.3, 0.4}, {"car", AgentKind::kCar, 0.58, 0.31}},
-      0.1);
+      {{"ped", AgentKind::kPedestrian, 0.3, 0.4}, {"car", AgentKind::kCar, 0.58, 0.31}}, 0.1);
   std::string error;
   mjModel* m = Load(xml, &error);
   ASSERT_NE(m, nullptr) << error;
@@ -103,6 +102,32 @@ std::array<double, 2> VisualZExtent(const mjModel* m, const mjData* d, int body)
   return {lo, hi};
 }
 
+// A world nobody draws: each agent is its collision box alone (WorldOptions::visual_bodies)
+TEST_F(WorldXmlTest, WithoutVisualBodiesAnAgentIsItsCollisionBoxAlone) {
+  const std::vector<AgentBody> agents = {{"ped", AgentKind::kPedestrian, 0.3, 0.3},
+                                         {"car", AgentKind::kCar, 0.58, 0.31}};
+  std::string error;
+  mjModel* drawn =
+      Load(ComposeWorldXml(Models() / "car.xml", Scene("street"), agents, 0.1), &error);
+  ASSERT_NE(drawn, nullptr) << error;
+  mjModel* bare =
+      Load(ComposeWorldXml(Models() / "car.xml", Scene("street"), agents, 0.1, false), &error);
+  ASSERT_NE(bare, nullptr) << error;
+  for (int i = 0; i < 2; ++i) {
+    const int body = mj_name2id(bare, mjOBJ_BODY, AgentBodyName(i).c_str());
+    ASSERT_GE(body, 0);
+    EXPECT_EQ(bare->body_geomnum[body], 1) << "agent " << i;
+    const int box = mj_name2id(bare, mjOBJ_GEOM, AgentBodyName(i).c_str());
+    ASSERT_GE(box, 0);
+    EXPECT_EQ(bare->geom_bodyid[box], body);
+    EXPECT_GT(bare->geom_contype[box], 0);
+  }
+  EXPECT_GT(drawn->ngeom, bare->ngeom);
+  EXPECT_EQ(drawn->nbody, bare->nbody);  // the same bodies, so the same physics
+  mj_deleteModel(bare);
+  mj_deleteModel(drawn);
+}
+
 TEST_F(WorldXmlTest, AgentsAreDrawnToTheWorldsScaleAndNeverCollideWithTheirLooks) {
   const double scale = LoadCarConfig(Models() / "car.yaml").geometry.world_scale;
   const std::string xml = ComposeWorldXml(
@@ -142,9 +167,9 @@ TEST_F(WorldXmlTest, AgentsAreDrawnToTheWorldsScaleAndNeverCollideWithTheirLooks
   }
   // the collision box alone weighs: the looks add nothing to a body's mass
   const int box = mj_name2id(m, mjOBJ_GEOM, AgentBodyName(0).c_str());
-  EXPECT_DOUBLE_EQ(m->body_mass[m->geom_bodyid[box]],
-                   1000.0 * 8.0 * m->geom_size[3 * box] * m->geom_size[3 * box + 1] *
-                       m->geom_size[3 * box + 2]);
+  EXPECT_DOUBLE_EQ(
+      m->body_mass[m->geom_bodyid[box]],
+      1000.0 * 8.0 * m->geom_size[3 * box] * m->geom_size[3 * box + 1] * m->geom_size[3 * box + 2]);
   EXPECT_EQ(m->geom_group[box], 3);
   mj_deleteData(d);
   mj_deleteModel(m);
@@ -175,7 +200,8 @@ TEST_F(WorldXmlTest, PathsWithXmlSpecialCharactersAreEscaped) {
   fs::copy_file(Scene("street"), dir / "scenes" / "street.xml",
                 fs::copy_options::overwrite_existing);
   std::string error;
-  mjModel* m = Load(ComposeWorldXml(dir / "car.xml", dir / "scenes" / "street.xml", {}, 0.1), &error);
+  mjModel* m =
+      Load(ComposeWorldXml(dir / "car.xml", dir / "scenes" / "street.xml", {}, 0.1), &error);
   EXPECT_NE(m, nullptr) << error;
   if (m) mj_deleteModel(m);
 }
