@@ -650,7 +650,6 @@ CLI::App* AddCalibrateCommand(CLI::App& app, twin::CalibrateRequest& c) {
   return cal;
 }
 
-// The exit status and one line for the exception being handled (call only inside a catch).
 // twin generate (twin/scenario/generate_command.h): the options as typed, validated there
 CLI::App* AddGenerateCommand(CLI::App& app, twin::GenerateRequest& g) {
   CLI::App* generate =
@@ -662,6 +661,7 @@ CLI::App* AddGenerateCommand(CLI::App& app, twin::GenerateRequest& g) {
   return generate;
 }
 
+// The exit status and one line for the exception being handled (call only inside a catch).
 int ReportCurrentException() {
   const planner::ExitReport report = twin::ReportCommandException();
   return Report(report.message, report.status);
