@@ -383,8 +383,13 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
     };
   }
   // a stop signal brakes the car and ends the run as a lost link does, outputs written
-  // (--compare: nothing written, the comparison is incomplete)
-  opt.stop = [&stop_signals] { return stop_signals.StopReason(); };
+  // (--compare: nothing written, the comparison is incomplete); stale outside inputs brake it
+  // the same way (exit 6; --compare takes none)
+  opt.stop = [&stop_signals, &feed]() -> std::optional<std::string> {
+    if (std::optional<std::string> why = stop_signals.StopReason()) return why;
+    if (feed) return feed->stale();
+    return std::nullopt;
+  };
   if (args.compare) return RunCompare(sc, models, opt, clip_options, outputs, !json_out.empty());
   // a clip: ffmpeg and GL checked before the run; the recording only reads it
   std::unique_ptr<twin::ClipSession> clip;
@@ -400,13 +405,6 @@ int Run(const RunArgs& args, const std::string& solver, const twin::StopSignals&
         args.record, twin::RecordHeaderFor(file, sc, opt, margin, link.vesc_firmware, models));
     record->Attach(&opt);
   }
-  // a stop signal brakes the car and ends the run as a lost link does, outputs written
-  // and stale outside inputs brake it the same way (exit 6)
-  opt.stop = [&stop_signals, &feed]() -> std::optional<std::string> {
-    if (std::optional<std::string> why = stop_signals.StopReason()) return why;
-    if (feed) return feed->stale();
-    return std::nullopt;
-  };
   twin::RunMetrics m = twin::RunEpisode(sc, models, opt);
   if (feed) m.external_inputs = feed->Report();
   if (feed && feed->localisation_endpoint()) {  // the twin's own localisation was replaced
